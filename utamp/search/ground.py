@@ -1,0 +1,367 @@
+"""Grounding by relaxed reachability over the lifted actions, then pruning.
+
+1. Static predicates (never in an effect) keep their initial atoms; fluent predicates start
+   from theirs. Each action's bindings are the join of its positive preconditions over the
+   atoms reachable so far (a relational join in numpy, never a product of typed parameters);
+   add effects extend the reachable atoms until nothing new appears.
+2. Static preconditions, equality and negative static preconditions are decided here and
+   vanish from the operators. Negative fluent preconditions become complement facts
+   ``(not p)`` maintained by the effects, so the search and its heuristics see plain STRIPS.
+3. The grounded task is pruned: relaxed forward reachability (now with complements), facts
+   that never change, backward goal relevance, effect-free and duplicate operators.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .pddl import Action, Atom, Domain, Problem
+from .relations import join, lookup, member, unique_rows
+from .task import (GroundTask, csr_filter, csr_from_padded, csr_rows, csr_select_rows,
+                   csr_to_padded)
+
+
+@dataclass(frozen=True)
+class _Arg:
+    var: int    # parameter index, or -1 for a constant
+    const: int  # object index when var == -1
+
+
+def _compile_args(atom: Atom, params: tuple[str, ...], oid: dict[str, int]) -> list[_Arg]:
+    return [_Arg(params.index(a), -1) if a.startswith("?") else _Arg(-1, oid[a])
+            for a in atom.args]
+
+
+def _instantiate(binds: np.ndarray, args: list[_Arg]) -> np.ndarray:
+    """Atom rows for every binding row."""
+    out = np.empty((binds.shape[0], len(args)), dtype=np.int32)
+    for j, a in enumerate(args):
+        out[:, j] = binds[:, a.var] if a.var >= 0 else a.const
+    return out
+
+
+def _select(rows: np.ndarray, args: list[_Arg]) -> tuple[np.ndarray, list[int]]:
+    """Rows matching the atom's constants and repeated variables, projected on its variables."""
+    mask = np.ones(rows.shape[0], dtype=bool)
+    first: dict[int, int] = {}
+    for j, a in enumerate(args):
+        if a.var < 0:
+            mask &= rows[:, j] == a.const
+        elif a.var in first:
+            mask &= rows[:, j] == rows[:, first[a.var]]
+        else:
+            first[a.var] = j
+    cols = list(first.values())
+    return rows[mask][:, cols], list(first.keys())
+
+
+class _ActionGrounder:
+    """Everything about one lifted action that does not change between fixpoint rounds."""
+
+    def __init__(self, action: Action, oid: dict[str, int], obj_types: list[frozenset],
+                 fluent: set[str]):
+        self.action = action
+        n = len(obj_types)
+        self.param_ok = [np.array([bool(obj_types[o] & ts) for o in range(n)], dtype=bool)
+                         for ts in action.param_types]
+        self.pos: list[tuple[str, list[_Arg]]] = []
+        self.neg_static: list[tuple[str, list[_Arg]]] = []
+        self.neg_fluent: list[tuple[str, list[_Arg]]] = []
+        self.eq: list[tuple[list[_Arg], bool]] = []
+        for lit in action.pre:
+            args = _compile_args(lit.atom, action.params, oid)
+            if lit.atom.pred == "=":
+                self.eq.append((args, lit.negated))
+            elif not lit.negated:
+                self.pos.append((lit.atom.pred, args))
+            elif lit.atom.pred in fluent:
+                self.neg_fluent.append((lit.atom.pred, args))
+            else:
+                self.neg_static.append((lit.atom.pred, args))
+        self.add = [(a.pred, _compile_args(a, action.params, oid)) for a in action.add]
+        self.delete = [(a.pred, _compile_args(a, action.params, oid)) for a in action.delete]
+
+    def bindings(self, rel: dict[str, np.ndarray], radix: int) -> np.ndarray:
+        """All parameter tuples whose positive preconditions hold in ``rel``, sorted."""
+        nparams = len(self.action.params)
+        empty = np.zeros((0, nparams), dtype=np.int32)
+        pending = []
+        for pred, args in self.pos:
+            rows, vars_ = _select(rel[pred], args)
+            if not vars_:
+                if rows.shape[0] == 0:
+                    return empty
+                continue
+            pending.append((rows, vars_))
+        table = np.zeros((1, 0), dtype=np.int32)
+        tvars: list[int] = []
+        while pending:
+            best, best_key = 0, None
+            for i, (rows, vars_) in enumerate(pending):
+                connected = (not tvars) or any(v in tvars for v in vars_)
+                key = (not connected, rows.shape[0])
+                if best_key is None or key < best_key:
+                    best, best_key = i, key
+            rows, vars_ = pending.pop(best)
+            new_vars = [v for v in vars_ if v not in tvars]
+            table, tvars = join(table, tvars, rows, vars_, radix)
+            for v in new_vars:
+                table = table[self.param_ok[v][table[:, tvars.index(v)]]]
+            if table.shape[0] == 0:
+                return empty
+        for v in range(nparams):
+            if v not in tvars:
+                objs = np.flatnonzero(self.param_ok[v]).astype(np.int32)[:, None]
+                table, tvars = join(table, tvars, objs, [v], radix)
+        if table.shape[0] == 0:
+            return empty
+        binds = table[:, [tvars.index(v) for v in range(nparams)]]
+        keep = np.ones(binds.shape[0], dtype=bool)
+        for args, negated in self.eq:
+            a, b = (binds[:, x.var] if x.var >= 0 else x.const for x in args)
+            keep &= (a != b) if negated else (a == b)
+        binds = binds[keep]
+        for pred, args in self.neg_static:
+            binds = binds[~member(_instantiate(binds, args), rel[pred], radix)]
+        if binds.shape[0] > 1:
+            binds = binds[np.lexsort(binds.T[::-1])]
+        return binds
+
+
+def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarray],
+                      radix: int) -> tuple[list[np.ndarray], int]:
+    """Grow the reachable atoms until no action adds a new one; return the last bindings."""
+    rounds = 0
+    while True:
+        rounds += 1
+        changed = False
+        all_binds = []
+        for g in grounders:
+            binds = g.bindings(rel, radix)
+            all_binds.append(binds)
+            for pred, args in g.add:
+                if binds.shape[0] == 0:
+                    continue
+                new = _instantiate(binds, args)
+                old = rel[pred]
+                merged = unique_rows(np.concatenate([old, new]), radix)
+                if merged.shape[0] != old.shape[0]:
+                    rel[pred] = merged
+                    changed = True
+        if not changed:
+            return all_binds, rounds
+
+
+def _reachable_ops(task_pre: tuple[np.ndarray, np.ndarray],
+                   task_add: tuple[np.ndarray, np.ndarray], init_mask: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Relaxed forward reachability on ground operators: (reached facts, reached ops)."""
+    pre_ptr, pre_idx = task_pre
+    add_ptr, add_idx = task_add
+    nops = len(pre_ptr) - 1
+    npre = np.diff(pre_ptr)
+    pre_rows = csr_rows(pre_ptr)
+    add_rows = csr_rows(add_ptr)
+    reached = init_mask.copy()
+    while True:
+        sat = np.bincount(pre_rows, weights=reached[pre_idx], minlength=nops)
+        ops = sat >= npre
+        new = reached.copy()
+        new[add_idx[ops[add_rows]]] = True
+        if new.sum() == reached.sum():
+            return reached, ops
+        reached = new
+
+
+def ground(domain: Domain, problem: Problem) -> GroundTask:
+    t0 = time.perf_counter()
+    objects = problem.object_order
+    oid = {o: i for i, o in enumerate(objects)}
+    radix = max(len(objects), 1)
+    obj_types = [problem.objects[o] for o in objects]
+    fluent = {a.pred for act in domain.actions for a in (*act.add, *act.delete)}
+    rel: dict[str, np.ndarray] = {}
+    for pred, arity in domain.predicates.items():
+        rows = [[oid[x] for x in a.args] for a in problem.init if a.pred == pred]
+        rel[pred] = unique_rows(np.array(rows, dtype=np.int32).reshape(len(rows), arity), radix)
+    init_rel = {p: r.copy() for p, r in rel.items()}
+    grounders = [_ActionGrounder(a, oid, obj_types, fluent) for a in domain.actions]
+    all_binds, rounds = _relaxed_fixpoint(grounders, rel, radix)
+    n_reached = int(sum(b.shape[0] for b in all_binds))
+    t1 = time.perf_counter()
+
+    # ---- dense fact ids for reachable fluent atoms
+    fluent_preds = [p for p in domain.predicates if p in fluent]
+    base: dict[str, int] = {}
+    names: list[str] = []
+    for p in fluent_preds:
+        base[p] = len(names)
+        names.extend("(" + " ".join([p, *(objects[o] for o in row)]) + ")" for row in rel[p])
+    n_pos = len(names)
+
+    def ids(pred: str, rows: np.ndarray) -> np.ndarray:
+        idx = lookup(rows, rel[pred], radix)
+        return np.where(idx >= 0, idx + base[pred], -1)
+
+    pre_m, neg_m, add_m, del_m, schema, args = [], [], [], [], [], []
+    max_ar = max((len(a.params) for a in domain.actions), default=0)
+    for si, (g, binds) in enumerate(zip(grounders, all_binds, strict=True)):
+        r = binds.shape[0]
+        if r == 0:
+            continue
+
+        def mat(lits, r=r, binds=binds):
+            cols = [ids(p, _instantiate(binds, a)) for p, a in lits]
+            return np.stack(cols, axis=1) if cols else np.zeros((r, 0), dtype=np.int64)
+
+        pre_m.append(mat([(p, a) for p, a in g.pos if p in fluent]))
+        neg_m.append(mat(g.neg_fluent))
+        add_m.append(mat(g.add))
+        del_m.append(mat(g.delete))
+        schema.append(np.full(r, si, dtype=np.int32))
+        pa = np.full((r, max_ar), -1, dtype=np.int32)
+        pa[:, : binds.shape[1]] = binds
+        args.append(pa)
+
+    def stack(ms):
+        w = max((m.shape[1] for m in ms), default=0)
+        out = [np.pad(m, ((0, 0), (0, w - m.shape[1])), constant_values=-1) for m in ms]
+        return np.concatenate(out, axis=0) if out else np.zeros((0, w), dtype=np.int64)
+
+    P, NEG, A, D = stack(pre_m), stack(neg_m), stack(add_m), stack(del_m)
+    op_schema = np.concatenate(schema) if schema else np.zeros(0, dtype=np.int32)
+    op_args = np.concatenate(args) if args else np.zeros((0, max_ar), dtype=np.int32)
+    if D.size and A.size:  # delete-then-add: an atom both deleted and added stays true
+        D = np.where((D[:, :, None] == A[:, None, :]).any(axis=2), -1, D)
+
+    # ---- goal and initial state over positive facts
+    init_pos = np.zeros(n_pos, dtype=bool)
+    for p in fluent_preds:
+        if init_rel[p].shape[0]:
+            init_pos[ids(p, init_rel[p])] = True
+    goal_ids: list[int] = []
+    goal_neg: list[int] = []
+    goal_false = False
+    for lit in problem.goal:
+        a = lit.atom
+        row = np.array([[oid[x] for x in a.args]], dtype=np.int32).reshape(1, len(a.args))
+        if a.pred == "=":
+            holds = a.args[0] == a.args[1]
+            goal_false |= holds == lit.negated
+        elif a.pred not in fluent:
+            holds = bool(member(row, init_rel[a.pred], radix)[0])
+            goal_false |= holds == lit.negated
+        else:
+            f = int(ids(a.pred, row)[0])
+            if not lit.negated:
+                if f < 0:
+                    goal_false = True
+                else:
+                    goal_ids.append(f)
+            elif f >= 0:
+                goal_neg.append(f)
+
+    # ---- complement facts for negative fluent conditions
+    negs = NEG[NEG >= 0] if NEG.size else np.zeros(0, dtype=np.int64)
+    comp_src = np.unique(np.concatenate([negs, np.array(goal_neg, dtype=np.int64)]))
+    comp_of = np.full(n_pos + 1, -1, dtype=np.int64)  # index n_pos maps -1 to -1
+    comp_of[comp_src] = n_pos + np.arange(len(comp_src))
+    names.extend(f"(not {names[f]})" for f in comp_src)
+    n_all = len(names)
+
+    def comp(m):
+        return comp_of[np.where(m >= 0, m, n_pos)] if m.size else m
+
+    P_all = np.concatenate([P, comp(NEG)], axis=1) if NEG.size else P
+    A_all = np.concatenate([A, comp(D)], axis=1) if D.size else A
+    D_all = np.concatenate([D, comp(A)], axis=1) if A.size else D
+    if A_all.size and P_all.size:  # an add effect that is also a precondition changes nothing
+        A_all = np.where((A_all[:, :, None] == P_all[:, None, :]).any(axis=2), -1, A_all)
+    pre, add, dele = (csr_from_padded(m) for m in (P_all, A_all, D_all))
+    init_mask = np.zeros(n_all, dtype=bool)
+    init_mask[:n_pos] = init_pos
+    init_mask[n_pos:] = ~init_pos[comp_src]
+    goal = np.unique(np.array(goal_ids + [int(comp_of[f]) for f in goal_neg], dtype=np.int64))
+    t2 = time.perf_counter()
+
+    task = _prune(names, init_mask, goal, pre, add, dele, op_schema, op_args, goal_false)
+    task.schema_names = tuple(a.name for a in domain.actions)
+    task.objects = tuple(objects)
+    task.stats.update(reachable_actions=n_reached, fixpoint_rounds=rounds,
+                      ground_reach_s=t1 - t0, ground_build_s=t2 - t1,
+                      ground_prune_s=time.perf_counter() - t2)
+    return task
+
+
+def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, dele,
+           op_schema: np.ndarray, op_args: np.ndarray, goal_false: bool) -> GroundTask:
+    """Forward reachability, static facts, goal relevance, useless and duplicate operators."""
+    n_all = len(names)
+    reached, ops_ok = _reachable_ops(pre, add, init_mask)
+    unsolvable = goal_false or not bool(reached[goal].all())
+    rows = np.flatnonzero(ops_ok)
+    pre = csr_select_rows(*pre, rows)
+    add = csr_select_rows(*add, rows)
+    dele = csr_select_rows(*dele, rows)
+    op_schema, op_args = op_schema[rows], op_args[rows]
+
+    # facts never deleted and true initially hold forever: drop them from conditions
+    deleted = np.zeros(n_all, dtype=bool)
+    deleted[dele[1]] = True
+    static_true = init_mask & ~deleted
+    pre = csr_filter(*pre, ~static_true[pre[1]])
+    goal = goal[~static_true[goal]]
+    add_rows = csr_rows(add[0])
+
+    # backward relevance from the goal
+    relevant = np.zeros(n_all, dtype=bool)
+    relevant[goal] = True
+    nops = len(op_schema)
+    pre_rows = csr_rows(pre[0])
+    while True:
+        useful = np.bincount(add_rows, weights=relevant[add[1]], minlength=nops) > 0
+        new = relevant.copy()
+        new[pre[1][useful[pre_rows]]] = True
+        if new.sum() == relevant.sum():
+            break
+        relevant = new
+    rows = np.flatnonzero(useful)
+    pre = csr_select_rows(*pre, rows)
+    add = csr_select_rows(*add, rows)
+    dele = csr_select_rows(*dele, rows)
+    op_schema, op_args = op_schema[rows], op_args[rows]
+    add = csr_filter(*add, relevant[add[1]])
+    dele = csr_filter(*dele, relevant[dele[1]])
+    pre = csr_filter(*pre, relevant[pre[1]])
+
+    # duplicates: identical (pre, add, del) keep the first
+    nops = len(op_schema)
+    if nops > 1:
+        sig = np.concatenate([csr_to_padded(*pre), csr_to_padded(*add),
+                              csr_to_padded(*dele)], axis=1)
+        order = np.lexsort(sig.T[::-1])
+        srt = sig[order]
+        starts = np.ones(nops, dtype=bool)
+        starts[1:] = (srt[1:] != srt[:-1]).any(axis=1)
+        rows = np.sort(order[starts])
+        if len(rows) != nops:
+            pre = csr_select_rows(*pre, rows)
+            add = csr_select_rows(*add, rows)
+            dele = csr_select_rows(*dele, rows)
+            op_schema, op_args = op_schema[rows], op_args[rows]
+
+    # renumber the relevant facts densely, keeping their order
+    keep = np.flatnonzero(relevant)
+    new_id = np.full(n_all, -1, dtype=np.int32)
+    new_id[keep] = np.arange(len(keep), dtype=np.int32)
+    init = new_id[np.flatnonzero(init_mask & relevant)]
+    return GroundTask(
+        facts=[names[f] for f in keep], init=init.astype(np.int32),
+        goal=new_id[goal].astype(np.int32),
+        pre_ptr=pre[0], pre_idx=new_id[pre[1]], add_ptr=add[0], add_idx=new_id[add[1]],
+        del_ptr=dele[0], del_idx=new_id[dele[1]], op_schema=op_schema.astype(np.int32),
+        op_args=op_args.astype(np.int32), schema_names=(), objects=(),
+        relaxed_unsolvable=unsolvable)

@@ -1,0 +1,115 @@
+"""The grounded task as flat arrays: what the numba search and heuristics consume.
+
+Operators are rows of three CSR matrices (preconditions, add effects, delete effects) over
+dense fact ids. Names are kept beside the arrays for printing plans; operator names are
+formatted on demand, because large U-TAMP tasks have 10^5 operators and plans use a few.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+def csr_from_padded(mat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of a ``-1``-padded id matrix -> (ptr, idx) with each row sorted and de-duplicated."""
+    r = mat.shape[0]
+    if mat.shape[1] == 0:
+        return np.zeros(r + 1, dtype=np.int32), np.zeros(0, dtype=np.int32)
+    m = np.sort(mat, axis=1)
+    keep = m >= 0
+    keep[:, 1:] &= m[:, 1:] != m[:, :-1]
+    counts = keep.sum(axis=1)
+    ptr = np.zeros(r + 1, dtype=np.int32)
+    np.cumsum(counts, out=ptr[1:])
+    return ptr, m[keep].astype(np.int32)
+
+
+def csr_to_padded(ptr: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """CSR -> ``-1``-padded matrix, one row per CSR row."""
+    counts = np.diff(ptr)
+    width = int(counts.max()) if len(counts) else 0
+    out = np.full((len(counts), width), -1, dtype=np.int64)
+    rows = csr_rows(ptr)
+    cols = np.arange(len(idx)) - np.repeat(ptr[:-1].astype(np.int64), counts)
+    out[rows, cols] = idx
+    return out
+
+
+def csr_rows(ptr: np.ndarray) -> np.ndarray:
+    """Row index of every entry of a CSR matrix."""
+    return np.repeat(np.arange(len(ptr) - 1, dtype=np.int32), np.diff(ptr))
+
+
+def csr_filter(ptr: np.ndarray, idx: np.ndarray, keep_entry: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """Drop entries where ``keep_entry`` is False."""
+    rows = csr_rows(ptr)[keep_entry]
+    counts = np.bincount(rows, minlength=len(ptr) - 1)
+    nptr = np.zeros(len(ptr), dtype=np.int32)
+    np.cumsum(counts, out=nptr[1:])
+    return nptr, idx[keep_entry]
+
+
+def csr_select_rows(ptr: np.ndarray, idx: np.ndarray, rows: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Keep the given rows (in the given order)."""
+    counts = (ptr[rows + 1] - ptr[rows]).astype(np.int64)
+    nptr = np.zeros(len(rows) + 1, dtype=np.int32)
+    np.cumsum(counts, out=nptr[1:])
+    starts = np.repeat(ptr[rows].astype(np.int64), counts)
+    offs = np.arange(int(counts.sum()), dtype=np.int64) - np.repeat(nptr[:-1].astype(np.int64),
+                                                                    counts)
+    return nptr, idx[starts + offs]
+
+
+def csr_transpose(ptr: np.ndarray, idx: np.ndarray, ncols: int
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Column -> rows lists (rows ascending within each column)."""
+    rows = csr_rows(ptr)
+    order = np.argsort(idx, kind="stable")
+    counts = np.bincount(idx, minlength=ncols)
+    tptr = np.zeros(ncols + 1, dtype=np.int32)
+    np.cumsum(counts, out=tptr[1:])
+    return tptr, rows[order].astype(np.int32)
+
+
+@dataclass
+class GroundTask:
+    """A STRIPS task over dense fact ids 0..n_facts-1, unit costs."""
+
+    facts: list[str]
+    init: np.ndarray          # int32 ids of the facts true initially
+    goal: np.ndarray          # int32 ids of the goal facts
+    pre_ptr: np.ndarray
+    pre_idx: np.ndarray
+    add_ptr: np.ndarray
+    add_idx: np.ndarray
+    del_ptr: np.ndarray
+    del_idx: np.ndarray
+    op_schema: np.ndarray     # int32: index into schema_names
+    op_args: np.ndarray       # int32 (n_ops, max arity), -1 padded: indices into objects
+    schema_names: tuple[str, ...]
+    objects: tuple[str, ...]
+    relaxed_unsolvable: bool = False
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def n_facts(self) -> int:
+        return len(self.facts)
+
+    @property
+    def n_ops(self) -> int:
+        return len(self.op_schema)
+
+    def op_name(self, i: int) -> str:
+        args = [self.objects[a] for a in self.op_args[i] if a >= 0]
+        return "(" + " ".join([self.schema_names[self.op_schema[i]], *args]) + ")"
+
+    def op_facts(self, i: int) -> tuple[list[str], list[str], list[str]]:
+        """Readable (pre, add, del) of operator ``i``, for debugging and tests."""
+        def part(ptr, idx):
+            return [self.facts[f] for f in idx[ptr[i]:ptr[i + 1]]]
+        return (part(self.pre_ptr, self.pre_idx), part(self.add_ptr, self.add_idx),
+                part(self.del_ptr, self.del_idx))
