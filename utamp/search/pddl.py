@@ -37,7 +37,6 @@ UNSUPPORTED_FORMULAS = {
     "scale-down": "numeric effects (scale-down)",
     "<": "numeric comparisons (<)", ">": "numeric comparisons (>)",
     "<=": "numeric comparisons (<=)", ">=": "numeric comparisons (>=)",
-    "at": "timed literals (at)", "over": "durative conditions (over)",
     "preference": "preferences",
 }
 UNSUPPORTED_SECTIONS = {
@@ -271,7 +270,7 @@ class _FormulaReader:
             for sub in node.items[1:]:
                 out.extend(self._conj(sub, what))
             return out
-        if head in UNSUPPORTED_FORMULAS:
+        if head in UNSUPPORTED_FORMULAS and head not in self.predicates:
             raise self.ctx.unsupported(node, UNSUPPORTED_FORMULAS[head])
         if head is None:
             raise self.ctx.err(node, f"expected a literal in {what}, found a nested list")
@@ -285,7 +284,8 @@ class _FormulaReader:
                     raise self.ctx.err(lit, "(not ...) takes exactly one formula")
                 inner = _lst(self.ctx, lit.items[1], "an atom")
                 ih = inner.head()
-                if ih in UNSUPPORTED_FORMULAS or ih in ("and", "not"):
+                if (ih in UNSUPPORTED_FORMULAS and ih not in self.predicates) or \
+                        ih in ("and", "not"):
                     raise self.ctx.unsupported(
                         inner, "disjunctive preconditions (negation of a compound formula)")
                 atom = self.atom(inner)
@@ -306,7 +306,7 @@ class _FormulaReader:
                 if len(lit) != 2:
                     raise self.ctx.err(lit, "(not ...) takes exactly one atom")
                 inner = _lst(self.ctx, lit.items[1], "an atom")
-                if inner.head() in UNSUPPORTED_FORMULAS:
+                if inner.head() in UNSUPPORTED_FORMULAS and inner.head() not in self.predicates:
                     raise self.ctx.unsupported(inner, UNSUPPORTED_FORMULAS[inner.head()])
                 a = self.atom(inner)
                 if a.pred == "=":

@@ -1,0 +1,143 @@
+"""The ``utamp`` command. Exit codes are documented in docs/cli.md (FD's where they exist)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from .search import errors as E
+
+STATUS_EXIT = {"solved": E.EXIT_PLAN_FOUND, "unsolvable": E.EXIT_UNSOLVABLE,
+               "timeout": E.EXIT_OUT_OF_TIME, "memory": E.EXIT_OUT_OF_MEMORY}
+
+
+def _write_atomic(path: str, text: str) -> None:
+    """Write all of ``text`` or nothing: a temporary file renamed into place."""
+    target = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
+                               prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _inputs(args) -> tuple[str, str, str]:
+    """(domain, problem, label): files, or an example generated from the package."""
+    from .search.classic import example
+    if args.example:
+        if args.domain or args.problem:
+            raise SystemExit("utamp plan: give either DOMAIN PROBLEM or --example, not both")
+        try:
+            d, p = example(args.example)
+        except (KeyError, ValueError) as exc:
+            raise SystemExit(f"utamp plan: bad --example {args.example!r}: {exc}") from None
+        return d, p, f"example {args.example}"
+    if not (args.domain and args.problem):
+        raise SystemExit("utamp plan: give DOMAIN PROBLEM (or --example NAME[:SIZE[:SEED]])")
+    return Path(args.domain), Path(args.problem), f"{args.problem}"
+
+
+def cmd_plan(args) -> int:
+    from .search import solve
+    domain, problem, label = _inputs(args)
+    t0 = time.perf_counter()
+    res = solve(domain, problem, heuristic=args.heuristic, preferred=not args.no_preferred,
+                time_limit=args.time_limit, memory_limit_mb=args.memory_limit,
+                progress=not args.quiet)
+    wall = time.perf_counter() - t0
+    if res.solved and args.plan_file:
+        _write_atomic(args.plan_file, res.plan_text())
+    if args.json:
+        stats = {k: (float(v) if hasattr(v, "item") else v) for k, v in res.stats.items()}
+        print(json.dumps({"status": res.status, "plan": res.plan, "plan_length": len(res.plan),
+                          "stats": stats, "wall_s": wall}, sort_keys=True))
+    else:
+        if res.solved:
+            sys.stdout.write(res.plan_text())
+        s = res.stats
+        if not args.quiet:
+            lines = [f"task: {label}",
+                     f"status: {res.status}" + (f" ({s['reason']})" if "reason" in s else ""),
+                     f"ground: {s['facts']} facts, {s['ground_actions']} actions "
+                     f"({s['reachable_actions']} reachable before pruning)",
+                     f"time: parse {s['parse_s']:.3f}s, ground {s['ground_s']:.3f}s, "
+                     f"search {s.get('search_s', 0.0):.3f}s, numba load "
+                     f"{s.get('jit_s', 0.0):.3f}s, total {wall:.3f}s"]
+            if "expanded" in s:
+                lines.append(f"search: expanded {s['expanded']}, evaluated {s['evaluated']}, "
+                             f"generated {s['generated']}, dead ends {s.get('dead_ends', 0)}, "
+                             f"{s.get('evals_per_s', 0.0):,.0f} evaluations/s")
+            if res.solved:
+                lines.append(f"plan length: {len(res.plan)}")
+            print("\n".join(lines), file=sys.stderr)
+        elif not res.solved:
+            print(f"utamp: {res.status}", file=sys.stderr)
+    return STATUS_EXIT[res.status]
+
+
+def cmd_validate(args) -> int:
+    from .search.pddl import load
+    from .search.validate import validate_plan
+    dom, prob = load(Path(args.domain), Path(args.problem))
+    res = validate_plan(dom, prob, Path(args.plan))
+    if res.valid:
+        print(f"Plan valid: {res.steps} steps reach the goal")
+        return 0
+    print(f"Plan invalid: {res.message}")
+    return E.EXIT_PLAN_INVALID
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="utamp", description="Unified task and motion planning.")
+    sub = ap.add_subparsers(dest="verb", required=True)
+    p = sub.add_parser("plan", help="plan for a PDDL domain and problem (lazy GBFS, h_FF)")
+    p.add_argument("domain", nargs="?", help="domain file")
+    p.add_argument("problem", nargs="?", help="problem file")
+    p.add_argument("--example", metavar="NAME[:SIZE[:SEED]]",
+                   help="solve a generated example: blocksworld, gripper, logistics, visitall")
+    p.add_argument("--plan-file", metavar="F", help="also write the plan to F (IPC format)")
+    p.add_argument("--heuristic", choices=["ff", "add", "blind"], default="ff")
+    p.add_argument("--no-preferred", action="store_true", help="do not use preferred operators")
+    p.add_argument("--time-limit", type=float, metavar="S", help="seconds (exit 23 when hit)")
+    p.add_argument("--memory-limit", type=float, metavar="MB",
+                   help="search memory in MiB (exit 22 when hit)")
+    p.add_argument("--quiet", action="store_true", help="no progress or summary on stderr")
+    p.add_argument("--json", action="store_true", help="print status, plan and statistics "
+                                                       "as one JSON object")
+    p.set_defaults(func=cmd_plan)
+    v = sub.add_parser("validate", help="check a plan by replaying it on the lifted actions")
+    v.add_argument("domain")
+    v.add_argument("problem")
+    v.add_argument("plan")
+    v.set_defaults(func=cmd_validate)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except E.PlanningError as exc:
+        print(f"utamp: error: {exc.format()}", file=sys.stderr)
+        return exc.exit_code
+    except SystemExit as exc:
+        if isinstance(exc.code, str):
+            print(exc.code, file=sys.stderr)
+            return E.EXIT_USAGE
+        raise
+    except KeyboardInterrupt:
+        print("utamp: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

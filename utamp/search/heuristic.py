@@ -1,0 +1,327 @@
+"""Delete-relaxation heuristics (h_add, h_FF) and blind, as numba kernels over flat arrays.
+
+h_add is computed by a Dijkstra-style exploration with per-operator counters of unsatisfied
+preconditions, stopping once every goal fact is reached. Each fact remembers the operator that
+first reached it at its cheapest cost (its best supporter). h_FF is the number of distinct
+operators found walking back from the goals along best supporters (unit costs). Preferred
+operators are those relaxed-plan operators whose preconditions all hold in the state.
+
+Tie-breaking follows Fast Downward's exploration order (operators without preconditions
+first, then the state's facts in id order; within one cost the most recently queued fact
+first), so that relaxed plans and hence expansion counts are comparable with FD's.
+
+Everything here is allocation-free per call: callers pass a ``Task`` tuple of int32 arrays and
+a ``Scratch`` tuple, built once by :func:`make_kernel_task` and :func:`make_scratch`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .task import GroundTask, csr_transpose
+
+DEAD_END = -1
+H_FF, H_ADD, H_BLIND = 0, 1, 2
+HEURISTICS = {"ff": H_FF, "add": H_ADD, "blind": H_BLIND}
+
+# indices into the kernel task tuple
+T_PRE_PTR, T_PRE_IDX, T_ADD_PTR, T_ADD_IDX, T_DEL_PTR, T_DEL_IDX = range(6)
+T_PREOF_PTR, T_PREOF_IDX, T_NPRE, T_NOPRE, T_GOAL, T_IS_GOAL = range(6, 12)
+# indices into the scratch tuple (all int32 arrays)
+S_FCOST, S_REACHED_BY, S_MARKED, S_UNSAT, S_OPCOST, S_QFACT = range(6)
+S_PREF_FLAG, S_PREF_LIST, S_INPLAN, S_PLAN_LIST, S_STACK, S_STAMP, S_CNT, S_APP = range(6, 14)
+S_QNEXT, S_BHEAD = 14, 15
+
+
+def make_kernel_task(task: GroundTask) -> tuple:
+    """The task as a homogeneous tuple of contiguous int32 arrays (numba-friendly)."""
+    nf, no = task.n_facts, task.n_ops
+    preof_ptr, preof_idx = csr_transpose(task.pre_ptr, task.pre_idx, nf)
+    npre = np.diff(task.pre_ptr).astype(np.int32)
+    is_goal = np.zeros(nf, dtype=np.int32)
+    is_goal[task.goal] = 1
+    arrays = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
+              task.del_idx, preof_ptr, preof_idx, npre,
+              np.flatnonzero(npre == 0), task.goal, is_goal)
+    del no
+    return tuple(np.ascontiguousarray(a, dtype=np.int32) for a in arrays)
+
+
+def make_scratch(task: GroundTask) -> tuple[tuple, np.ndarray]:
+    """Per-evaluation work arrays (reused for every state) and the heap."""
+    nf, no = task.n_facts, task.n_ops
+    qcap = nf + len(task.add_idx) + 1
+    z = np.zeros
+    scratch = (z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(no, np.int32),
+               z(no, np.int32), z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
+               z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
+               z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32), z(N_BUCKETS, np.int32))
+    return scratch, np.zeros(qcap, dtype=np.int64)
+
+
+@njit(cache=True, inline="always")
+def has_fact(state, f):
+    return (state[f >> 6] >> np.uint64(f & 63)) & np.uint64(1)
+
+
+@njit(cache=True)
+def is_goal_state(state, T):
+    goal = T[T_GOAL]
+    for i in range(goal.shape[0]):
+        if has_fact(state, goal[i]) == 0:
+            return False
+    return True
+
+
+@njit(cache=True)
+def _heap_push(heap, n, key):
+    i = n
+    heap[i] = key
+    while i > 0:
+        p = (i - 1) >> 1
+        if heap[p] <= heap[i]:
+            break
+        heap[p], heap[i] = heap[i], heap[p]
+        i = p
+    return n + 1
+
+
+@njit(cache=True)
+def _heap_pop(heap, n):
+    top = heap[0]
+    n -= 1
+    heap[0] = heap[n]
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= n:
+            break
+        if c + 1 < n and heap[c + 1] < heap[c]:
+            c += 1
+        if heap[i] <= heap[c]:
+            break
+        heap[i], heap[c] = heap[c], heap[i]
+        i = c
+    return top, n
+
+
+_SEQ_MASK = np.int64(0xFFFFFFFF)
+N_BUCKETS = 4096  # costs below this go to LIFO buckets; rarer larger ones to a heap
+
+
+@njit(cache=True, inline="always")
+def _enqueue(f, cost, op, fcost, reached_by, qfact, qnext, bhead, heap, hn, seq):
+    """Lower ``f``'s cost if ``cost`` beats it; queue it LIFO among equal costs."""
+    if fcost[f] == -1 or fcost[f] > cost:
+        fcost[f] = cost
+        reached_by[f] = op
+        qfact[seq] = f
+        if cost < bhead.shape[0]:
+            qnext[seq] = bhead[cost]
+            bhead[cost] = seq
+        else:
+            key = (np.int64(cost) << np.int64(32)) | (_SEQ_MASK - np.int64(seq))
+            hn = _heap_push(heap, hn, key)
+        seq += 1
+    return hn, seq
+
+
+@njit(cache=True)
+def relaxed_exploration(state, T, S, heap):
+    """h_add costs of every fact up to the last goal; returns False if a goal is unreachable."""
+    nf = T[T_IS_GOAL].shape[0]
+    no = T[T_NPRE].shape[0]
+    fcost, reached_by, unsat, opcost = S[S_FCOST], S[S_REACHED_BY], S[S_UNSAT], S[S_OPCOST]
+    qfact, qnext, bhead = S[S_QFACT], S[S_QNEXT], S[S_BHEAD]
+    is_goal, npre = T[T_IS_GOAL], T[T_NPRE]
+    add_ptr, add_idx = T[T_ADD_PTR], T[T_ADD_IDX]
+    preof_ptr, preof_idx = T[T_PREOF_PTR], T[T_PREOF_IDX]
+    for f in range(nf):
+        fcost[f] = -1
+        reached_by[f] = -1
+    for o in range(no):
+        unsat[o] = npre[o]
+        opcost[o] = 1
+    nb = bhead.shape[0]
+    for b in range(nb):
+        bhead[b] = -1
+    hn = 0
+    seq = 0
+    nopre = T[T_NOPRE]
+    for i in range(nopre.shape[0]):
+        o = nopre[i]
+        for j in range(add_ptr[o], add_ptr[o + 1]):
+            hn, seq = _enqueue(add_idx[j], 1, o, fcost, reached_by, qfact, qnext, bhead,
+                                heap, hn, seq)
+    for f in range(nf):
+        if has_fact(state, f):
+            hn, seq = _enqueue(f, 0, -1, fcost, reached_by, qfact, qnext, bhead, heap,
+                                hn, seq)
+    unsolved = T[T_GOAL].shape[0]
+    if unsolved == 0:
+        return True
+    cur = 0
+    while True:
+        while cur < nb and bhead[cur] == -1:
+            cur += 1
+        if cur < nb:
+            e = bhead[cur]
+            bhead[cur] = qnext[e]
+            d = np.int32(cur)
+        elif hn > 0:
+            key, hn = _heap_pop(heap, hn)
+            d = np.int32(key >> np.int64(32))
+            e = _SEQ_MASK - (key & _SEQ_MASK)
+        else:
+            return False
+        f = qfact[e]
+        if fcost[f] < d:
+            continue
+        if is_goal[f]:
+            unsolved -= 1
+            if unsolved == 0:
+                return True
+        for j in range(preof_ptr[f], preof_ptr[f + 1]):
+            o = preof_idx[j]
+            opcost[o] += d
+            unsat[o] -= 1
+            if unsat[o] == 0:
+                c = opcost[o]
+                for k in range(add_ptr[o], add_ptr[o + 1]):
+                    hn, seq = _enqueue(add_idx[k], c, o, fcost, reached_by, qfact, qnext,
+                                        bhead, heap, hn, seq)
+
+
+@njit(cache=True)
+def mark_relaxed_plan(state, T, S):
+    """Walk back from the goals along best supporters: (relaxed plan size, #preferred).
+
+    Preferred operators land in ``S[S_PREF_LIST]`` and are flagged in ``S[S_PREF_FLAG]``.
+    """
+    goal = T[T_GOAL]
+    pre_ptr, pre_idx = T[T_PRE_PTR], T[T_PRE_IDX]
+    marked, reached_by = S[S_MARKED], S[S_REACHED_BY]
+    inplan, plan_list, stack = S[S_INPLAN], S[S_PLAN_LIST], S[S_STACK]
+    pref_flag, pref_list = S[S_PREF_FLAG], S[S_PREF_LIST]
+    nf = marked.shape[0]
+    for f in range(nf):
+        marked[f] = 0
+    nplan = 0
+    npref = 0
+    for gi in range(goal.shape[0]):
+        sp = 0
+        g = goal[gi]
+        if marked[g]:
+            continue
+        marked[g] = 1
+        stack[sp] = g
+        sp += 1
+        while sp > 0:
+            sp -= 1
+            f = stack[sp]
+            o = reached_by[f]
+            if o < 0:
+                continue
+            preferred = True
+            for j in range(pre_ptr[o], pre_ptr[o + 1]):
+                p = pre_idx[j]
+                if reached_by[p] >= 0:
+                    preferred = False
+                if not marked[p]:
+                    marked[p] = 1
+                    stack[sp] = p
+                    sp += 1
+            if not inplan[o]:
+                inplan[o] = 1
+                plan_list[nplan] = o
+                nplan += 1
+                if preferred:
+                    pref_flag[o] = 1
+                    pref_list[npref] = o
+                    npref += 1
+    for i in range(nplan):
+        inplan[plan_list[i]] = 0
+    return nplan, npref
+
+
+@njit(cache=True)
+def evaluate(state, kind, want_preferred, T, S, heap):
+    """(h, #preferred) for ``state``; h == DEAD_END when the relaxed goal is unreachable."""
+    if kind == H_BLIND:
+        return (0 if is_goal_state(state, T) else 1), 0
+    if not relaxed_exploration(state, T, S, heap):
+        return DEAD_END, 0
+    if kind == H_ADD:
+        h = 0
+        goal = T[T_GOAL]
+        for i in range(goal.shape[0]):
+            h += S[S_FCOST][goal[i]]
+        npref = 0
+        if want_preferred:
+            _, npref = mark_relaxed_plan(state, T, S)
+        return h, npref
+    nplan, npref = mark_relaxed_plan(state, T, S)
+    if not want_preferred:
+        pf, pl = S[S_PREF_FLAG], S[S_PREF_LIST]
+        for i in range(npref):
+            pf[pl[i]] = 0
+        npref = 0
+    return nplan, npref
+
+
+@njit(cache=True)
+def applicable_ops(state, T, S, stamp_value):
+    """Applicable operators of ``state`` in ascending id order, into ``S[S_APP]``; count."""
+    preof_ptr, preof_idx, npre = T[T_PREOF_PTR], T[T_PREOF_IDX], T[T_NPRE]
+    stamp, cnt, app = S[S_STAMP], S[S_CNT], S[S_APP]
+    nopre = T[T_NOPRE]
+    n = 0
+    for i in range(nopre.shape[0]):
+        app[n] = nopre[i]
+        n += 1
+    nw = state.shape[0]
+    for w in range(nw):
+        word = state[w]
+        while word != 0:
+            low = word & (~word + np.uint64(1))
+            b = 0
+            t = low
+            while t > np.uint64(1):
+                t >>= np.uint64(1)
+                b += 1
+            word ^= low
+            f = w * 64 + b
+            for j in range(preof_ptr[f], preof_ptr[f + 1]):
+                o = preof_idx[j]
+                if stamp[o] != stamp_value:
+                    stamp[o] = stamp_value
+                    cnt[o] = 0
+                cnt[o] += 1
+                if cnt[o] == npre[o]:
+                    app[n] = o
+                    n += 1
+    app[:n].sort()
+    return n
+
+
+def state_words(n_facts: int) -> int:
+    return max(1, (n_facts + 63) // 64)
+
+
+def pack_state(facts: np.ndarray, n_facts: int) -> np.ndarray:
+    """Fact ids -> packed uint64 bit vector."""
+    words = np.zeros(state_words(n_facts), dtype=np.uint64)
+    for f in np.asarray(facts, dtype=np.int64):
+        words[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+    return words
+
+
+def evaluate_facts(task: GroundTask, facts, heuristic: str = "ff") -> tuple[int | None, list[int]]:
+    """Convenience for tests and users: h of the state made of ``facts`` and preferred ops."""
+    T = make_kernel_task(task)
+    S, heap = make_scratch(task)
+    h, npref = evaluate(pack_state(np.asarray(facts), task.n_facts), HEURISTICS[heuristic],
+                        True, T, S, heap)
+    pref = sorted(int(o) for o in S[S_PREF_LIST][:npref])
+    return (None if h == DEAD_END else int(h)), pref

@@ -1,0 +1,406 @@
+"""Lazy greedy best-first search with preferred operators, as Fast Downward runs it.
+
+``lazy_greedy([h], preferred=[h])`` with one shared heuristic: open-list entries are
+(parent state, operator) pairs keyed by the parent's h; a successor is built and evaluated
+only when popped. Two lists alternate, the regular one and one holding only entries made by
+preferred operators; the list with the lower priority counter is popped (ties: regular) and
+its counter incremented; every new best h lowers the preferred list's counter by the boost
+(1000). Within a list, ties on h are first in, first out. No reopening; successors in
+operator order; the goal test happens when a state is expanded; h = inf is a dead end.
+
+The search runs inside one numba kernel over preallocated arrays. It returns to Python when
+an array is full (Python grows it and checks the memory limit), when its step budget is
+spent (time limit, progress output), or when the search is over. Nothing per state is a
+Python object.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit
+
+from . import heuristic as H
+from .task import GroundTask
+
+# kernel status codes
+RUNNING, SOLVED, EXHAUSTED, NEED_STATES, NEED_TABLE, NEED_ENTRIES, NEED_KEYS, BUDGET = range(8)
+# scalar slots
+(SC_STATUS, SC_NSTATES, SC_EXPANDED, SC_EVALUATED, SC_GENERATED, SC_DEAD, SC_BEST_H,
+ SC_PRIO0, SC_PRIO1, SC_PENDING, SC_GOAL_STATE, SC_NEVENTS, SC_STARTED, SC_STAMP,
+ SC_SIZE0, SC_SIZE1, SC_MIN0, SC_MIN1, SC_FREE0, SC_FREE1, SC_HW0, SC_HW1,
+ SC_PENDING_H, SC_EVALS, SC_PENDING_NPREF, SC_NFREE0, SC_NFREE1) = range(27)
+N_SCALARS = 27
+BOOST = 1000
+EMPTY = -1
+
+
+@njit(cache=True, inline="always")
+def _hash(words):
+    h = np.uint64(0xCBF29CE484222325)
+    for i in range(words.shape[0]):
+        h ^= words[i]
+        h *= np.uint64(0x100000001B3)
+        h ^= h >> np.uint64(29)
+    h ^= h >> np.uint64(33)
+    h *= np.uint64(0xFF51AFD7ED558CCD)
+    h ^= h >> np.uint64(33)
+    return h
+
+
+@njit(cache=True)
+def _find_or_insert(states, n, table, cand):
+    """Index of ``cand`` in the registry, inserting it (at ``n``) if new: (index, is_new)."""
+    mask = np.uint64(table.shape[0] - 1)
+    slot = np.int64(_hash(cand) & mask)
+    nw = cand.shape[0]
+    while True:
+        s = table[slot]
+        if s == EMPTY:
+            table[slot] = n
+            states[n, :] = cand
+            return n, True
+        same = True
+        for w in range(nw):
+            if states[s, w] != cand[w]:
+                same = False
+                break
+        if same:
+            return s, False
+        slot = (slot + 1) & np.int64(mask)
+
+
+@njit(cache=True)
+def rehash(states, n, table):
+    """Rebuild an (empty, larger) hash table over the first ``n`` registered states."""
+    mask = np.uint64(table.shape[0] - 1)
+    for s in range(n):
+        slot = np.int64(_hash(states[s]) & mask)
+        while table[slot] != EMPTY:
+            slot = (slot + 1) & np.int64(mask)
+        table[slot] = s
+
+
+@njit(cache=True)
+def _push(L, key, parent, op, sc, head, tail, e_state, e_op, e_next):
+    free = sc[SC_FREE0 + L]
+    if free != EMPTY:
+        e = free
+        sc[SC_FREE0 + L] = e_next[L, e]
+        sc[SC_NFREE0 + L] -= 1
+    else:
+        e = sc[SC_HW0 + L]
+        sc[SC_HW0 + L] = e + 1
+    e_state[L, e] = parent
+    e_op[L, e] = op
+    e_next[L, e] = EMPTY
+    if tail[L, key] == EMPTY:
+        head[L, key] = e
+    else:
+        e_next[L, tail[L, key]] = e
+    tail[L, key] = e
+    sc[SC_SIZE0 + L] += 1
+    if key < sc[SC_MIN0 + L]:
+        sc[SC_MIN0 + L] = key
+
+
+@njit(cache=True)
+def _pop(L, sc, head, tail, e_state, e_op, e_next):
+    key = sc[SC_MIN0 + L]
+    while head[L, key] == EMPTY:
+        key += 1
+    sc[SC_MIN0 + L] = key
+    e = head[L, key]
+    head[L, key] = e_next[L, e]
+    if head[L, key] == EMPTY:
+        tail[L, key] = EMPTY
+    sc[SC_SIZE0 + L] -= 1
+    e_next[L, e] = sc[SC_FREE0 + L]
+    sc[SC_FREE0 + L] = e
+    sc[SC_NFREE0 + L] += 1
+    return e_state[L, e], e_op[L, e]
+
+
+@njit(cache=True)
+def _successor(states, parent, op, out, T):
+    out[:] = states[parent]
+    del_ptr, del_idx = T[H.T_DEL_PTR], T[H.T_DEL_IDX]
+    add_ptr, add_idx = T[H.T_ADD_PTR], T[H.T_ADD_IDX]
+    for j in range(del_ptr[op], del_ptr[op + 1]):
+        f = del_idx[j]
+        out[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
+    for j in range(add_ptr[op], add_ptr[op + 1]):
+        f = add_idx[j]
+        out[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+
+
+@njit(cache=True)
+def _record_event(sc, events, h):
+    k = sc[SC_NEVENTS]
+    if k < events.shape[0]:
+        events[k, 0] = h
+        events[k, 1] = sc[SC_EXPANDED]
+        events[k, 2] = sc[SC_EVALUATED]
+        events[k, 3] = sc[SC_GENERATED]
+        sc[SC_NEVENTS] = k + 1
+
+
+@njit(cache=True)
+def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st_parent,
+                  st_op, st_h, head, tail, e_state, e_op, e_next, sc, events, budget, cand):
+    """Run the lazy search until done, out of room, or ``budget`` expansions; return status."""
+    n_ops = T[H.T_NPRE].shape[0]
+    hcap = head.shape[1]
+    sc[SC_NEVENTS] = 0
+    steps = 0
+    if sc[SC_STARTED] == 0:
+        # the initial state: registered, evaluated, and (as any new best h) rewarded
+        if states.shape[0] < 1 or table.shape[0] < 2:
+            return NEED_STATES
+        s, _ = _find_or_insert(states, 0, table, init_words)
+        sc[SC_NSTATES] = 1
+        st_parent[s] = -1
+        st_op[s] = -1
+        h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
+        sc[SC_EVALS] += 1
+        sc[SC_EVALUATED] += 1
+        st_h[s] = h
+        sc[SC_STARTED] = 1
+        if h == H.DEAD_END:
+            sc[SC_DEAD] += 1
+            return EXHAUSTED
+        sc[SC_PENDING] = s
+        sc[SC_PENDING_H] = h
+        sc[SC_PENDING_NPREF] = npref
+    while True:
+        s = sc[SC_PENDING]
+        if s == EMPTY:
+            # ---- phase A: fetch the next entry, build, register, evaluate
+            if steps >= budget:
+                return BUDGET
+            if sc[SC_SIZE0] == 0 and sc[SC_SIZE1] == 0:
+                return EXHAUSTED
+            n = sc[SC_NSTATES]
+            if n >= states.shape[0]:
+                return NEED_STATES
+            if 2 * (n + 1) > table.shape[0]:
+                return NEED_TABLE
+            L = 0
+            if sc[SC_SIZE0] == 0 or (sc[SC_SIZE1] > 0 and sc[SC_PRIO1] < sc[SC_PRIO0]):
+                L = 1
+            sc[SC_PRIO0 + L] += 1
+            parent, op = _pop(L, sc, head, tail, e_state, e_op, e_next)
+            _successor(states, parent, op, cand, T)
+            s, is_new = _find_or_insert(states, n, table, cand)
+            if not is_new:
+                continue
+            sc[SC_NSTATES] = n + 1
+            st_parent[s] = parent
+            st_op[s] = op
+            h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
+            sc[SC_EVALS] += 1
+            sc[SC_EVALUATED] += 1
+            st_h[s] = h
+            if h == H.DEAD_END:
+                sc[SC_DEAD] += 1
+                continue
+            sc[SC_PENDING] = s
+            sc[SC_PENDING_H] = h
+            sc[SC_PENDING_NPREF] = npref
+        # ---- phase B: expand the pending state s (its preferred flags are set in S)
+        h = sc[SC_PENDING_H]
+        if h >= hcap:
+            return NEED_KEYS
+        if H.is_goal_state(states[s], T):
+            sc[SC_GOAL_STATE] = s
+            return SOLVED
+        sc[SC_STAMP] += 1
+        napp = H.applicable_ops(states[s], T, S, sc[SC_STAMP])
+        cap = e_state.shape[1]
+        if cap - sc[SC_HW0] + sc[SC_NFREE0] < napp or cap - sc[SC_HW1] + sc[SC_NFREE1] < napp:
+            return NEED_ENTRIES
+        if sc[SC_BEST_H] < 0 or h < sc[SC_BEST_H]:
+            sc[SC_BEST_H] = h
+            _record_event(sc, events, h)
+            sc[SC_PRIO1] -= BOOST
+        sc[SC_GENERATED] += napp
+        app = S[H.S_APP]
+        pref_flag = S[H.S_PREF_FLAG]
+        for i in range(napp):
+            o = app[i]
+            _push(0, h, s, o, sc, head, tail, e_state, e_op, e_next)
+            if pref_flag[o]:
+                _push(1, h, s, o, sc, head, tail, e_state, e_op, e_next)
+        pl = S[H.S_PREF_LIST]
+        for i in range(sc[SC_PENDING_NPREF]):
+            pref_flag[pl[i]] = 0
+        sc[SC_EXPANDED] += 1
+        sc[SC_PENDING] = EMPTY
+        steps += 1
+
+
+# --------------------------------------------------------------------------------------------
+# the Python driver: owns the arrays, grows them, keeps time, prints progress
+
+
+@dataclass
+class SearchOutcome:
+    status: str                  # "solved" | "unsolvable" | "timeout" | "memory"
+    plan: list[int]              # operator ids
+    stats: dict = field(default_factory=dict)
+
+
+class _Arrays:
+    """All arrays of one search; growth doubles an array and copies what it held."""
+
+    def __init__(self, n_facts: int, n_ops: int):
+        nw = H.state_words(n_facts)
+        cap = 1024
+        self.states = np.zeros((cap, nw), dtype=np.uint64)
+        self.table = np.full(2 * cap, EMPTY, dtype=np.int32)
+        self.st_parent = np.zeros(cap, dtype=np.int32)
+        self.st_op = np.zeros(cap, dtype=np.int32)
+        self.st_h = np.zeros(cap, dtype=np.int32)
+        hcap = n_ops + 2
+        self.head = np.full((2, hcap), EMPTY, dtype=np.int32)
+        self.tail = np.full((2, hcap), EMPTY, dtype=np.int32)
+        ecap = max(4096, 2 * n_ops + 2)
+        self.e_state = np.zeros((2, ecap), dtype=np.int32)
+        self.e_op = np.zeros((2, ecap), dtype=np.int32)
+        self.e_next = np.zeros((2, ecap), dtype=np.int32)
+        self.cand = np.zeros(nw, dtype=np.uint64)
+
+    def nbytes(self) -> int:
+        return sum(a.nbytes for a in vars(self).values() if isinstance(a, np.ndarray))
+
+    def grow_states(self) -> None:
+        cap = self.states.shape[0]
+        self.states = np.concatenate([self.states, np.zeros_like(self.states)])
+        for name in ("st_parent", "st_op", "st_h"):
+            a = getattr(self, name)
+            setattr(self, name, np.concatenate([a, np.zeros(cap, dtype=a.dtype)]))
+
+    def grow_table(self, n: int) -> None:
+        self.table = np.full(2 * self.table.shape[0], EMPTY, dtype=np.int32)
+        rehash(self.states, n, self.table)
+
+    def grow_entries(self) -> None:
+        for name in ("e_state", "e_op", "e_next"):
+            a = getattr(self, name)
+            setattr(self, name, np.concatenate([a, np.zeros_like(a)], axis=1))
+
+    def grow_keys(self, needed: int) -> None:
+        cap = self.head.shape[1]
+        new = max(2 * cap, needed + 1)
+        for name in ("head", "tail"):
+            a = getattr(self, name)
+            b = np.full((2, new), EMPTY, dtype=np.int32)
+            b[:, :cap] = a
+            setattr(self, name, b)
+
+
+def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays) -> dict:
+    return dict(expanded=int(sc[SC_EXPANDED]), evaluated=int(sc[SC_EVALUATED]),
+                generated=int(sc[SC_GENERATED]), dead_ends=int(sc[SC_DEAD]),
+                registered=int(sc[SC_NSTATES]), evaluations=int(sc[SC_EVALS]),
+                search_s=search_s,
+                evals_per_s=(sc[SC_EVALS] / search_s) if search_s > 0 else 0.0,
+                search_bytes=arrays.nbytes())
+
+
+def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
+              time_limit: float | None = None, memory_limit_mb: float | None = None,
+              progress: bool = False) -> SearchOutcome:
+    """Search ``task``; the time and memory limits end it cleanly with that status."""
+    if heuristic not in H.HEURISTICS:
+        raise ValueError(f"unknown heuristic {heuristic!r}; choose from {sorted(H.HEURISTICS)}")
+    kind = H.HEURISTICS[heuristic]
+    use_pref = bool(preferred) and kind != H.H_BLIND
+    T = H.make_kernel_task(task)
+    S, heap = H.make_scratch(task)
+    A = _Arrays(task.n_facts, task.n_ops)
+    sc = np.zeros(N_SCALARS, dtype=np.int64)
+    sc[SC_BEST_H] = -1
+    sc[SC_PENDING] = EMPTY
+    sc[SC_GOAL_STATE] = -1
+    for L in (0, 1):
+        sc[SC_FREE0 + L] = EMPTY
+        sc[SC_MIN0 + L] = A.head.shape[1]
+    events = np.zeros((256, 4), dtype=np.int64)
+    init_words = H.pack_state(task.init, task.n_facts)
+    limit_bytes = None if memory_limit_mb is None else memory_limit_mb * 2**20
+    t0 = time.perf_counter()
+    budget = 64
+    while True:
+        c0 = time.perf_counter()
+        status = search_kernel(T, S, heap, kind, use_pref, init_words, A.states, A.table,
+                               A.st_parent, A.st_op, A.st_h, A.head, A.tail, A.e_state,
+                               A.e_op, A.e_next, sc, events, budget, A.cand)
+        now = time.perf_counter()
+        if progress:
+            for k in range(int(sc[SC_NEVENTS])):
+                h, ex, ev, _ = (int(x) for x in events[k])
+                print(f"[t={now - t0:.3f}s] new best h={h}: expanded {ex}, evaluated {ev}",
+                      file=sys.stderr)
+        if status == BUDGET:
+            if now - c0 < 0.05:
+                budget = min(budget * 2, 1 << 20)
+        elif status == NEED_STATES:
+            A.grow_states()
+        elif status == NEED_TABLE:
+            A.grow_table(int(sc[SC_NSTATES]))
+        elif status == NEED_ENTRIES:
+            A.grow_entries()
+        elif status == NEED_KEYS:
+            A.grow_keys(int(sc[SC_PENDING_H]))
+            sc[SC_MIN0] = min(sc[SC_MIN0], A.head.shape[1])
+            sc[SC_MIN1] = min(sc[SC_MIN1], A.head.shape[1])
+        elif status in (SOLVED, EXHAUSTED):
+            break
+        if limit_bytes is not None and A.nbytes() > limit_bytes:
+            return SearchOutcome("memory", [], _stats(sc, now - t0, A))
+        if time_limit is not None and now - t0 > time_limit:
+            return SearchOutcome("timeout", [], _stats(sc, now - t0, A))
+        if progress and status == BUDGET and now - t0 > 1.0:
+            ev = int(sc[SC_EVALS])
+            print(f"[t={now - t0:.3f}s] expanded {int(sc[SC_EXPANDED])}, evaluated {ev} "
+                  f"({ev / (now - t0):,.0f}/s), best h={int(sc[SC_BEST_H])}",
+                  file=sys.stderr)
+    elapsed = time.perf_counter() - t0
+    stats = _stats(sc, elapsed, A)
+    if status == EXHAUSTED:
+        return SearchOutcome("unsolvable", [], stats)
+    plan: list[int] = []
+    s = int(sc[SC_GOAL_STATE])
+    while A.st_parent[s] >= 0:
+        plan.append(int(A.st_op[s]))
+        s = int(A.st_parent[s])
+    plan.reverse()
+    return SearchOutcome("solved", plan, stats)
+
+
+_WARM = {"done": False, "seconds": 0.0}
+
+
+def warm_up() -> float:
+    """Load (or compile) the numba kernels on a two-fact task; seconds spent, once a process.
+
+    Keeps JIT cost out of the search times: ``solve`` reports it as ``jit_s``.
+    """
+    if _WARM["done"]:
+        return 0.0
+    t0 = time.perf_counter()
+    i32 = np.int32
+    tiny = GroundTask(facts=["(a)", "(b)"], init=np.array([0], i32), goal=np.array([1], i32),
+                      pre_ptr=np.array([0, 1], i32), pre_idx=np.array([0], i32),
+                      add_ptr=np.array([0, 1], i32), add_idx=np.array([1], i32),
+                      del_ptr=np.array([0, 0], i32), del_idx=np.zeros(0, i32),
+                      op_schema=np.zeros(1, i32), op_args=np.zeros((1, 0), i32),
+                      schema_names=("go",), objects=())
+    lazy_gbfs(tiny)
+    _WARM["done"] = True
+    _WARM["seconds"] = time.perf_counter() - t0
+    return _WARM["seconds"]
