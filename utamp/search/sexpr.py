@@ -79,6 +79,9 @@ def parse_sexpr(text: str, path: str = "<string>") -> Lst:
                 i += 1
             continue
         if top is not None:
+            if ch == ")":
+                raise PDDLError("unbalanced parentheses: ')' without a matching '('",
+                                path, line, col)
             raise PDDLError("unexpected text after the end of the definition", path, line, col)
         if ch == "(":
             stack.append(([], line, col))
