@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from utamp.search import solve
-from utamp.search.classic import (blocksworld, domain_text, gripper, logistics, visitall)
+from utamp.search.classic import blocksworld, domain_text, gripper, logistics, visitall
 
 from .conftest import REFERENCE, assert_plan_valid
 

@@ -20,8 +20,7 @@ import numpy as np
 
 from .pddl import Action, Atom, Domain, Problem
 from .relations import join, lookup, member, unique_rows
-from .task import (GroundTask, csr_filter, csr_from_padded, csr_rows, csr_select_rows,
-                   csr_to_padded)
+from .task import GroundTask, csr_filter, csr_from_padded, csr_rows, csr_select_rows, csr_to_padded
 
 
 @dataclass(frozen=True)

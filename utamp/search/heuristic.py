@@ -36,7 +36,7 @@ S_QNEXT, S_BHEAD = 14, 15
 
 def make_kernel_task(task: GroundTask) -> tuple:
     """The task as a homogeneous tuple of contiguous int32 arrays (numba-friendly)."""
-    nf, no = task.n_facts, task.n_ops
+    nf = task.n_facts
     preof_ptr, preof_idx = csr_transpose(task.pre_ptr, task.pre_idx, nf)
     npre = np.diff(task.pre_ptr).astype(np.int32)
     is_goal = np.zeros(nf, dtype=np.int32)
@@ -44,7 +44,6 @@ def make_kernel_task(task: GroundTask) -> tuple:
     arrays = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
               task.del_idx, preof_ptr, preof_idx, npre,
               np.flatnonzero(npre == 0), task.goal, is_goal)
-    del no
     return tuple(np.ascontiguousarray(a, dtype=np.int32) for a in arrays)
 
 

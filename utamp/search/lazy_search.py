@@ -152,7 +152,6 @@ def _record_event(sc, events, h):
 def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st_parent,
                   st_op, st_h, head, tail, e_state, e_op, e_next, sc, events, budget, cand):
     """Run the lazy search until done, out of room, or ``budget`` expansions; return status."""
-    n_ops = T[H.T_NPRE].shape[0]
     hcap = head.shape[1]
     sc[SC_NEVENTS] = 0
     steps = 0
