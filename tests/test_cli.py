@@ -1,0 +1,96 @@
+"""The ``utamp`` command line: verbs, output formats, exit codes, atomic plan files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from utamp.cli import main
+from utamp.search.classic import blocksworld, domain_text
+
+from .conftest import REFERENCE, assert_plan_valid
+
+
+def _files(tmp_path, n=5, seed=3):
+    d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    d.write_text(domain_text("blocksworld"))
+    p.write_text(blocksworld(n, seed))
+    return d, p
+
+
+def test_plan_prints_ipc_plan_and_writes_plan_file(tmp_path, capsys):
+    d, p = _files(tmp_path)
+    out_file = tmp_path / "sol.plan"
+    assert main(["plan", str(d), str(p), "--plan-file", str(out_file)]) == 0
+    cap = capsys.readouterr()
+    lines = cap.out.strip().splitlines()
+    assert lines[-1].startswith("; cost = ") and lines[-1].endswith("(unit cost)")
+    assert out_file.read_text() == cap.out
+    assert "status: solved" in cap.err and "expanded" in cap.err
+    assert_plan_valid(tmp_path, d, p, lines[:-1])
+    assert main(["validate", str(d), str(p), str(out_file)]) == 0
+
+
+def test_json_output(tmp_path, capsys):
+    d, p = _files(tmp_path)
+    assert main(["plan", str(d), str(p), "--json", "--quiet"]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert obj["status"] == "solved" and obj["plan_length"] == len(obj["plan"])
+    for key in ("expanded", "evaluated", "ground_actions", "search_s", "parse_s", "ground_s"):
+        assert key in obj["stats"]
+
+
+def test_quiet_prints_no_progress(tmp_path, capsys):
+    d, p = _files(tmp_path)
+    assert main(["plan", str(d), str(p), "--quiet"]) == 0
+    assert capsys.readouterr().err == ""
+
+
+def test_unsolvable_exit_11(capsys):
+    code = main(["plan", str(REFERENCE / "reference-domain.pddl"),
+                 str(REFERENCE / "container_blocked.pddl")])
+    assert code == 11
+    assert "unsolvable" in capsys.readouterr().err
+
+
+def test_validate_reports_first_failing_step(tmp_path, capsys):
+    d, p = _files(tmp_path, n=3, seed=1)
+    bad = tmp_path / "bad.plan"
+    bad.write_text("(pick-up b1)\n(pick-up b2)\n")
+    code = main(["validate", str(d), str(p), str(bad)])
+    out = capsys.readouterr().out
+    assert code == 1
+    assert "Plan invalid" in out and "step " in out and "does not hold" in out
+
+
+def test_time_limit_exit_23(tmp_path, capsys):
+    from utamp.search.classic import visitall
+    d, p = tmp_path / "d.pddl", tmp_path / "p.pddl"
+    d.write_text(domain_text("visitall"))
+    p.write_text(visitall(9, 9, 1, 0.0, 0))
+    code = main(["plan", str(d), str(p), "--heuristic", "blind", "--time-limit", "0.2",
+                 "--quiet", "--plan-file", str(tmp_path / "x.plan")])
+    assert code == 23
+    assert not (tmp_path / "x.plan").exists()
+
+
+def test_memory_limit_exit_22(tmp_path, capsys):
+    from utamp.search.classic import visitall
+    d, p = tmp_path / "d.pddl", tmp_path / "p.pddl"
+    d.write_text(domain_text("visitall"))
+    p.write_text(visitall(9, 9, 1, 0.0, 0))
+    assert main(["plan", str(d), str(p), "--heuristic", "blind", "--memory-limit", "2",
+                 "--quiet"]) == 22
+
+
+def test_usage_errors_exit_2(capsys):
+    assert main(["plan"]) == 2
+    assert main(["plan", "--example", "nosuchdomain"]) == 2
+
+
+def test_example_runs_as_a_process():
+    out = subprocess.run([sys.executable, "-m", "utamp.cli", "plan", "--example",
+                          "gripper:4", "--quiet"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "(drop " in out.stdout
