@@ -289,10 +289,31 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     task = _prune(names, init_mask, goal, pre, add, dele, op_schema, op_args, goal_false)
     task.schema_names = tuple(a.name for a in domain.actions)
     task.objects = tuple(objects)
+    _sort_ops_by_name(task)
     task.stats.update(reachable_actions=n_reached, fixpoint_rounds=rounds,
                       ground_reach_s=t1 - t0, ground_build_s=t2 - t1,
                       ground_prune_s=time.perf_counter() - t2)
     return task
+
+
+def _sort_ops_by_name(task: GroundTask) -> None:
+    """Order operators by their printed name, as Fast Downward's translator does.
+
+    Successors are generated in operator order and h_FF breaks ties by it, so this order is
+    what makes expansion counts comparable with FD's. Names compare token by token, which
+    equals comparing the printed strings because a space sorts below every name character.
+    """
+    if task.n_ops < 2:
+        return
+    schema_rank = np.argsort(np.argsort(np.array(task.schema_names, dtype=object)))
+    obj_rank = np.argsort(np.argsort(np.array(task.objects, dtype=object)))
+    args = np.where(task.op_args >= 0, obj_rank[np.maximum(task.op_args, 0)], -1)
+    keys = [args[:, j] for j in range(args.shape[1] - 1, -1, -1)]
+    order = np.lexsort([*keys, schema_rank[task.op_schema]])
+    task.pre_ptr, task.pre_idx = csr_select_rows(task.pre_ptr, task.pre_idx, order)
+    task.add_ptr, task.add_idx = csr_select_rows(task.add_ptr, task.add_idx, order)
+    task.del_ptr, task.del_idx = csr_select_rows(task.del_ptr, task.del_idx, order)
+    task.op_schema, task.op_args = task.op_schema[order], task.op_args[order]
 
 
 def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, dele,
