@@ -55,7 +55,8 @@ def make_scratch(task: GroundTask) -> tuple[tuple, np.ndarray]:
     scratch = (z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(no, np.int32),
                z(no, np.int32), z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
                z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
-               z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32), z(N_BUCKETS, np.int32))
+               z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32),
+               np.full(N_BUCKETS, -1, np.int32))
     return scratch, np.zeros(qcap, dtype=np.int64)
 
 
@@ -109,26 +110,16 @@ _SEQ_MASK = np.int64(0xFFFFFFFF)
 N_BUCKETS = 4096  # costs below this go to LIFO buckets; rarer larger ones to a heap
 
 
-@njit(cache=True, inline="always")
-def _enqueue(f, cost, op, fcost, reached_by, qfact, qnext, bhead, heap, hn, seq):
-    """Lower ``f``'s cost if ``cost`` beats it; queue it LIFO among equal costs."""
-    if fcost[f] == -1 or fcost[f] > cost:
-        fcost[f] = cost
-        reached_by[f] = op
-        qfact[seq] = f
-        if cost < bhead.shape[0]:
-            qnext[seq] = bhead[cost]
-            bhead[cost] = seq
-        else:
-            key = (np.int64(cost) << np.int64(32)) | (_SEQ_MASK - np.int64(seq))
-            hn = _heap_push(heap, hn, key)
-        seq += 1
-    return hn, seq
-
-
 @njit(cache=True)
 def relaxed_exploration(state, T, S, heap):
-    """h_add costs of every fact up to the last goal; returns False if a goal is unreachable."""
+    """h_add costs of every fact up to the last goal; returns False if a goal is unreachable.
+
+    Hot loop: everything is inlined by hand (a call passing arrays costs reference-count
+    updates per array, which dominated an earlier version). A fact is queued when its cost
+    strictly improves: costs below ``N_BUCKETS`` go to LIFO buckets, larger ones to a heap
+    keyed (cost, -sequence) so that ties stay last-in first-out there too. The buckets are
+    left empty on return, so only the part in use is ever touched.
+    """
     nf = T[T_IS_GOAL].shape[0]
     no = T[T_NPRE].shape[0]
     fcost, reached_by, unsat, opcost = S[S_FCOST], S[S_REACHED_BY], S[S_UNSAT], S[S_OPCOST]
@@ -136,6 +127,7 @@ def relaxed_exploration(state, T, S, heap):
     is_goal, npre = T[T_IS_GOAL], T[T_NPRE]
     add_ptr, add_idx = T[T_ADD_PTR], T[T_ADD_IDX]
     preof_ptr, preof_idx = T[T_PREOF_PTR], T[T_PREOF_IDX]
+    nopre = T[T_NOPRE]
     for f in range(nf):
         fcost[f] = -1
         reached_by[f] = -1
@@ -143,44 +135,58 @@ def relaxed_exploration(state, T, S, heap):
         unsat[o] = npre[o]
         opcost[o] = 1
     nb = bhead.shape[0]
-    for b in range(nb):
-        bhead[b] = -1
     hn = 0
     seq = 0
-    nopre = T[T_NOPRE]
-    for i in range(nopre.shape[0]):
-        o = nopre[i]
-        for j in range(add_ptr[o], add_ptr[o + 1]):
-            hn, seq = _enqueue(add_idx[j], 1, o, fcost, reached_by, qfact, qnext, bhead,
-                                heap, hn, seq)
-    for f in range(nf):
-        if has_fact(state, f):
-            hn, seq = _enqueue(f, 0, -1, fcost, reached_by, qfact, qnext, bhead, heap,
-                                hn, seq)
+    hi = 0
+    # operators without preconditions fire first (FD's order), then the state's facts;
+    # i < len(nopre) walks the former, the rest of the loop the latter
+    for i in range(nopre.shape[0] + nf):
+        if i < nopre.shape[0]:
+            o = nopre[i]
+            c = 1
+            k0, k1 = add_ptr[o], add_ptr[o + 1]
+        else:
+            f = i - nopre.shape[0]
+            if not ((state[f >> 6] >> np.uint64(f & 63)) & np.uint64(1)):
+                continue
+            o = -1
+            c = 0
+            k0, k1 = 0, 1
+        for k in range(k0, k1):
+            a = add_idx[k] if o >= 0 else f
+            if fcost[a] == -1 or fcost[a] > c:
+                fcost[a] = c
+                reached_by[a] = o
+                qfact[seq] = a
+                qnext[seq] = bhead[c]
+                bhead[c] = seq
+                seq += 1
+                if c > hi:
+                    hi = c
     unsolved = T[T_GOAL].shape[0]
-    if unsolved == 0:
-        return True
     cur = 0
-    while True:
-        while cur < nb and bhead[cur] == -1:
+    solved = unsolved == 0
+    while not solved:
+        while cur <= hi and bhead[cur] == -1:
             cur += 1
-        if cur < nb:
+        if cur <= hi:
             e = bhead[cur]
             bhead[cur] = qnext[e]
             d = np.int32(cur)
         elif hn > 0:
             key, hn = _heap_pop(heap, hn)
             d = np.int32(key >> np.int64(32))
-            e = _SEQ_MASK - (key & _SEQ_MASK)
+            e = np.int32(_SEQ_MASK - (key & _SEQ_MASK))
         else:
-            return False
+            break
         f = qfact[e]
         if fcost[f] < d:
             continue
         if is_goal[f]:
             unsolved -= 1
             if unsolved == 0:
-                return True
+                solved = True
+                break
         for j in range(preof_ptr[f], preof_ptr[f + 1]):
             o = preof_idx[j]
             opcost[o] += d
@@ -188,8 +194,23 @@ def relaxed_exploration(state, T, S, heap):
             if unsat[o] == 0:
                 c = opcost[o]
                 for k in range(add_ptr[o], add_ptr[o + 1]):
-                    hn, seq = _enqueue(add_idx[k], c, o, fcost, reached_by, qfact, qnext,
-                                        bhead, heap, hn, seq)
+                    a = add_idx[k]
+                    if fcost[a] == -1 or fcost[a] > c:
+                        fcost[a] = c
+                        reached_by[a] = o
+                        qfact[seq] = a
+                        if c < nb:
+                            qnext[seq] = bhead[c]
+                            bhead[c] = seq
+                            if c > hi:
+                                hi = c
+                        else:
+                            key = (np.int64(c) << np.int64(32)) | (_SEQ_MASK - np.int64(seq))
+                            hn = _heap_push(heap, hn, key)
+                        seq += 1
+    for b in range(cur, hi + 1):
+        bhead[b] = -1
+    return solved
 
 
 @njit(cache=True)

@@ -85,29 +85,6 @@ def rehash(states, n, table):
 
 
 @njit(cache=True)
-def _push(L, key, parent, op, sc, head, tail, e_state, e_op, e_next):
-    free = sc[SC_FREE0 + L]
-    if free != EMPTY:
-        e = free
-        sc[SC_FREE0 + L] = e_next[L, e]
-        sc[SC_NFREE0 + L] -= 1
-    else:
-        e = sc[SC_HW0 + L]
-        sc[SC_HW0 + L] = e + 1
-    e_state[L, e] = parent
-    e_op[L, e] = op
-    e_next[L, e] = EMPTY
-    if tail[L, key] == EMPTY:
-        head[L, key] = e
-    else:
-        e_next[L, tail[L, key]] = e
-    tail[L, key] = e
-    sc[SC_SIZE0 + L] += 1
-    if key < sc[SC_MIN0 + L]:
-        sc[SC_MIN0 + L] = key
-
-
-@njit(cache=True)
 def _pop(L, sc, head, tail, e_state, e_op, e_next):
     key = sc[SC_MIN0 + L]
     while head[L, key] == EMPTY:
@@ -230,9 +207,29 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
         pref_flag = S[H.S_PREF_FLAG]
         for i in range(napp):
             o = app[i]
-            _push(0, h, s, o, sc, head, tail, e_state, e_op, e_next)
-            if pref_flag[o]:
-                _push(1, h, s, o, sc, head, tail, e_state, e_op, e_next)
+            # push (s, o) at key h on the regular list, and on the preferred one if o is
+            # preferred; inlined (a call passing the arrays is slower than the push itself)
+            for L in range(2):
+                if L == 1 and not pref_flag[o]:
+                    break
+                e = sc[SC_FREE0 + L]
+                if e != EMPTY:
+                    sc[SC_FREE0 + L] = e_next[L, e]
+                    sc[SC_NFREE0 + L] -= 1
+                else:
+                    e = sc[SC_HW0 + L]
+                    sc[SC_HW0 + L] = e + 1
+                e_state[L, e] = s
+                e_op[L, e] = o
+                e_next[L, e] = EMPTY
+                if tail[L, h] == EMPTY:
+                    head[L, h] = e
+                else:
+                    e_next[L, tail[L, h]] = e
+                tail[L, h] = e
+                sc[SC_SIZE0 + L] += 1
+                if h < sc[SC_MIN0 + L]:
+                    sc[SC_MIN0 + L] = h
         pl = S[H.S_PREF_LIST]
         for i in range(sc[SC_PENDING_NPREF]):
             pref_flag[pl[i]] = 0
