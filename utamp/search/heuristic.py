@@ -28,10 +28,76 @@ HEURISTICS = {"ff": H_FF, "add": H_ADD, "blind": H_BLIND}
 # indices into the kernel task tuple
 T_PRE_PTR, T_PRE_IDX, T_ADD_PTR, T_ADD_IDX, T_DEL_PTR, T_DEL_IDX = range(6)
 T_PREOF_PTR, T_PREOF_IDX, T_NPRE, T_NOPRE, T_GOAL, T_IS_GOAL = range(6, 12)
+T_SUCC_RANK, T_SUCC_OP = 12, 13  # successor order: rank of each op, op of each rank
+T_HADD_PTR, T_HADD_IDX = 14, 15  # add effects the relaxation uses (dominated ones dropped)
 # indices into the scratch tuple (all int32 arrays)
 S_FCOST, S_REACHED_BY, S_MARKED, S_UNSAT, S_OPCOST, S_QFACT = range(6)
 S_PREF_FLAG, S_PREF_LIST, S_INPLAN, S_PLAN_LIST, S_STACK, S_STAMP, S_CNT, S_APP = range(6, 14)
 S_QNEXT, S_BHEAD = 14, 15
+
+
+MAX_SUBSET_PRECONDITIONS = 5
+
+
+def relaxation_adds(task: GroundTask) -> tuple[np.ndarray, np.ndarray]:
+    """The add effects the relaxed exploration uses: dominated unary operators removed.
+
+    A unary operator is one add effect ``e`` of an operator ``o`` with ``pre(o)``. It is
+    dominated, and dropped, when an earlier unary operator has the same effect and the same
+    preconditions, or when any unary operator reaches ``e`` from a strict subset of
+    ``pre(o)`` (looked for only when ``|pre(o)| <= 5``, as the subsets grow as 2^k). With
+    unit costs this is the simplification Fast Downward applies before computing h_add and
+    h_FF; it never changes h_add, only which supporter wins a tie.
+    """
+    from .relations import joint_keys, lookup
+    nf = task.n_facts
+    pre_ptr, pre_idx = task.pre_ptr, task.pre_idx
+    npre = np.diff(pre_ptr)
+    width = int(npre.max()) if len(npre) else 0
+    pre_rows = np.full((task.n_ops, width), -1, dtype=np.int64)
+    if width:
+        rows = np.repeat(np.arange(task.n_ops), npre)
+        pre_rows[rows, np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1], npre)] = pre_idx
+    radix = nf + 1
+    (pre_key,) = joint_keys([pre_rows + 1], radix)  # equal precondition sets, equal keys
+    _, preset = np.unique(pre_key, return_inverse=True)
+    u_op = np.repeat(np.arange(task.n_ops), np.diff(task.add_ptr))
+    u_eff = task.add_idx.astype(np.int64)
+    u_key = preset[u_op].astype(np.int64) * radix + u_eff
+    keep = np.zeros(len(u_op), dtype=bool)
+    keep[np.unique(u_key, return_index=True)[1]] = True  # the first of each exact key
+    # strict subsets of small precondition sets
+    small = np.flatnonzero(npre <= MAX_SUBSET_PRECONDITIONS)
+    if len(small):
+        k = MAX_SUBSET_PRECONDITIONS
+        table = pre_rows[small][:, :k] if width >= k else np.pad(
+            pre_rows[small], ((0, 0), (0, k - width)), constant_values=-1)
+        table_ids = preset[small]
+        order = np.lexsort(table.T[::-1])
+        table, table_ids = table[order], table_ids[order]
+        first = np.ones(len(table), dtype=bool)
+        first[1:] = (table[1:] != table[:-1]).any(axis=1)
+        table, table_ids = table[first], table_ids[first]
+        known = np.unique(u_key)
+        cand = np.flatnonzero(keep & (npre[u_op] <= k))
+        dominated = np.zeros(len(u_op), dtype=bool)
+        for m in range(2 ** k - 1):  # every strict subset, as a bit mask over positions
+            bits = [i for i in range(k) if m >> i & 1]
+            c = cand[npre[u_op[cand]] > (max(bits) if bits else -1)]
+            c = c[(1 << npre[u_op[c]]) - 1 != m]  # the full set is not a strict subset
+            if not len(c):
+                continue
+            sub = np.full((len(c), k), -1, dtype=np.int64)
+            sub[:, : len(bits)] = pre_rows[u_op[c]][:, bits]
+            pos = lookup(sub + 1, table + 1, radix)
+            hit = pos >= 0
+            keys = table_ids[pos[hit]].astype(np.int64) * radix + u_eff[c[hit]]
+            dominated[c[hit][np.isin(keys, known)]] = True
+        keep &= ~dominated
+    counts = np.bincount(u_op[keep], minlength=task.n_ops)
+    ptr = np.zeros(task.n_ops + 1, dtype=np.int32)
+    np.cumsum(counts, out=ptr[1:])
+    return ptr, task.add_idx[keep]
 
 
 def make_kernel_task(task: GroundTask) -> tuple:
@@ -41,9 +107,16 @@ def make_kernel_task(task: GroundTask) -> tuple:
     npre = np.diff(task.pre_ptr).astype(np.int32)
     is_goal = np.zeros(nf, dtype=np.int32)
     is_goal[task.goal] = 1
+    if task.succ_rank is None:
+        rank = np.arange(task.n_ops)
+    else:
+        rank = np.asarray(task.succ_rank)
+    succ_op = np.empty(task.n_ops, dtype=np.int64)
+    succ_op[rank] = np.arange(task.n_ops)
+    hadd_ptr, hadd_idx = relaxation_adds(task)
     arrays = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
               task.del_idx, preof_ptr, preof_idx, npre,
-              np.flatnonzero(npre == 0), task.goal, is_goal)
+              np.flatnonzero(npre == 0), task.goal, is_goal, rank, succ_op, hadd_ptr, hadd_idx)
     return tuple(np.ascontiguousarray(a, dtype=np.int32) for a in arrays)
 
 
@@ -125,7 +198,7 @@ def relaxed_exploration(state, T, S, heap):
     fcost, reached_by, unsat, opcost = S[S_FCOST], S[S_REACHED_BY], S[S_UNSAT], S[S_OPCOST]
     qfact, qnext, bhead = S[S_QFACT], S[S_QNEXT], S[S_BHEAD]
     is_goal, npre = T[T_IS_GOAL], T[T_NPRE]
-    add_ptr, add_idx = T[T_ADD_PTR], T[T_ADD_IDX]
+    add_ptr, add_idx = T[T_HADD_PTR], T[T_HADD_IDX]
     preof_ptr, preof_idx = T[T_PREOF_PTR], T[T_PREOF_IDX]
     nopre = T[T_NOPRE]
     for f in range(nf):
@@ -292,7 +365,8 @@ def evaluate(state, kind, want_preferred, T, S, heap):
 
 @njit(cache=True)
 def applicable_ops(state, T, S, stamp_value):
-    """Applicable operators of ``state`` in ascending id order, into ``S[S_APP]``; count."""
+    """Applicable operators of ``state`` in successor order (ascending ``succ_rank``, by
+    default the operator id), into ``S[S_APP]``; returns their number."""
     preof_ptr, preof_idx, npre = T[T_PREOF_PTR], T[T_PREOF_IDX], T[T_NPRE]
     stamp, cnt, app = S[S_STAMP], S[S_CNT], S[S_APP]
     nopre = T[T_NOPRE]
@@ -321,7 +395,12 @@ def applicable_ops(state, T, S, stamp_value):
                 if cnt[o] == npre[o]:
                     app[n] = o
                     n += 1
+    rank, succ_op = T[T_SUCC_RANK], T[T_SUCC_OP]
+    for i in range(n):
+        app[i] = rank[app[i]]
     app[:n].sort()
+    for i in range(n):
+        app[i] = succ_op[app[i]]
     return n
 
 

@@ -4,8 +4,8 @@
 (parent state, operator) pairs keyed by the parent's h; a successor is built and evaluated
 only when popped. Two lists alternate, the regular one and one holding only entries made by
 preferred operators; the list with the lower priority counter is popped (ties: regular) and
-its counter incremented; every new best h lowers the preferred list's counter by the boost
-(1000). Within a list, ties on h are first in, first out. No reopening; successors in
+its counter incremented; every new best h (not the initial state's) lowers the preferred
+list's counter by the boost (1000). Within a list, ties on h are first in, first out. No reopening; successors in
 operator order; the goal test happens when a state is expanded; h = inf is a dead end.
 
 The search runs inside one numba kernel over preallocated arrays. It returns to Python when
@@ -133,7 +133,7 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
     sc[SC_NEVENTS] = 0
     steps = 0
     if sc[SC_STARTED] == 0:
-        # the initial state: registered, evaluated, and (as any new best h) rewarded
+        # the initial state: registered and evaluated, then expanded like any other
         if states.shape[0] < 1 or table.shape[0] < 2:
             return NEED_STATES
         s, _ = _find_or_insert(states, 0, table, init_words)
@@ -199,9 +199,12 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
         if cap - sc[SC_HW0] + sc[SC_NFREE0] < napp or cap - sc[SC_HW1] + sc[SC_NFREE1] < napp:
             return NEED_ENTRIES
         if sc[SC_BEST_H] < 0 or h < sc[SC_BEST_H]:
+            # progress: a new best h boosts the preferred list; the initial state's h is
+            # the first value, not an improvement, and earns no boost (as in FD)
+            if sc[SC_BEST_H] >= 0:
+                sc[SC_PRIO1] -= BOOST
             sc[SC_BEST_H] = h
             _record_event(sc, events, h)
-            sc[SC_PRIO1] -= BOOST
         sc[SC_GENERATED] += napp
         app = S[H.S_APP]
         pref_flag = S[H.S_PREF_FLAG]

@@ -94,6 +94,9 @@ class GroundTask:
     objects: tuple[str, ...]
     relaxed_unsolvable: bool = False
     stats: dict = field(default_factory=dict)
+    # order in which successors are generated: a permutation of the operator ids (None: by
+    # id). Fast Downward generates them sorted by precondition; bench/fd_sas.py uses this.
+    succ_rank: np.ndarray | None = None
 
     @property
     def n_facts(self) -> int:
