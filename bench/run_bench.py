@@ -65,7 +65,7 @@ def build_tasks(quick: bool) -> list[dict]:
 
 def _median_run(fn, task, repeats: int, limit: float) -> dict:
     runs = []
-    for i in range(repeats):
+    for _ in range(repeats):
         r = fn(task["domain"], task["problem"], limit)
         runs.append(r)
         if r.get("wall_s") is None or r["wall_s"] > 20 or r["status"] not in ("solved",
@@ -231,12 +231,12 @@ def report(data: dict) -> str:
     L.append(f"- Coverage (solved or proved unsolvable, plan valid) of {len(rows)} tasks: "
              f"utamp {cov['utamp']}, CLI {cov['utamp_cli']}, FD {cov['fd']}, "
              f"pyperplan {cov['pyperplan']}.")
+    g_in = _gmean([_ratio(r["fd"]["wall_s"], r["utamp"]["wall_s"]) for r in both])
+    g_cli = _gmean([_ratio(r["fd"]["wall_s"], r["utamp_cli"]["wall_s"]) for r in both])
     L.append(f"- In-process utamp faster than FD's whole process on {len(faster)} of "
              f"{len(both)} tasks both finished ({100 * len(faster) / max(1, len(both)):.0f}%; "
-             "target ≥ 90%). Geometric mean FD ÷ utamp: "
-             f"{_f(_gmean([_ratio(r['fd']['wall_s'], r['utamp']['wall_s']) for r in both]), '{:.1f}×')}"
-             "; FD ÷ CLI: "
-             f"{_f(_gmean([_ratio(r['fd']['wall_s'], r['utamp_cli']['wall_s']) for r in both]), '{:.1f}×')}.")
+             f"target ≥ 90%). Geometric mean FD ÷ utamp: {_f(g_in, '{:.1f}×')}; "
+             f"FD ÷ CLI: {_f(g_cli, '{:.1f}×')}.")
     ut = [r for r in both if r["family"] == "utamp"]
     L.append("- U-TAMP reference tasks (target ≥ 20×): " + ", ".join(
         f"{r['task'].split('/')[-1]} {_ratio(r['fd']['wall_s'], r['utamp']['wall_s']):.0f}×"

@@ -5,8 +5,9 @@
 only when popped. Two lists alternate, the regular one and one holding only entries made by
 preferred operators; the list with the lower priority counter is popped (ties: regular) and
 its counter incremented; every new best h (not the initial state's) lowers the preferred
-list's counter by the boost (1000). Within a list, ties on h are first in, first out. No reopening; successors in
-operator order; the goal test happens when a state is expanded; h = inf is a dead end.
+list's counter by the boost (1000). Within a list, ties on h are first in, first out. No
+reopening; successors in operator order (or ``GroundTask.succ_rank``); the goal test happens
+when a state is expanded; h = inf is a dead end.
 
 The search runs inside one numba kernel over preallocated arrays. It returns to Python when
 an array is full (Python grows it and checks the memory limit), when its step budget is

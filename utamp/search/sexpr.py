@@ -6,27 +6,46 @@ Names are case-insensitive in PDDL: symbols are lower-cased here, once.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import bisect
+import re
 
 from .errors import PDDLError
 
 
-@dataclass(frozen=True, slots=True)
-class Sym:
+class _Located:
+    """Remembers its offset in the text; line and column are worked out only when asked
+    (for an error message), which keeps tokenising cheap."""
+
+    __slots__ = ("pos", "_lines")
+
+    @property
+    def line(self) -> int:
+        return bisect.bisect_right(self._lines, self.pos)
+
+    @property
+    def col(self) -> int:
+        return self.pos - self._lines[self.line - 1] + 1
+
+
+class Sym(_Located):
     """A symbol (name, variable, keyword or number), lower-cased."""
 
-    text: str
-    line: int
-    col: int
+    __slots__ = ("text",)
+
+    def __init__(self, text: str, pos: int, lines: list[int]):
+        self.text, self.pos, self._lines = text, pos, lines
+
+    def __repr__(self) -> str:
+        return f"Sym({self.text!r}, {self.line}:{self.col})"
 
 
-@dataclass(frozen=True, slots=True)
-class Lst:
-    """A parenthesised list; ``end_line`` is where its closing parenthesis stands."""
+class Lst(_Located):
+    """A parenthesised list."""
 
-    items: tuple
-    line: int
-    col: int
+    __slots__ = ("items",)
+
+    def __init__(self, items: tuple, pos: int, lines: list[int]):
+        self.items, self.pos, self._lines = items, pos, lines
 
     def __len__(self) -> int:
         return len(self.items)
@@ -44,74 +63,54 @@ class Lst:
 Node = Sym | Lst
 
 
-def _check_text(text: str, path: str) -> None:
-    """Reject binary junk up front instead of reporting a confusing syntax error later."""
-    for lineno, line in enumerate(text.split("\n"), start=1):
-        for col, ch in enumerate(line, start=1):
-            if ch in "\t\r\f\v":
-                continue
-            if ord(ch) < 32 or ord(ch) == 127 or ch == "\ufffd":
-                raise PDDLError(
-                    f"not PDDL text: control or undecodable character {ch!r} (binary file?)",
-                    path, lineno, col)
+_BAD_CHAR = re.compile(r"[\x00-\x08\x0e-\x1f\x7f\ufffd]")
+_TOKEN = re.compile(r"\(|\)|;[^\n]*|[^\s();]+")
 
 
 def parse_sexpr(text: str, path: str = "<string>") -> Lst:
     """Parse one top-level parenthesised expression; anything after it is an error."""
-    _check_text(text, path)
-    stack: list[tuple[list, int, int]] = []
+    lines = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def where(offset: int) -> tuple[int, int]:
+        line = bisect.bisect_right(lines, offset)
+        return line, offset - lines[line - 1] + 1
+
+    bad = _BAD_CHAR.search(text)
+    if bad:
+        raise PDDLError(f"not PDDL text: control or undecodable character {bad.group()!r} "
+                        "(binary file?)", path, *where(bad.start()))
+    stack: list[tuple[list, int]] = []
     top: Lst | None = None
-    i, n = 0, len(text)
-    line, col = 1, 1
-    while i < n:
-        ch = text[i]
-        if ch == "\n":
-            line += 1
-            col = 1
-            i += 1
-            continue
-        if ch.isspace():
-            i += 1
-            col += 1
-            continue
-        if ch == ";":
-            while i < n and text[i] != "\n":
-                i += 1
+    for m in _TOKEN.finditer(text):
+        tok = m.group()
+        c = tok[0]
+        if c == ";":
             continue
         if top is not None:
-            if ch == ")":
+            if tok == ")":
                 raise PDDLError("unbalanced parentheses: ')' without a matching '('",
-                                path, line, col)
-            raise PDDLError("unexpected text after the end of the definition", path, line, col)
-        if ch == "(":
-            stack.append(([], line, col))
-            i += 1
-            col += 1
-            continue
-        if ch == ")":
+                                path, *where(m.start()))
+            raise PDDLError("unexpected text after the end of the definition", path,
+                            *where(m.start()))
+        if c == "(":
+            stack.append(([], m.start()))
+        elif c == ")":
             if not stack:
                 raise PDDLError("unbalanced parentheses: ')' without a matching '('",
-                                path, line, col)
-            items, l0, c0 = stack.pop()
-            node = Lst(tuple(items), l0, c0)
+                                path, *where(m.start()))
+            items, p0 = stack.pop()
+            node = Lst(tuple(items), p0, lines)
             if stack:
                 stack[-1][0].append(node)
             else:
                 top = node
-            i += 1
-            col += 1
-            continue
-        start, c0 = i, col
-        while i < n and not text[i].isspace() and text[i] not in "();":
-            i += 1
-        tok = text[start:i]
-        col += i - start
-        if not stack:
-            raise PDDLError(f"expected '(' but found {tok!r}", path, line, c0)
-        stack[-1][0].append(Sym(tok.lower(), line, c0))
+        elif not stack:
+            raise PDDLError(f"expected '(' but found {tok!r}", path, *where(m.start()))
+        else:
+            stack[-1][0].append(Sym(tok.lower(), m.start(), lines))
     if stack:
-        _, l0, c0 = stack[-1]
-        raise PDDLError("unbalanced parentheses: '(' is never closed", path, l0, c0)
+        raise PDDLError("unbalanced parentheses: '(' is never closed", path,
+                        *where(stack[-1][1]))
     if top is None:
         raise PDDLError("empty file: no PDDL definition found", path, 1, 1)
     return top
