@@ -48,11 +48,24 @@ def _inputs(args) -> tuple[str, str, str]:
 
 def cmd_plan(args) -> int:
     from .search import solve
-    domain, problem, label = _inputs(args)
+    from .search.solve import solve_task
     t0 = time.perf_counter()
-    res = solve(domain, problem, heuristic=args.heuristic, preferred=not args.no_preferred,
-                time_limit=args.time_limit, memory_limit_mb=args.memory_limit,
-                progress=not args.quiet)
+    if args.sas:
+        if args.domain or args.problem or args.example:
+            raise SystemExit("utamp plan: --sas takes no DOMAIN PROBLEM or --example")
+        from .search.sas import read_sas
+        label = args.sas
+        task = read_sas(args.sas)
+        read_s = time.perf_counter() - t0
+        res = solve_task(task, heuristic=args.heuristic, preferred=not args.no_preferred,
+                         time_limit=args.time_limit, memory_limit_mb=args.memory_limit,
+                         progress=not args.quiet)
+        res.stats["parse_s"] = read_s
+    else:
+        domain, problem, label = _inputs(args)
+        res = solve(domain, problem, heuristic=args.heuristic,
+                    preferred=not args.no_preferred, time_limit=args.time_limit,
+                    memory_limit_mb=args.memory_limit, progress=not args.quiet)
     wall = time.perf_counter() - t0
     if res.solved and args.plan_file:
         _write_atomic(args.plan_file, res.plan_text())
@@ -104,6 +117,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("problem", nargs="?", help="problem file")
     p.add_argument("--example", metavar="NAME[:SIZE[:SEED]]",
                    help="solve a generated example: blocksworld, gripper, logistics, visitall")
+    p.add_argument("--sas", metavar="FILE", help="plan for a Fast Downward translator output "
+                                                 "(output.sas) instead of PDDL")
     p.add_argument("--plan-file", metavar="F", help="also write the plan to F (IPC format)")
     p.add_argument("--heuristic", choices=["ff", "add", "blind"], default="ff")
     p.add_argument("--no-preferred", action="store_true", help="do not use preferred operators")

@@ -45,14 +45,26 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     t1 = time.perf_counter()
     task = ground(dom, prob)
     t2 = time.perf_counter()
-    stats = dict(parse_s=t1 - t0, ground_s=t2 - t1, ground_actions=task.n_ops,
-                 facts=task.n_facts, reachable_actions=task.stats["reachable_actions"])
+    res = solve_task(task, heuristic=heuristic, preferred=preferred,
+                     time_limit=None if time_limit is None else time_limit - (t2 - t0),
+                     memory_limit_mb=memory_limit_mb, progress=progress)
+    res.stats.update(parse_s=t1 - t0, ground_s=t2 - t1, total_s=time.perf_counter() - t0)
+    return res
+
+
+def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = True,
+               time_limit: float | None = None, memory_limit_mb: float | None = None,
+               progress: bool = False) -> SearchResult:
+    """Search an already grounded task (from :func:`ground` or :func:`read_sas`)."""
+    t0 = time.perf_counter()
+    stats = dict(parse_s=0.0, ground_s=0.0, ground_actions=task.n_ops, facts=task.n_facts,
+                 reachable_actions=task.stats.get("reachable_actions", task.n_ops))
     if task.relaxed_unsolvable:
         stats.update(search_s=0.0, expanded=0, evaluated=0, generated=0,
                      reason="the goal is unreachable even ignoring delete effects")
         return SearchResult("unsolvable", [], stats, task)
     stats["jit_s"] = warm_up()  # numba load/compile, once a process; not search time
-    remaining = None if time_limit is None else max(0.0, time_limit - (t2 - t0))
+    remaining = None if time_limit is None else max(0.0, time_limit)
     out = lazy_gbfs(task, heuristic=heuristic, preferred=preferred, time_limit=remaining,
                     memory_limit_mb=memory_limit_mb, progress=progress)
     stats.update(out.stats)

@@ -1,0 +1,135 @@
+"""Read a Fast Downward translator output (``output.sas``) as a utamp ground task.
+
+FD's translator turns PDDL into a finite-domain (SAS+) task whose variable and operator
+numbering decide every tie in FD's search: the order successors are generated in (FD sorts
+operators by their preconditions) and which best supporter h_FF picks. Read here, each
+variable value becomes a fact, operators keep FD's order, effects keep the file's order and
+successors are generated in FD's order, so utamp's search on it expands exactly the states
+FD's does (checked in tests and in bench/fd_sas.py). Planning researchers can so compare
+search implementations on identical input: ``utamp plan --sas output.sas``.
+
+Supported: version 3 files without axioms or conditional effects, unit or any costs read
+as unit (utamp's search is unit-cost), which is what FD writes for STRIPS input.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .errors import PDDLError, UnsupportedFeature
+from .task import GroundTask, csr_from_padded
+
+
+def read_sas(path: str | Path) -> GroundTask:
+    """Parse ``path``; a malformed file raises PDDLError naming the line (exit 31)."""
+    path = Path(path)
+    try:
+        if path.suffix == ".gz":
+            import gzip
+            lines = gzip.decompress(path.read_bytes()).decode().splitlines()
+        else:
+            lines = path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError, EOFError) as exc:
+        raise PDDLError(f"cannot read SAS file: {exc}", str(path)) from None
+    where = [0]  # the line being read, for the error message
+    try:
+        return _parse(lines, str(path), where)
+    except (ValueError, IndexError) as exc:
+        raise PDDLError(f"malformed SAS file: {exc}", str(path),
+                        max(1, min(where[0], len(lines))), 1) from None
+
+
+def _parse(lines: list[str], path: str, where: list[int]) -> GroundTask:
+    pos = 0
+
+    def nxt() -> str:
+        nonlocal pos
+        pos += 1
+        where[0] = pos
+        return lines[pos - 1].strip()
+
+    def expect(word: str) -> None:
+        got = nxt()
+        if got != word:
+            raise ValueError(f"expected {word!r}, found {got!r}")
+
+    expect("begin_version")
+    nxt()
+    expect("end_version")
+    expect("begin_metric")
+    nxt()
+    expect("end_metric")
+    nvars = int(nxt())
+    offset, names = [], []
+    for _ in range(nvars):
+        expect("begin_variable")
+        nxt()
+        nxt()
+        rng = int(nxt())
+        offset.append(len(names))
+        names.extend(nxt() for _ in range(rng))
+        expect("end_variable")
+    sizes = np.diff([*offset, len(names)])
+    for _ in range(int(nxt())):
+        expect("begin_mutex_group")
+        for _ in range(int(nxt())):
+            nxt()
+        expect("end_mutex_group")
+    expect("begin_state")
+    init = [offset[v] + int(nxt()) for v in range(nvars)]
+    expect("end_state")
+    expect("begin_goal")
+    goal = [offset[v] + val for v, val in (map(int, nxt().split()) for _ in range(int(nxt())))]
+    expect("end_goal")
+    pres, adds, dels, keys, op_names = [], [], [], [], []
+    for _ in range(int(nxt())):
+        expect("begin_operator")
+        op_names.append(nxt())
+        cond = [tuple(map(int, nxt().split())) for _ in range(int(nxt()))]
+        add, dele = [], []
+        for _ in range(int(nxt())):
+            parts = list(map(int, nxt().split()))
+            if parts[0] != 0:
+                raise UnsupportedFeature("unsupported SAS feature: conditional effects",
+                                         path, pos, 1)
+            var, pre, post = parts[1:]
+            if pre != -1:
+                cond.append((var, pre))
+                dele.append(offset[var] + pre)
+            else:
+                dele.extend(offset[var] + v for v in range(sizes[var]) if v != post)
+            add.append(offset[var] + post)
+        nxt()  # the cost: utamp's search counts every operator as 1
+        expect("end_operator")
+        keys.append(sorted(cond))
+        pres.append([offset[v] + val for v, val in cond])
+        adds.append(add)
+        dels.append([d for d in dele if d not in add])
+    if int(nxt()) != 0:
+        raise UnsupportedFeature("unsupported SAS feature: axioms", path, pos, 1)
+
+    def pad(rows):
+        w = max((len(r) for r in rows), default=0)
+        m = np.full((len(rows), w), -1, dtype=np.int64)
+        for i, r in enumerate(rows):
+            m[i, : len(r)] = r
+        return m
+
+    (pp, pi), (dp, di) = (csr_from_padded(pad(x)) for x in (pres, dels))
+    # effects keep the file's order: it is the order FD builds its unary operators in
+    ap = np.zeros(len(adds) + 1, dtype=np.int32)
+    np.cumsum([len(a) for a in adds], out=ap[1:])
+    ai = np.array([f for a in adds for f in a], dtype=np.int32)
+    order = sorted(range(len(keys)), key=lambda i: (keys[i], i))  # FD's successor generator
+    rank = np.empty(len(keys), dtype=np.int64)
+    rank[order] = np.arange(len(keys))
+    n = len(op_names)
+    return GroundTask(facts=names, init=np.array(init, np.int32),
+                      goal=np.array(sorted(goal), np.int32), pre_ptr=pp, pre_idx=pi,
+                      add_ptr=ap, add_idx=ai, del_ptr=dp, del_idx=di,
+                      op_schema=np.arange(n, dtype=np.int32),
+                      op_args=np.zeros((n, 0), np.int32), schema_names=tuple(op_names),
+                      objects=(), succ_rank=rank,
+                      stats={"reachable_actions": n, "source": "sas"})
