@@ -1,0 +1,59 @@
+"""Kernel micro-benchmarks (pytest-benchmark): ``python3 -m pytest bench/ --benchmark-only``.
+
+Not part of the test suite (timings are never asserted); they make regressions visible.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from utamp.search import classic
+from utamp.search import heuristic as H
+from utamp.search.ground import ground
+from utamp.search.lazy_search import lazy_gbfs, warm_up
+from utamp.search.pddl import load
+
+REF = Path(__file__).resolve().parent.parent / "tests" / "data" / "reference"
+
+
+def _task(domain_text: str, problem_text: str):
+    d, p = load(domain_text, problem_text)
+    return ground(d, p)
+
+
+@pytest.fixture(scope="module")
+def logistics():
+    return _task(classic.domain_text("logistics"), classic.logistics(5, 3, 20, 2, 3))
+
+
+@pytest.mark.parametrize("kind", ["ff", "add"])
+def test_heuristic_evaluation(benchmark, logistics, kind):
+    """One h evaluation of the initial state (evaluations/s = 1 / mean)."""
+    T = H.make_kernel_task(logistics)
+    S, heap = H.make_scratch(logistics)
+    state = H.pack_state(logistics.init, logistics.n_facts)
+    H.evaluate(state, H.HEURISTICS[kind], True, T, S, heap)
+    h = benchmark(H.evaluate, state, H.HEURISTICS[kind], True, T, S, heap)
+    assert h[0] > 0
+
+
+def test_search_gripper(benchmark):
+    task = _task(classic.domain_text("gripper"), classic.gripper(30))
+    warm_up()
+    res = benchmark(lazy_gbfs, task)
+    assert res.status == "solved"
+
+
+def test_ground_utamp_hybrid(benchmark):
+    d, p = load(REF / "reference-domain.pddl", REF / "hybrid_dinner_mini.pddl")
+    task = benchmark(ground, d, p)
+    assert task.n_ops > 0
+
+
+def test_parse_utamp_domain(benchmark):
+    text = (REF / "reference-domain.pddl").read_text()
+    from utamp.search.pddl import parse_domain
+    dom = benchmark(parse_domain, text)
+    assert dom.actions
