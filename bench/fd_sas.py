@@ -47,19 +47,31 @@ def compare(domain: str, problem: str) -> dict:
 def main() -> None:
     if len(sys.argv) > 2:
         pairs = [(sys.argv[i], sys.argv[i + 1]) for i in range(1, len(sys.argv) - 1, 2)]
+        out = None
     else:
         import run_bench
         pairs = [(t["domain"], t["problem"]) for t in run_bench.build_tasks(quick=False)
                  if "support.pddl" not in t["problem"]]
-    print("| task | expanded FD / utamp | evaluated FD / utamp | plan length FD / utamp |")
-    print("|---|---|---|---|")
+        out = HERE.parent / "docs" / "fd-sas-check.md"
+    lines = ["# utamp's search on Fast Downward's own translations", "",
+             "Regenerate with `python3 bench/fd_sas.py`. For each task FD translates the PDDL; "
+             "then FD searches its `output.sas` with `" + C.FD_SEARCH + "`, and utamp "
+             "searches the same file (`utamp plan --sas`). Identical counts mean identical "
+             "search behaviour; `≠` marks a difference.", "",
+             "| task | expanded FD / utamp | evaluated FD / utamp | plan length FD / utamp |",
+             "|---|---|---|---|"]
+    print("\n".join(lines[-2:]), flush=True)
     for d, p in pairs:
         r = compare(d, p)
         same = "" if (r["fd_expanded"], r["fd_evaluated"]) == (r["utamp_expanded"],
                                                               r["utamp_evaluated"]) else " ≠"
-        print(f"| {Path(p).stem} | {r['fd_expanded']} / {r['utamp_expanded']}{same} | "
-              f"{r['fd_evaluated']} / {r['utamp_evaluated']} | {r['fd_plan']} / "
-              f"{r['utamp_plan']} |", flush=True)
+        row = (f"| {Path(p).stem} | {r['fd_expanded']} / {r['utamp_expanded']}{same} | "
+               f"{r['fd_evaluated']} / {r['utamp_evaluated']} | {r['fd_plan']} / "
+               f"{r['utamp_plan']} |")
+        lines.append(row)
+        print(row, flush=True)
+    if out is not None:
+        out.write_text("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

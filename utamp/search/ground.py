@@ -322,6 +322,7 @@ def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, 
     n_all = len(names)
     reached, ops_ok = _reachable_ops(pre, add, init_mask)
     unsolvable = goal_false or not bool(reached[goal].all())
+    counts = {"after_reachability": int(ops_ok.sum())}
     rows = np.flatnonzero(ops_ok)
     pre = csr_select_rows(*pre, rows)
     add = csr_select_rows(*add, rows)
@@ -349,6 +350,7 @@ def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, 
             break
         relevant = new
     rows = np.flatnonzero(useful)
+    counts["after_relevance"] = len(rows)
     pre = csr_select_rows(*pre, rows)
     add = csr_select_rows(*add, rows)
     dele = csr_select_rows(*dele, rows)
@@ -373,6 +375,7 @@ def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, 
             dele = csr_select_rows(*dele, rows)
             op_schema, op_args = op_schema[rows], op_args[rows]
 
+    counts["after_duplicates"] = len(op_schema)
     # renumber the relevant facts densely, keeping their order
     keep = np.flatnonzero(relevant)
     new_id = np.full(n_all, -1, dtype=np.int32)
@@ -384,4 +387,4 @@ def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, 
         pre_ptr=pre[0], pre_idx=new_id[pre[1]], add_ptr=add[0], add_idx=new_id[add[1]],
         del_ptr=dele[0], del_idx=new_id[dele[1]], op_schema=op_schema.astype(np.int32),
         op_args=op_args.astype(np.int32), schema_names=(), objects=(),
-        relaxed_unsolvable=unsolvable)
+        relaxed_unsolvable=unsolvable, stats={"pruning": counts})

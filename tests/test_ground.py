@@ -1,0 +1,128 @@
+"""Grounding: reachability, static and negative conditions, types, pruning, FD's op order."""
+
+from __future__ import annotations
+
+import pytest
+
+from utamp.search import solve
+from utamp.search.ground import ground
+from utamp.search.heuristic import relaxation_adds
+from utamp.search.pddl import load
+
+from .conftest import REFERENCE, assert_plan_valid
+
+
+def _ground(domain: str, problem: str):
+    return ground(*load(domain, problem))
+
+
+def test_reference_reachable_counts_match_fast_downward():
+    """Relaxed reachability finds FD's translator operators; pruning keeps at most as many."""
+    for name, fd_count in [("support", 138720), ("support_1grasp", 5704),
+                           ("hybrid_dinner_mini", 12944), ("container_nonmono", 144)]:
+        g = ground(*load(REFERENCE / "reference-domain.pddl", REFERENCE / f"{name}.pddl"))
+        assert g.n_ops <= fd_count, name
+        if name == "container_nonmono":  # FD's count is after its relevance analysis
+            assert g.stats["pruning"]["after_relevance"] == fd_count
+        elif name == "hybrid_dinner_mini":
+            # reachable also are clean/cook of tur1 and air, which FD's relevance analysis
+            # drops before counting; ours drops them too (after_relevance)
+            assert g.stats["reachable_actions"] == fd_count + 4
+            names = {g.op_name(i) for i in range(g.n_ops)}
+            assert not any(n.startswith(("(clean tur1", "(cook air")) for n in names)
+        else:
+            assert g.stats["reachable_actions"] == fd_count, name
+
+
+def test_duplicate_operators_are_merged():
+    g = ground(*load(REFERENCE / "reference-domain.pddl", REFERENCE / "container_nonmono.pddl"))
+    assert g.stats["pruning"]["after_relevance"] == 144
+    assert g.n_ops == 24  # the 3! orderings of Pick-space's free sides are one operator
+    sigs = {(tuple(g.op_facts(i)[0]), tuple(g.op_facts(i)[1]), tuple(g.op_facts(i)[2]))
+            for i in range(g.n_ops)}
+    assert len(sigs) == g.n_ops
+
+
+DOM = """(define (domain t) (:requirements :strips :typing :negative-preconditions :equality)
+  (:types box ball - thing  red - ball place)
+  (:constants home - place)
+  (:predicates (at ?x - thing ?p - place) (blocked ?p - place) (lit ?p - place)
+               (link ?a ?b - place))
+  (:action go :parameters (?x - (either box red) ?a ?b - place)
+    :precondition (and (at ?x ?a) (link ?a ?b) (not (blocked ?b)) (not (lit ?b))
+                       (not (= ?a ?b)))
+    :effect (and (at ?x ?b) (not (at ?x ?a))))
+  (:action light :parameters (?r - red ?p - place) :precondition (at ?r ?p)
+    :effect (lit ?p)))"""
+
+
+def test_types_either_constants_and_negative_conditions(tmp_path):
+    prob = """(define (problem q) (:domain t) (:objects r1 - red g1 - ball b1 - box p1 p2 - place)
+      (:init (at r1 home) (at g1 home) (at b1 p1) (link home p1) (link p1 p2) (link p1 home)
+             (link home home) (blocked p2))
+      (:goal (and (at r1 p1) (at b1 home) (not (lit home)))))"""
+    g = _ground(DOM, prob)
+    names = [g.op_name(i) for i in range(g.n_ops)]
+    assert not any(" g1 " in n for n in names), "g1 is a ball, not red: no either match"
+    assert not any(n.endswith("home home)") for n in names), "(not (= ?a ?b)) filters"
+    assert not any(" p2)" in n and n.startswith("(go") for n in names), "static blocked"
+    assert "(not (lit home))" in g.facts, "a fluent negative condition gets a complement"
+    assert not any(f.startswith("(not (blocked") for f in g.facts), "static: no complement"
+    res = solve(DOM, prob)
+    assert res.solved
+    assert_plan_valid(tmp_path, DOM, prob, res.plan)
+
+
+def test_goal_relevance_prunes_operators():
+    prob = """(define (problem q) (:domain t) (:objects r1 - red b1 - box p1 p2 - place)
+      (:init (at r1 home) (at b1 p1) (link home p1) (link p1 home) (link p2 p1))
+      (:goal (at b1 home)))"""
+    g = _ground(DOM, prob)
+    assert all("b1" in g.op_name(i) for i in range(g.n_ops)), "moving r1 is irrelevant"
+
+
+def test_operators_sorted_by_name_like_fast_downward():
+    g = ground(*load(REFERENCE / "reference-domain.pddl", REFERENCE / "hybrid_dinner_mini.pddl"))
+    names = [g.op_name(i) for i in range(g.n_ops)]
+    assert names == sorted(names)
+
+
+def test_relaxed_unsolvable_needs_no_search():
+    g = ground(*load(REFERENCE / "reference-domain.pddl", REFERENCE / "container_blocked.pddl"))
+    assert g.relaxed_unsolvable
+
+
+def test_static_goal_false_is_unsolvable():
+    prob = """(define (problem q) (:domain t) (:objects r1 - red p1 - place)
+      (:init (at r1 home)) (:goal (and (link home p1))))"""
+    assert solve(DOM, prob).status == "unsolvable"
+
+
+def test_case_insensitive_names(tmp_path):
+    dom = DOM.replace("(:action go", "(:ACTION Go").replace("(at ?x ?b)", "(AT ?X ?b)")
+    prob = """(DEFINE (PROBLEM q) (:DOMAIN T) (:OBJECTS R1 - Red P1 - PLACE)
+      (:INIT (at r1 HOME) (LINK home p1)) (:GOAL (At R1 P1)))"""
+    res = solve(dom, prob)
+    assert res.solved and res.plan == ["(go r1 home p1)"]
+    assert_plan_valid(tmp_path, dom, prob, res.plan)
+
+
+@pytest.mark.parametrize("npre_dominator", [0, 1])
+def test_dominated_unary_operators_dropped_from_the_relaxation(npre_dominator):
+    pre = "(a)" if npre_dominator else ""
+    dom = f"""(define (domain u) (:requirements :strips) (:predicates (a) (b) (c) (g) (h))
+      (:action small :parameters () :precondition (and {pre}) :effect (g))
+      (:action big :parameters () :precondition (and (a) (b)) :effect (and (g) (c)))
+      (:action last :parameters () :precondition (and (g) (c)) :effect (and (a)))
+      (:action again :parameters () :precondition (and (a) (b)) :effect (and (h) (g)))
+      (:action reset :parameters () :precondition (c) :effect (and (not (a)) (not (b)))))"""
+    prob = "(define (problem p) (:domain u) (:init (a) (b)) (:goal (and (g) (c) (a) (h))))"
+    g = _ground(dom, prob)
+    ptr, idx = relaxation_adds(g)
+    kept = {g.op_name(o): sorted(g.facts[f] for f in idx[ptr[o]:ptr[o + 1]])
+            for o in range(g.n_ops)}
+    # operators in name order: again, big, last, small ("reset" adds nothing: pruned)
+    assert kept["(small)"] == ["(g)"]
+    assert kept["(again)"] == ["(h)"], "its (g) is reached by small from fewer preconditions"
+    assert kept["(big)"] == ["(c)"], "its (g) repeats again's (g) exactly"
+    assert kept["(last)"] == ["(a)"]
