@@ -1,0 +1,70 @@
+"""The functional parts of a bounding box (paper, Tables "oph" and "ops").
+
+Object frame: ``front`` +x, ``back`` -x, ``left`` +y, ``right`` -y, ``on`` +z, ``under`` -z;
+``in`` is the inside. Sizes are the box's full extents (Δx, Δy, Δz) in metres.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import GeometryError
+
+SIDES = ("on", "under", "left", "right", "front", "back")
+PARTS = (*SIDES, "in")
+_NORMAL = {"front": (1, 0, 0), "back": (-1, 0, 0), "left": (0, 1, 0), "right": (0, -1, 0),
+           "on": (0, 0, 1), "under": (0, 0, -1), "in": (0, 0, 0)}
+_OPPOSITE = {"on": "under", "under": "on", "left": "right", "right": "left",
+             "front": "back", "back": "front"}
+
+
+def check_part(part: str, allow_in: bool = True) -> str:
+    ok = PARTS if allow_in else SIDES
+    if part not in ok:
+        raise GeometryError(f"unknown part {part!r}; expected one of {', '.join(ok)}")
+    return part
+
+
+def check_size(size, name: str = "size") -> np.ndarray:
+    s = np.asarray(size, dtype=float)
+    if s.shape != (3,):
+        raise GeometryError(f"{name} must have 3 components (Δx, Δy, Δz), got {s.shape}")
+    if not np.all(np.isfinite(s)):
+        raise GeometryError(f"{name} has NaN or infinite components: {s.tolist()}")
+    if np.any(s <= 0):
+        raise GeometryError(f"{name} must be positive in every axis, got {s.tolist()}")
+    return s
+
+
+def normal(part: str) -> np.ndarray:
+    """Outward unit normal of a side in the object frame (zero for ``in``)."""
+    return np.array(_NORMAL[check_part(part)], dtype=float)
+
+
+def axis(part: str) -> int:
+    """The frame axis a side is orthogonal to (0 x, 1 y, 2 z)."""
+    return int(np.flatnonzero(normal(check_part(part, allow_in=False)))[0])
+
+
+def opposite(part: str) -> str:
+    return _OPPOSITE[check_part(part, allow_in=False)]
+
+
+def part_from_normal(n, tol: float = 1e-6) -> str:
+    """The side whose normal is ``n`` (a unit axis vector), or GeometryError."""
+    n = np.asarray(n, dtype=float)
+    for p in SIDES:
+        if np.allclose(n, _NORMAL[p], atol=tol):
+            return p
+    raise GeometryError(f"{np.round(n, 6).tolist()} is not the normal of a box side")
+
+
+def centroid(part: str, size) -> np.ndarray:
+    """Centre of a side's face (Table oph): n * Δ / 2; the box centre for ``in``."""
+    return normal(part) * check_size(size) / 2.0
+
+
+def adjacent_space_center(part: str, size) -> np.ndarray:
+    """Centre of the space ``s-o-part`` next to a side (Table ops): n * Δ; same size as the
+    box and same orientation; for ``in`` the box itself."""
+    return normal(part) * check_size(size)

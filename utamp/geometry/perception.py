@@ -1,0 +1,130 @@
+"""Perception: boxes at sensed poses -> the object-centric facts of section III-E.
+
+- ``(oc p o1 o2)`` iff the centroid of o2 lies in the space ``s-o1-p`` next to side p of o1
+  (a box of o1's size, o1's orientation, centred n(p)·Δ1 away); ``(oc p o1 air)`` iff no
+  centroid does. Several centroids in one space: the nearest to its centre counts.
+- Objects whose centroid lies in a container space are *absorbed* by it: ``(oc in s o)`` and
+  no side facts of their own (that is how Place-space leaves them); ``(oc in s air)`` for an
+  empty space. Spaces relate only to spaces through their sides (their adjacency).
+- ``(base o p)``: the side whose centroid is nearest the robot base's centre.
+- ``(force o p)``: the side whose world normal points up (parallel to the reference support
+  normal, same direction). Spaces get ``(force s in)``.
+
+Objects may be rotated about z by any angle and tilted by multiples of π/2. A box tilted any
+other way has no side facing up: that is an explicit GeometryError naming the box, never a
+silently wrong fact (``tilt_tolerance_deg`` sets how far from upright counts as upright).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import GeometryError
+from .parts import SIDES, adjacent_space_center, centroid, check_size, normal
+from .pose import Pose, check_vector
+
+KINDS = ("object", "support", "space")
+
+
+@dataclass(frozen=True)
+class Box:
+    """A named bounding box at a pose. ``kind``: "object" (movable), "support" (a table part,
+    a plate, an appliance: holds objects, never moves) or "space" (a container region)."""
+
+    name: str
+    size: np.ndarray
+    pose: Pose
+    kind: str = "object"
+
+    def __post_init__(self):
+        if not self.name or not isinstance(self.name, str):
+            raise GeometryError(f"a box needs a non-empty name, got {self.name!r}")
+        object.__setattr__(self, "size", check_size(self.size, f"size of {self.name}"))
+        if self.kind not in KINDS:
+            raise GeometryError(f"{self.name}: kind must be one of {', '.join(KINDS)}, "
+                                f"got {self.kind!r}")
+
+    def contains(self, point, local_center=None, eps: float = 1e-9) -> bool:
+        """Is ``point`` inside this box, or inside the box of the same size and orientation
+        centred at ``local_center`` (in this box's frame)?"""
+        c = np.zeros(3) if local_center is None else local_center
+        local = self.pose.rotation.T @ (np.asarray(point, dtype=float) - self.pose.position) - c
+        return bool(np.all(np.abs(local) <= self.size / 2.0 + eps))
+
+
+@dataclass
+class Percept:
+    facts: set[tuple[str, ...]] = field(default_factory=set)
+    absorbed: dict[str, str] = field(default_factory=dict)  # object -> its space
+
+    def pddl(self) -> list[str]:
+        return sorted("(" + " ".join(f) + ")" for f in self.facts)
+
+
+def _occupant(space_of: Box, side: str, candidates: list[Box]) -> str:
+    center_local = adjacent_space_center(side, space_of.size)
+    center = space_of.pose.apply(center_local)
+    inside = [b for b in candidates if b.name != space_of.name
+              and space_of.contains(b.pose.position, center_local)]
+    if not inside:
+        return "air"
+    return min(inside, key=lambda b: (float(np.linalg.norm(b.pose.position - center)),
+                                      b.name)).name
+
+
+def up_side_of(box: Box, up: np.ndarray, tol_deg: float) -> str:
+    cos_tol = np.cos(np.radians(tol_deg))
+    for p in SIDES:
+        if float((box.pose.rotation @ normal(p)) @ up) >= cos_tol:
+            return p
+    zs = box.pose.rotation.T @ up
+    raise GeometryError(
+        f"{box.name} is tilted: no side faces up within {tol_deg}° (up in its frame: "
+        f"{np.round(zs, 3).tolist()}); only rotations about z and tilts by multiples of "
+        "π/2 can be perceived")
+
+
+def base_side_of(box: Box, robot_base: np.ndarray) -> str:
+    d = [(float(np.linalg.norm(box.pose.apply(centroid(p, box.size)) - robot_base)), i)
+         for i, p in enumerate(SIDES)]
+    return SIDES[min(d)[1]]
+
+
+def perceive(boxes: list[Box], robot_base, up=(0.0, 0.0, 1.0),
+             tilt_tolerance_deg: float = 1.0) -> Percept:
+    """The facts the scene's boxes make true (see the module docstring)."""
+    robot_base = check_vector(robot_base, "robot base")
+    up = check_vector(up, "up")
+    if np.linalg.norm(up) == 0:
+        raise GeometryError("up must not be the zero vector")
+    up = up / np.linalg.norm(up)
+    names = [b.name for b in boxes]
+    if len(set(names)) != len(names):
+        dup = sorted({n for n in names if names.count(n) > 1})
+        raise GeometryError(f"duplicate box names: {', '.join(dup)}")
+    if "air" in names or "hand" in names:
+        raise GeometryError("'air' and 'hand' are reserved names")
+    spaces = [b for b in boxes if b.kind == "space"]
+    things = [b for b in boxes if b.kind != "space"]
+    out = Percept()
+    for s in spaces:
+        inside = [b for b in boxes if b.kind == "object" and s.contains(b.pose.position)]
+        if len(inside) > 1:
+            raise GeometryError(f"space {s.name} holds several objects: "
+                                f"{', '.join(sorted(b.name for b in inside))}")
+        if inside:
+            out.absorbed[inside[0].name] = s.name
+        out.facts.add(("oc", "in", s.name, inside[0].name if inside else "air"))
+        out.facts.add(("force", s.name, "in"))
+        out.facts.add(("base", s.name, base_side_of(s, robot_base)))
+        for p in SIDES:
+            out.facts.add(("oc", p, s.name, _occupant(s, p, spaces)))
+    visible = [b for b in things if b.name not in out.absorbed]
+    for b in visible:
+        out.facts.add(("force", b.name, up_side_of(b, up, tilt_tolerance_deg)))
+        out.facts.add(("base", b.name, base_side_of(b, robot_base)))
+        for p in SIDES:
+            out.facts.add(("oc", p, b.name, _occupant(b, p, visible)))
+    return out

@@ -1,0 +1,86 @@
+"""Dynamic tabletop parts: object-sized support boxes generated on a table.
+
+A table is a large support; the U-TAMP actions need supports the size of what they hold
+(perception relates an object to the box whose adjacent space holds its centroid). So the
+table top is divided into parts: one beneath every object standing on the table (the object's size
+and orientation, mirrored below the surface), then as many as fit in the free room, on a
+grid, neither overlapping an object's footprint nor another part, and inside the table;
+those have the size ``part_size`` (by default the largest object's). Every part's top face
+lies in the table's surface. Names are stable: ``{prefix}1..`` for the parts under
+objects, in object-name order, then the free ones in grid order from the table's -x, -y
+corner.
+
+The paper's Task 2 relies on this: ``table1..3`` at the glasses' initial places.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import GeometryError
+from .parts import check_size
+from .perception import Box
+from .pose import Pose
+
+
+def _footprint(box: Box) -> np.ndarray:
+    """Axis-aligned 2D bounds (xmin, ymin, xmax, ymax) of the box's footprint."""
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    pts = box.pose.apply(corners * box.size / 2.0)
+    return np.array([pts[:, 0].min(), pts[:, 1].min(), pts[:, 0].max(), pts[:, 1].max()])
+
+
+def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
+    return bool(a[0] < b[2] + margin and b[0] < a[2] + margin and
+                a[1] < b[3] + margin and b[1] < a[3] + margin)
+
+
+def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str = "table",
+                   margin: float = 0.0, free_room: bool = True, tol: float = 1e-6
+                   ) -> list[Box]:
+    """Support boxes for ``table`` (axis-aligned; yaw of the table not supported)."""
+    if not np.allclose(table.pose.rotation, np.eye(3), atol=1e-9):
+        raise GeometryError(f"{table.name}: tabletop parts need an axis-aligned table")
+    top = table.pose.position[2] + table.size[2] / 2.0
+    tx0, ty0 = table.pose.position[:2] - table.size[:2] / 2.0
+    tx1, ty1 = table.pose.position[:2] + table.size[:2] / 2.0
+    standing = []
+    for o in objects:
+        lo = o.pose.apply(np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1)
+                                    for sz in (-1, 1)]) * o.size / 2.0)[:, 2].min()
+        fp = _footprint(o)
+        inside = fp[0] >= tx0 - tol and fp[1] >= ty0 - tol and fp[2] <= tx1 + tol and \
+            fp[3] <= ty1 + tol
+        if abs(lo - top) <= 1e-4 and inside:
+            standing.append(o)
+    if part_size is None:
+        if not objects:
+            raise GeometryError("part_size is needed when there are no objects")
+        part_size = np.max([o.size for o in objects], axis=0)
+    ps = check_size(part_size, "part_size")
+    parts: list[Box] = []
+    taken = [_footprint(o) for o in objects]
+    for o in sorted(standing, key=lambda b: b.name):
+        # the object's own footprint, height and yaw: it rests on the part face to face, and
+        # each centroid lies at the centre of the other's adjacent space
+        up_axis = int(np.argmax(np.abs(o.pose.rotation.T @ np.array([0.0, 0.0, 1.0]))))
+        height = o.size[up_axis]
+        center = np.array([o.pose.position[0], o.pose.position[1], top - height / 2.0])
+        parts.append(Box(f"{prefix}{len(parts) + 1}", o.size.copy(),
+                         Pose(center, o.pose.rotation), "support"))
+    if free_room:
+        taken += [_footprint(p) for p in parts]
+        nx = int(np.floor((tx1 - tx0 + margin) / (ps[0] + margin) + 1e-9))
+        ny = int(np.floor((ty1 - ty0 + margin) / (ps[1] + margin) + 1e-9))
+        for i in range(nx):
+            for j in range(ny):
+                cx = tx0 + ps[0] / 2.0 + i * (ps[0] + margin)
+                cy = ty0 + ps[1] / 2.0 + j * (ps[1] + margin)
+                fp = np.array([cx - ps[0] / 2, cy - ps[1] / 2, cx + ps[0] / 2, cy + ps[1] / 2])
+                if any(_overlap(fp, t, margin - 1e-9) for t in taken):
+                    continue
+                b = Box(f"{prefix}{len(parts) + 1}", ps.copy(),
+                        Pose(np.array([cx, cy, top - ps[2] / 2.0]), np.eye(3)), "support")
+                parts.append(b)
+                taken.append(fp)
+    return parts
