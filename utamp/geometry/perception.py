@@ -63,15 +63,28 @@ class Percept:
         return sorted("(" + " ".join(f) + ")" for f in self.facts)
 
 
-def _occupant(space_of: Box, side: str, candidates: list[Box]) -> str:
-    center_local = adjacent_space_center(side, space_of.size)
-    center = space_of.pose.apply(center_local)
-    inside = [b for b in candidates if b.name != space_of.name
-              and space_of.contains(b.pose.position, center_local)]
-    if not inside:
-        return "air"
-    return min(inside, key=lambda b: (float(np.linalg.norm(b.pose.position - center)),
-                                      b.name)).name
+def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str]:
+    """For each side of ``box`` (SIDES order): the candidate whose centroid lies in the
+    adjacent space nearest its centre, or "air". Vectorised over sides and candidates."""
+    if not candidates:
+        return ["air"] * len(SIDES)
+    local = (centers - box.pose.position) @ box.pose.rotation        # (n, 3) in box frame
+    offs = np.array([adjacent_space_center(p, box.size) for p in SIDES])  # (6, 3) centres
+    rel = local[None, :, :] - offs[:, None, :]                       # (6, n, 3)
+    inside = np.all(np.abs(rel) <= box.size / 2.0 + 1e-9, axis=2)    # (6, n)
+    names = [c.name for c in candidates]
+    own = np.array([n == box.name for n in names])
+    inside[:, own] = False
+    dist = np.linalg.norm(rel, axis=2)
+    out = []
+    for k in range(len(SIDES)):
+        idx = np.flatnonzero(inside[k])
+        if len(idx) == 0:
+            out.append("air")
+        else:
+            best = min(idx, key=lambda i, k=k: (float(dist[k, i]), names[i]))
+            out.append(names[best])
+    return out
 
 
 def up_side_of(box: Box, up: np.ndarray, tol_deg: float) -> str:
@@ -119,12 +132,15 @@ def perceive(boxes: list[Box], robot_base, up=(0.0, 0.0, 1.0),
         out.facts.add(("oc", "in", s.name, inside[0].name if inside else "air"))
         out.facts.add(("force", s.name, "in"))
         out.facts.add(("base", s.name, base_side_of(s, robot_base)))
-        for p in SIDES:
-            out.facts.add(("oc", p, s.name, _occupant(s, p, spaces)))
+    space_centers = np.array([s.pose.position for s in spaces]).reshape(-1, 3)
+    for s in spaces:
+        for p, o in zip(SIDES, _occupants(s, spaces, space_centers), strict=True):
+            out.facts.add(("oc", p, s.name, o))
     visible = [b for b in things if b.name not in out.absorbed]
+    centers = np.array([b.pose.position for b in visible]).reshape(-1, 3)
     for b in visible:
         out.facts.add(("force", b.name, up_side_of(b, up, tilt_tolerance_deg)))
         out.facts.add(("base", b.name, base_side_of(b, robot_base)))
-        for p in SIDES:
-            out.facts.add(("oc", p, b.name, _occupant(b, p, visible)))
+        for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
+            out.facts.add(("oc", p, b.name, o))
     return out
