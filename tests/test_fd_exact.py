@@ -12,13 +12,32 @@ from pathlib import Path
 import pytest
 
 from utamp.cli import main
+from utamp.search import classic
 from utamp.search.errors import PDDLError
 from utamp.search.lazy_search import lazy_gbfs
 from utamp.search.sas import read_sas
 
+from .conftest import REFERENCE, assert_plan_valid
+
 DIR = Path(__file__).parent / "data" / "fd-sas"
 EXPECTED = {k: v for k, v in json.loads((DIR / "expected.json").read_text()).items()
             if not k.startswith("_")}
+
+
+# the PDDL each SAS file was translated from (the generators are deterministic)
+SOURCES = {
+    "logistics-12": ("logistics", lambda: classic.logistics(4, 2, 12, 2, 3)),
+    "blocksworld-14": ("blocksworld", lambda: classic.blocksworld(14, 1)),
+    "visitall-7": ("visitall", lambda: classic.visitall(7, 7, 2, 0.1, 4)),
+    "gripper-20": ("gripper", lambda: classic.gripper(20)),
+}
+
+
+def _pddl(name: str):
+    if name in SOURCES:
+        dom, gen = SOURCES[name]
+        return classic.domain_text(dom), gen()
+    return REFERENCE / "reference-domain.pddl", REFERENCE / f"{name}.pddl"
 
 
 def _file(name: str) -> Path:
@@ -27,13 +46,15 @@ def _file(name: str) -> Path:
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_same_expansions_as_fast_downward(name):
+def test_same_expansions_as_fast_downward(tmp_path, name):
     task = read_sas(_file(name))
     res = lazy_gbfs(task)
     assert res.status == "solved"
     exp = EXPECTED[name]
     assert (res.stats["expanded"], res.stats["evaluated"], len(res.plan)) == (
         exp["expanded"], exp["evaluated"], exp["plan_length"])
+    # the plan, in PDDL action names, is valid for the task FD translated
+    assert_plan_valid(tmp_path, *_pddl(name), [task.op_name(o) for o in res.plan])
 
 
 def test_plan_replays_on_the_sas_task():
