@@ -99,6 +99,21 @@ def measure_startup() -> dict:
     return out
 
 
+def measure_geometry() -> dict:
+    """Perception of the 50-object scene and generation of the static tables (medians)."""
+    import timeit
+
+    import test_geometry_bench as G
+
+    from utamp.geometry import perceive
+    boxes = G.scene_50()
+    per = timeit.repeat(lambda: perceive(boxes, G.BASE), number=1, repeat=25)
+    tab = timeit.repeat(G._tables, number=10, repeat=15)
+    return dict(perceive_50_s=statistics.median(per),
+                static_tables_s=statistics.median(tab) / 10,
+                n_boxes=len(boxes), n_objects=sum(b.kind == "object" for b in boxes))
+
+
 def machine() -> dict:
     try:
         lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
@@ -146,7 +161,8 @@ def run(args) -> dict:
               f"cli {row['utamp_cli']['wall_s']:.3f}s | FD {f['status']:10s} "
               f"{(f['wall_s'] or 0):.3f}s | pyperplan {p['status']} "
               f"{(p['wall_s'] or 0):.2f}s", file=sys.stderr, flush=True)
-    return dict(machine=machine(), startup=measure_startup(), results=results,
+    return dict(machine=machine(), startup=measure_startup(), geometry=measure_geometry(),
+                results=results,
                 repeats=args.repeats, limit_s=args.limit, pyperplan_limit_s=args.pyperplan_limit)
 
 
@@ -170,7 +186,7 @@ def _gmean(xs):
 
 def report(data: dict) -> str:
     m, st, rows = data["machine"], data["startup"], data["results"]
-    L = ["# Benchmarks", "",
+    L = ["# Benchmarks", "", "![wall time per task](benchmarks.png)", "",
          "Regenerate with `python3 bench/run_bench.py` (needs `pip install -e \".[bench,dev]\"`).",
          "Contenders run interleaved, task by task, on one machine; times are medians of "
          f"{data['repeats']} runs (one run where a contender needs more than 20 s). Every plan "
@@ -222,6 +238,14 @@ def report(data: dict) -> str:
                "{:.1f}×"),
             f"{_f(u.get('evals_per_s'), '{:,.0f}')} / {_f(fd_eps, '{:,.0f}')}",
         ]) + " |")
+    if "geometry" in data:
+        g = data["geometry"]
+        L += ["", "## Geometry", "",
+              "| what | time |", "|---|---|",
+              f"| `perceive` on a scene of {g['n_objects']} objects ({g['n_boxes']} boxes with "
+              f"their tabletop parts; target < 50 ms) | {g['perceive_50_s'] * 1000:.1f} ms |",
+              f"| generating the static tables (isopposite, base2base, free parts of grasps) | "
+              f"{g['static_tables_s'] * 1e6:.0f} µs |"]
     L += ["", "## Summary against the targets", ""]
     both = [r for r in rows if r["fd"]["status"] in ("solved", "unsolvable")
             and r["utamp"]["status"] == r["fd"]["status"]]
@@ -274,13 +298,27 @@ def main() -> None:
     ap.add_argument("--limit", type=float, default=300.0, help="seconds per run (utamp, FD)")
     ap.add_argument("--pyperplan-limit", type=float, default=120.0)
     ap.add_argument("--out", default=str(ROOT / "docs" / "benchmarks.md"))
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite the report and plot from the JSON of the last run")
     args = ap.parse_args()
-    data = run(args)
     out = Path(args.out)
+    if args.report_only:
+        data = json.loads(out.with_suffix(".json").read_text())
+        if "geometry" not in data:
+            data["geometry"] = measure_geometry()
+    else:
+        data = run(args)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".json").write_text(json.dumps(data, indent=1, default=float))
     out.write_text(report(data))
     print(f"wrote {out}", file=sys.stderr)
+    try:
+        import plot
+        plot.plot(data, out.with_suffix(".png"))
+        print(f"wrote {out.with_suffix('.png')}", file=sys.stderr)
+    except ImportError:
+        print("matplotlib not installed: no plot (pip install -e \".[bench]\")",
+              file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -85,7 +85,8 @@ def test_memory_limit_ends_search_cleanly():
     dom, prob = domain_text("visitall"), visitall(9, 9, 1, 0.0, 0)
     res = solve(dom, prob, heuristic="blind", memory_limit_mb=2)
     assert res.status == "memory"
-    assert res.stats["search_bytes"] > 2 * 2**20
+    assert res.stats["search_bytes"] <= 2 * 2**20, "the limit is checked before growing"
+    assert res.stats["expanded"] > 1000
 
 
 def test_goal_true_initially_gives_empty_plan(tmp_path):

@@ -276,6 +276,18 @@ class _Arrays:
     def nbytes(self) -> int:
         return sum(a.nbytes for a in vars(self).values() if isinstance(a, np.ndarray))
 
+    def growth_bytes(self, status: int) -> int:
+        """Extra bytes the growth answering ``status`` allocates (checked before it does)."""
+        if status == NEED_STATES:
+            return sum(getattr(self, n).nbytes for n in ("states", "st_parent", "st_op", "st_h"))
+        if status == NEED_TABLE:
+            return 2 * self.table.nbytes
+        if status == NEED_ENTRIES:
+            return self.e_state.nbytes + self.e_op.nbytes + self.e_next.nbytes
+        if status == NEED_KEYS:
+            return self.head.nbytes + self.tail.nbytes
+        return 0
+
     def grow_states(self) -> None:
         cap = self.states.shape[0]
         self.states = np.concatenate([self.states, np.zeros_like(self.states)])
@@ -302,8 +314,9 @@ class _Arrays:
             setattr(self, name, b)
 
 
-def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays) -> dict:
+def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays, setup_s: float = 0.0) -> dict:
     return dict(expanded=int(sc[SC_EXPANDED]), evaluated=int(sc[SC_EVALUATED]),
+                setup_s=setup_s,
                 generated=int(sc[SC_GENERATED]), dead_ends=int(sc[SC_DEAD]),
                 registered=int(sc[SC_NSTATES]), evaluations=int(sc[SC_EVALS]),
                 search_s=search_s,
@@ -317,6 +330,7 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     """Search ``task``; the time and memory limits end it cleanly with that status."""
     if heuristic not in H.HEURISTICS:
         raise ValueError(f"unknown heuristic {heuristic!r}; choose from {sorted(H.HEURISTICS)}")
+    t_setup = time.perf_counter()
     kind = H.HEURISTICS[heuristic]
     use_pref = bool(preferred) and kind != H.H_BLIND
     T = H.make_kernel_task(task)
@@ -333,6 +347,7 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     init_words = H.pack_state(task.init, task.n_facts)
     limit_bytes = None if memory_limit_mb is None else memory_limit_mb * 2**20
     t0 = time.perf_counter()
+    setup_s = t0 - t_setup  # kernel arrays, dominance pruning: not search time (as in FD)
     budget = 64
     while True:
         c0 = time.perf_counter()
@@ -345,6 +360,8 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
                 h, ex, ev, _ = (int(x) for x in events[k])
                 print(f"[t={now - t0:.3f}s] new best h={h}: expanded {ex}, evaluated {ev}",
                       file=sys.stderr)
+        if limit_bytes is not None and A.nbytes() + A.growth_bytes(status) > limit_bytes:
+            return SearchOutcome("memory", [], _stats(sc, now - t0, A, setup_s))
         if status == BUDGET:
             if now - c0 < 0.05:
                 budget = min(budget * 2, 1 << 20)
@@ -360,17 +377,15 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
             sc[SC_MIN1] = min(sc[SC_MIN1], A.head.shape[1])
         elif status in (SOLVED, EXHAUSTED):
             break
-        if limit_bytes is not None and A.nbytes() > limit_bytes:
-            return SearchOutcome("memory", [], _stats(sc, now - t0, A))
-        if time_limit is not None and now - t0 > time_limit:
-            return SearchOutcome("timeout", [], _stats(sc, now - t0, A))
+        if time_limit is not None and now - t_setup > time_limit:
+            return SearchOutcome("timeout", [], _stats(sc, now - t0, A, setup_s))
         if progress and status == BUDGET and now - t0 > 1.0:
             ev = int(sc[SC_EVALS])
             print(f"[t={now - t0:.3f}s] expanded {int(sc[SC_EXPANDED])}, evaluated {ev} "
                   f"({ev / (now - t0):,.0f}/s), best h={int(sc[SC_BEST_H])}",
                   file=sys.stderr)
     elapsed = time.perf_counter() - t0
-    stats = _stats(sc, elapsed, A)
+    stats = _stats(sc, elapsed, A, setup_s)
     if status == EXHAUSTED:
         return SearchOutcome("unsolvable", [], stats)
     plan: list[int] = []
