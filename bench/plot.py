@@ -43,9 +43,10 @@ def plot(data: dict, out: Path) -> None:
     ax.set_xticklabels(names, rotation=60, ha="right", fontsize=8)
     ax.grid(axis="y", which="both", alpha=0.3)
     m = data["machine"]
-    ax.set_title(f"utamp vs Fast Downward vs pyperplan — {m['cpu']}, {m['cores']} cores, "
-                 f"{m['date']} (missing bar: unsupported input)", fontsize=9)
-    ax.legend(fontsize=8, ncol=3, loc="upper left")
+    fig.suptitle(f"utamp vs Fast Downward vs pyperplan — {m['cpu']}, {m['cores']} cores, "
+                 f"{m['date']} (no bar: input unsupported)", fontsize=9)
+    ax.legend(fontsize=8, ncol=5, loc="lower center", bbox_to_anchor=(0.5, 1.06),
+              frameon=False)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -82,6 +82,15 @@ def test_spaces_absorb_objects_and_know_their_neighbours():
     assert not any(x[0] == "oc" and x[2] == "b" for x in f), "absorbed: no side facts"
 
 
+def test_perceive_accepts_a_scene_object():
+    from types import SimpleNamespace
+    b = block("b", 0, 0)
+    scene = SimpleNamespace(boxes=[b], robot_base=BASE)
+    assert perceive(scene).facts == perceive([b], BASE).facts
+    with pytest.raises(GeometryError, match="robot base"):
+        perceive([b])
+
+
 def test_bad_scenes():
     with pytest.raises(GeometryError, match="duplicate box names: a"):
         perceive([block("a", 0, 0), block("a", 1, 1)], BASE)

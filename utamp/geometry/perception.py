@@ -105,9 +105,21 @@ def base_side_of(box: Box, robot_base: np.ndarray) -> str:
     return SIDES[min(d)[1]]
 
 
-def perceive(boxes: list[Box], robot_base, up=(0.0, 0.0, 1.0),
+def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
              tilt_tolerance_deg: float = 1.0) -> Percept:
-    """The facts the scene's boxes make true (see the module docstring)."""
+    """The facts the scene's boxes make true (see the module docstring).
+
+    ``scene`` is a list of :class:`Box` (then ``robot_base`` is required), or any object
+    with ``boxes`` and ``robot_base`` attributes (and optionally ``up``), such as a scene.
+    """
+    if hasattr(scene, "boxes"):
+        boxes = list(scene.boxes)
+        robot_base = scene.robot_base if robot_base is None else robot_base
+        up = getattr(scene, "up", up)
+    else:
+        boxes = list(scene)
+    if robot_base is None:
+        raise GeometryError("perceive needs the robot base's position")
     robot_base = check_vector(robot_base, "robot base")
     up = check_vector(up, "up")
     if np.linalg.norm(up) == 0:
