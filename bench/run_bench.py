@@ -245,7 +245,7 @@ def report(data: dict) -> str:
               f"| `perceive` on a scene of {g['n_objects']} objects ({g['n_boxes']} boxes with "
               f"their tabletop parts; target < 50 ms) | {g['perceive_50_s'] * 1000:.1f} ms |",
               f"| generating the static tables (isopposite, base2base, free parts of grasps) | "
-              f"{g['static_tables_s'] * 1e6:.0f} µs |"]
+              f"{g['static_tables_s'] * 1000:.1f} ms |"]
     L += ["", "## Summary against the targets", ""]
     both = [r for r in rows if r["fd"]["status"] in ("solved", "unsolvable")
             and r["utamp"]["status"] == r["fd"]["status"]]
