@@ -104,3 +104,40 @@ def test_stats_fields():
                 "ground_actions", "facts"):
         assert key in res.stats
     assert res.stats["expanded"] >= len(res.plan)
+
+
+def _chain(n: int, goal_all: bool) -> tuple[str, str]:
+    """f0 -> f1 -> ... -> fn: one operator per link."""
+    preds = " ".join(f"(f{i})" for i in range(n + 1))
+    acts = "\n".join(f"(:action s{i} :parameters () :precondition (f{i}) :effect (f{i + 1}))"
+                     for i in range(n))
+    dom = f"(define (domain chain) (:requirements :strips) (:predicates {preds})\n{acts})"
+    goal = " ".join(f"(f{i})" for i in range(1, n + 1)) if goal_all else f"(f{n})"
+    prob = f"(define (problem c) (:domain chain) (:init (f0)) (:goal (and {goal})))"
+    return dom, prob
+
+
+def test_large_costs_use_the_heap_and_grow_the_open_lists(tmp_path):
+    """h_add = 1 + 2 + ... + 100 = 5050: beyond the 4096 buckets (heap) and beyond the
+    open lists' initial key range (n_ops + 2), which must grow."""
+    from utamp.search.ground import ground
+    from utamp.search.heuristic import evaluate_facts
+    from utamp.search.pddl import load
+    dom, prob = _chain(100, goal_all=True)
+    g = ground(*load(dom, prob))
+    h_add, _ = evaluate_facts(g, g.init, "add")
+    h_ff, _ = evaluate_facts(g, g.init, "ff")
+    assert (h_add, h_ff) == (5050, 100)
+    res = solve(dom, prob, heuristic="add")
+    assert res.solved and len(res.plan) == 100
+    assert_plan_valid(tmp_path, dom, prob, res.plan)
+
+
+def test_long_chain_h_beyond_buckets():
+    from utamp.search.ground import ground
+    from utamp.search.heuristic import evaluate_facts
+    from utamp.search.pddl import load
+    dom, prob = _chain(4200, goal_all=False)
+    g = ground(*load(dom, prob))
+    assert evaluate_facts(g, g.init, "add")[0] == 4200
+    assert evaluate_facts(g, g.init, "ff")[0] == 4200
