@@ -37,6 +37,7 @@ def test_json_output(tmp_path, capsys):
     assert main(["plan", str(d), str(p), "--json", "--quiet"]) == 0
     obj = json.loads(capsys.readouterr().out)
     assert obj["status"] == "solved" and obj["plan_length"] == len(obj["plan"])
+    assert_plan_valid(tmp_path, d, p, obj["plan"])
     for key in ("expanded", "evaluated", "ground_actions", "search_s", "parse_s", "ground_s"):
         assert key in obj["stats"]
 
@@ -44,7 +45,9 @@ def test_json_output(tmp_path, capsys):
 def test_quiet_prints_no_progress(tmp_path, capsys):
     d, p = _files(tmp_path)
     assert main(["plan", str(d), str(p), "--quiet"]) == 0
-    assert capsys.readouterr().err == ""
+    cap = capsys.readouterr()
+    assert cap.err == ""
+    assert_plan_valid(tmp_path, d, p, cap.out.strip().splitlines()[:-1])
 
 
 def test_unsolvable_exit_11(capsys):
@@ -89,8 +92,11 @@ def test_usage_errors_exit_2(capsys):
     assert main(["plan", "--example", "nosuchdomain"]) == 2
 
 
-def test_example_runs_as_a_process():
+def test_example_runs_as_a_process(tmp_path):
+    from utamp.search.classic import gripper
     out = subprocess.run([sys.executable, "-m", "utamp.cli", "plan", "--example",
                           "gripper:4", "--quiet"], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert "(drop " in out.stdout
+    assert_plan_valid(tmp_path, domain_text("gripper"), gripper(4, 0),
+                      out.stdout.strip().splitlines()[:-1])

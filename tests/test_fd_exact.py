@@ -70,10 +70,11 @@ def test_plan_replays_on_the_sas_task():
     assert set(task.goal.tolist()) <= state
 
 
-def test_cli_plans_sas_files(capsys):
+def test_cli_plans_sas_files(tmp_path, capsys):
     assert main(["plan", "--sas", str(_file("gripper-20")), "--quiet"]) == 0
     out = capsys.readouterr().out.strip().splitlines()
     assert len(out) == 78 and out[0].startswith("(") and out[-1].startswith("; cost = 77")
+    assert_plan_valid(tmp_path, *_pddl("gripper-20"), out[:-1])
 
 
 def test_malformed_sas_is_an_input_error(tmp_path):

@@ -8,6 +8,8 @@ import pytest
 
 from utamp.cli import main
 
+from .conftest import assert_plan_valid
+
 DOMAIN = """(define (domain d)
   (:requirements :strips :typing)
   (:types block)
@@ -41,7 +43,9 @@ def test_good_input_plans(tmp_path, capsys):
     d.write_text(DOMAIN)
     p.write_text(PROBLEM)
     assert main(["plan", str(d), str(p), "--quiet"]) == 0
-    assert "(move a b)" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "(move a b)" in out
+    assert_plan_valid(tmp_path, d, p, out.strip().splitlines()[:-1])
 
 
 def _where(err, name, line, col):
@@ -166,6 +170,9 @@ def test_missing_requirement_is_a_warning_not_silence(tmp_path, capsys):
     (tmp_path / "d.pddl").write_text(dom)
     (tmp_path / "p.pddl").write_text(PROBLEM)
     code = main(["plan", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"), "--quiet"])
-    err = capsys.readouterr().err
+    cap = capsys.readouterr()
+    err = cap.err
     assert code == 0
+    assert_plan_valid(tmp_path, tmp_path / "d.pddl", tmp_path / "p.pddl",
+                      cap.out.strip().splitlines()[:-1])
     assert "warning: negative condition but :requirements lacks :negative-preconditions" in err

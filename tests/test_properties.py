@@ -37,6 +37,9 @@ def test_no_preferred_and_add_heuristic_agree_on_solvability(task):
     for kw in ({"preferred": False}, {"heuristic": "add"}, {"heuristic": "blind"}):
         res = solve(task.domain, task.problem, **kw)
         assert res.solved == solvable, kw
+        if res.solved:
+            with tempfile.TemporaryDirectory() as tmp:
+                assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
 
 
 def _state_facts(g, state: frozenset) -> list[int]:

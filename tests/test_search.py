@@ -68,10 +68,11 @@ def test_unsolvable_by_exhausted_search():
     assert "exhausted" in res.stats["reason"]
 
 
-def test_same_plan_every_run():
+def test_same_plan_every_run(tmp_path):
     dom, prob = domain_text("logistics"), logistics(3, 2, 6, 1, 11)
     plans = {tuple(solve(dom, prob).plan) for _ in range(3)}
     assert len(plans) == 1
+    assert_plan_valid(tmp_path, dom, prob, list(plans.pop()))
 
 
 def test_time_limit_ends_search_cleanly():
@@ -98,8 +99,9 @@ def test_goal_true_initially_gives_empty_plan(tmp_path):
     assert_plan_valid(tmp_path, dom, prob, res.plan)
 
 
-def test_stats_fields():
+def test_stats_fields(tmp_path):
     res = solve(domain_text("gripper"), gripper(3))
+    assert_plan_valid(tmp_path, domain_text("gripper"), gripper(3), res.plan)
     for key in ("parse_s", "ground_s", "search_s", "expanded", "evaluated", "generated",
                 "ground_actions", "facts"):
         assert key in res.stats
