@@ -109,6 +109,59 @@ def cmd_validate(args) -> int:
     return E.EXIT_PLAN_INVALID
 
 
+def _scene_task(name: str):
+    from .domains.problem import utamp_task
+    from .geometry import GeometryError
+    from .scene import SceneError, load_scene, scene_path
+    path = scene_path(name)
+    scene = load_scene(path)
+    try:
+        return scene, utamp_task(scene)
+    except (GeometryError, ValueError) as exc:  # e.g. a tilted box perception cannot read
+        raise SceneError(str(path), "", str(exc)) from None
+
+
+def cmd_solve(args) -> int:
+    from .domains.problem import paper_notation
+    from .search import solve
+    t0 = time.perf_counter()
+    scene, task = _scene_task(args.scene)
+    t1 = time.perf_counter()
+    res = solve(task.domain, task.problem, time_limit=args.time_limit,
+                progress=not args.quiet)
+    wall = time.perf_counter() - t0
+    if res.solved:
+        sys.stdout.write(res.plan_text())
+    if args.json:
+        stats = {k: (float(v) if hasattr(v, "item") else v) for k, v in res.stats.items()}
+        _write_atomic(args.json, json.dumps(
+            {"scene": scene.name, "status": res.status, "plan": res.plan,
+             "paper_notation": [paper_notation(s) for s in res.plan],
+             "perceive_s": t1 - t0, "stats": stats, "wall_s": wall}, indent=1) + "\n")
+    if not args.quiet:
+        s = res.stats
+        print("\n".join([
+            f"scene: {scene.name} ({scene.task.mode}): {scene.description}",
+            f"status: {res.status}" + (f" ({s['reason']})" if "reason" in s else ""),
+            "plan (paper notation): " + " ".join(paper_notation(x) for x in res.plan),
+            f"plan length: {len(res.plan)}",
+            f"ground: {s['facts']} facts, {s['ground_actions']} actions",
+            f"time: perceive+PDDL {t1 - t0:.3f}s, parse {s['parse_s']:.3f}s, ground "
+            f"{s['ground_s']:.3f}s, search {s.get('search_s', 0.0):.3f}s, "
+            f"numba load {s.get('jit_s', 0.0):.3f}s, total {wall:.3f}s"]), file=sys.stderr)
+    return STATUS_EXIT[res.status]
+
+
+def cmd_export(args) -> int:
+    scene, task = _scene_task(args.scene)
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    _write_atomic(str(out / "domain.pddl"), task.domain)
+    _write_atomic(str(out / "problem.pddl"), task.problem)
+    print(f"wrote {out / 'domain.pddl'} and {out / 'problem.pddl'} ({scene.name})")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="utamp", description="Unified task and motion planning.")
     sub = ap.add_subparsers(dest="verb", required=True)
@@ -134,6 +187,16 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("problem")
     v.add_argument("plan")
     v.set_defaults(func=cmd_validate)
+    so = sub.add_parser("solve", help="perceive a scene, plan its task (U-TAMP)")
+    so.add_argument("scene", help="a scene file (.toml) or a shipped scene's name")
+    so.add_argument("--json", metavar="FILE", help="write plan and statistics as JSON")
+    so.add_argument("--time-limit", type=float, metavar="S")
+    so.add_argument("--quiet", action="store_true")
+    so.set_defaults(func=cmd_solve)
+    ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
+    ex.add_argument("scene")
+    ex.add_argument("-o", "--output", required=True, metavar="DIR")
+    ex.set_defaults(func=cmd_export)
     return ap
 
 

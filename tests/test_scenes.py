@@ -1,0 +1,72 @@
+"""Scenes: the shipped ones plan end to end; bad scene files are named input errors."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from utamp.cli import main
+from utamp.domains.problem import paper_notation, utamp_task
+from utamp.scene import load_scene, scene_path, shipped_scenes
+from utamp.search import solve
+
+from .conftest import assert_plan_valid
+
+EXPECTED = {"stack": ["Pk(b1,table1)", "Pl(b1,b2)"],
+            "shelf": ["Pk-s(b2,sfm)", "Pl-s(b2,sfr)", "Pk-s(b1,sbm)", "Pl-s(b1,sbl)",
+                      "Pk-s(b2,sfr)", "Pl-s(b2,sfm)"]}
+
+
+@pytest.mark.parametrize("name", shipped_scenes())
+def test_shipped_scenes_plan_and_validate(tmp_path, name):
+    task = utamp_task(load_scene(scene_path(name)))
+    res = solve(task.domain, task.problem)
+    assert res.solved
+    assert_plan_valid(tmp_path, task.domain, task.problem, res.plan)
+    if name in EXPECTED:
+        assert [paper_notation(s) for s in res.plan] == EXPECTED[name]
+
+
+def test_solve_and_export_cli(tmp_path, capsys):
+    out = tmp_path / "sol.json"
+    assert main(["solve", "shelf", "--quiet", "--json", str(out)]) == 0
+    obj = json.loads(out.read_text())
+    assert obj["status"] == "solved" and obj["paper_notation"] == EXPECTED["shelf"]
+    plan = capsys.readouterr().out.strip().splitlines()[:-1]
+    assert main(["export-pddl", "shelf", "-o", str(tmp_path / "pddl")]) == 0
+    assert_plan_valid(tmp_path, tmp_path / "pddl" / "domain.pddl",
+                      tmp_path / "pddl" / "problem.pddl", plan)
+
+
+STACK = scene_path("stack").read_text()
+
+
+@pytest.mark.parametrize("edit,message", [
+    (('goal = ["b1 on b2", "hand empty"]', 'goal = ["b9 on b2"]'), "task.goal[0]: unknown object 'b9'"),
+    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, -0.18, 0.025]'), "overlaps object b1"),
+    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, 0.9, 0.025]'), "object b2: is off the table"),
+    (('size = [0.05, 0.05, 0.05]\nposition = [0.0, 0.2', 'size = [0.05, -0.05, 0.05]\nposition = [0.0, 0.2'),
+     "object[1].size: sizes must be positive"),
+    (('grasps = [["front", "left", "right"]]', 'grasps = [["front", "top", "right"]]'),
+     "task.grasps[0]: ['front', 'top', 'right'] is not a legal grasp"),
+    (('name = "b2"', 'name = "b1"'), "duplicate name 'b1'"),
+    (('mode = "support"', 'mode = "juggle"'), "task.mode: expected one of"),
+    (('mode = "support"', 'mode = "support"\ncolour = "red"'), "task.colour: unknown key"),
+    (('robot_base = [0.8, 0.0, 0.0]', 'robot_base = [0.8, 0.0]'), "scene.robot_base: expected a list of 3"),
+    (('[scene]', '[scene'), "TOML syntax"),
+    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, 0.2, 0.3]'), "object b2: floats"),
+    # resting on an edge (lowest corner on the table): valid geometry, but not perceivable
+    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, 0.2, 0.032763]\nrpy = [0.4, 0, 0]'),
+     "b2 is tilted"),
+])
+def test_bad_scene_files(tmp_path, capsys, edit, message):
+    bad = STACK.replace(*edit)
+    assert bad != STACK
+    f = tmp_path / "bad.toml"
+    f.write_text(bad)
+    code = main(["solve", str(f), "--quiet"])
+    cap = capsys.readouterr()
+    assert code == 31, cap.err
+    assert message in cap.err and "bad.toml" in cap.err
+    assert cap.out == "" and "Traceback" not in cap.err

@@ -1,0 +1,67 @@
+"""Scene -> perceived facts -> PDDL problem for the compact U-TAMP domain."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..geometry import PARTS, Percept, perceive
+from ..scene.model import Goal, Scene
+from . import domain_text, static_facts
+
+
+@dataclass(frozen=True)
+class UTampTask:
+    domain: str       # PDDL text
+    problem: str      # PDDL text
+    percept: Percept
+    goal_atoms: tuple[str, ...]
+
+
+def _goal_atoms(goal: Goal, percept: Percept) -> list[str]:
+    s, t = goal.subject, goal.target
+    if goal.relation == "hand-empty":
+        return ["(oc in hand air)"]
+    if goal.relation in ("cooked", "cleaned"):
+        return [f"({goal.relation} {s})"]
+    if goal.relation == "in":
+        return [f"(oc in {t} {s})"]
+    if goal.relation == "on":
+        return [f"(oc under {s} {t})", f"(oc on {t} {s})"]
+    # "at start": the relation the object has now
+    if s in percept.absorbed:
+        return [f"(oc in {percept.absorbed[s]} {s})"]
+    under = [f[3] for f in percept.facts if f[:3] == ("oc", "under", s) and f[3] != "air"]
+    if not under:
+        raise ValueError(f"{s} rests on nothing: 'at start' has no relation to keep")
+    return [f"(oc under {s} {under[0]})", f"(oc on {under[0]} {s})"]
+
+
+def utamp_task(scene: Scene) -> UTampTask:
+    """The scene's task as PDDL (domain and problem text) with what perception saw."""
+    percept = perceive(scene)
+    names = sorted({b.name for b in scene.boxes})
+    tags = {i.name: i.tags for i in scene.items}
+    init = ["(oc in hand air)", *percept.pddl()]
+    init += [f"({tag} {n})" for n in names for tag in ("dishwasher", "microwave")
+             if tag in tags.get(n, ())]
+    init += static_facts(scene.task.grasps, scene.task.placements)
+    goal: list[str] = []
+    for g in scene.task.goal:
+        goal += [a for a in _goal_atoms(g, percept) if a not in goal]
+    parts = " ".join(PARTS)
+    problem = (f"(define (problem {scene.name}) (:domain utamp)\n"
+               f"  (:objects {' '.join(names)} - thing)\n"
+               f"  ;; constants: {parts} - part; hand air - thing\n"
+               "  (:init\n    " + "\n    ".join(init) + ")\n"
+               "  (:goal (and " + " ".join(goal) + ")))\n")
+    return UTampTask(domain_text(scene.task.mode), problem, percept, tuple(goal))
+
+
+PAPER_NAMES = {"pick": "Pk", "place": "Pl", "pick-space": "Pk-s", "place-space": "Pl-s"}
+
+
+def paper_notation(step: str) -> str:
+    """``(pick-space bblue4 sblue4 front ...)`` -> ``Pk-s(bblue4,sblue4)`` as in the paper."""
+    words = step.strip("()").split()
+    name = PAPER_NAMES.get(words[0], words[0])
+    return f"{name}({','.join(words[1:3])})"

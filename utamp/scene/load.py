@@ -1,0 +1,224 @@
+"""Load and validate a TOML scene file (format: docs/scenes.md).
+
+Every error names the file, the key path and what is wrong, and is a PlanningError with
+exit code 31: nothing is planned from a bad scene.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
+from ..geometry.parts import PARTS
+from ..search.errors import PlanningError
+from .model import Goal, Item, Scene, Task
+
+KINDS = {"table": "table", "object": "object", "support": "support", "space": "space"}
+MODES = ("support", "container", "hybrid")
+RESERVED = {"air", "hand"} | set(PARTS)
+
+
+class SceneError(PlanningError):
+    """A bad scene file: ``file: key.path: what is wrong`` (exit 31)."""
+
+    def __init__(self, path: str, key: str, message: str):
+        super().__init__(f"{key}: {message}" if key else message, path)
+
+
+def _vec(path, key, value, n=3) -> np.ndarray:
+    if not isinstance(value, list) or len(value) != n or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+        raise SceneError(path, key, f"expected a list of {n} numbers, got {value!r}")
+    v = np.array(value, dtype=float)
+    if not np.all(np.isfinite(v)):
+        raise SceneError(path, key, f"must be finite, got {value!r}")
+    return v
+
+
+def _check_keys(path, key, table: dict, allowed: set[str], required: set[str]) -> None:
+    for k in table:
+        if k not in allowed:
+            raise SceneError(path, f"{key}.{k}" if key else k,
+                             f"unknown key; expected one of {', '.join(sorted(allowed))}")
+    for k in sorted(required - set(table)):
+        raise SceneError(path, f"{key}.{k}" if key else k, "missing")
+
+
+def _item(path: str, kind: str, idx: int, t: dict) -> Item:
+    key = f"{kind}[{idx}]"
+    if not isinstance(t, dict):
+        raise SceneError(path, key, "expected a table")
+    _check_keys(path, key, t, {"name", "size", "position", "rpy", "tags"},
+                {"name", "size", "position"})
+    name = t["name"]
+    if not isinstance(name, str) or not name or not name.replace("-", "").replace(
+            "_", "").isalnum():
+        raise SceneError(path, f"{key}.name", f"a name of letters, digits, '-' or '_', "
+                                              f"got {name!r}")
+    name = name.lower()
+    if name in RESERVED:
+        raise SceneError(path, f"{key}.name", f"{name!r} is reserved")
+    size = _vec(path, f"{key}.size", t["size"])
+    if np.any(size <= 0):
+        raise SceneError(path, f"{key}.size", f"sizes must be positive, got {t['size']}")
+    pos = _vec(path, f"{key}.position", t["position"])
+    rpy = _vec(path, f"{key}.rpy", t.get("rpy", [0, 0, 0]))
+    tags = t.get("tags", [])
+    if not isinstance(tags, list) or not all(isinstance(x, str) for x in tags):
+        raise SceneError(path, f"{key}.tags", "expected a list of strings")
+    return Item(name, size, Pose(pos, rotation_from_rpy(*rpy)), KINDS[kind],
+                tuple(x.lower() for x in tags))
+
+
+def _overlap(a: Item, b: Item) -> bool:
+    """Do two boxes' interiors intersect? (separating axis test on the 15 axes)."""
+    Ra, Rb = a.pose.rotation, b.pose.rotation
+    ha, hb = a.size / 2 - 1e-6, b.size / 2 - 1e-6
+    d = b.pose.position - a.pose.position
+    axes = [Ra[:, i] for i in range(3)] + [Rb[:, i] for i in range(3)]
+    axes += [np.cross(Ra[:, i], Rb[:, j]) for i in range(3) for j in range(3)]
+    for ax in axes:
+        n = np.linalg.norm(ax)
+        if n < 1e-9:
+            continue
+        ax = ax / n
+        ra = np.sum(ha * np.abs(Ra.T @ ax))
+        rb = np.sum(hb * np.abs(Rb.T @ ax))
+        if abs(float(d @ ax)) >= ra + rb:
+            return False
+    return True
+
+
+def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> Goal:
+    key = f"task.goal[{idx}]"
+    if not isinstance(text, str):
+        raise SceneError(path, key, f"expected a string such as 'b1 on b2', got {text!r}")
+    w = text.lower().split()
+    if w == ["hand", "empty"]:
+        return Goal("hand-empty")
+    if len(w) == 2 and w[0] in ("cooked", "cleaned"):
+        goal = Goal(w[0], w[1])
+    elif len(w) == 3 and w[1] in ("on", "in"):
+        goal = Goal(w[1], w[0], w[2])
+    elif len(w) == 3 and w[1:] == ["at", "start"]:
+        goal = Goal("start", w[0])
+    else:
+        raise SceneError(path, key, f"cannot read {text!r}: expected 'A on B', 'A in S', "
+                                    "'A at start', 'cooked A', 'cleaned A' or 'hand empty'")
+    for n in (goal.subject, goal.target):
+        if n and n not in names:
+            raise SceneError(path, key, f"unknown object {n!r} in {text!r}")
+    if kinds.get(goal.subject) != "object":
+        raise SceneError(path, key, f"{goal.subject!r} is a {kinds[goal.subject]}, not a "
+                                    f"movable object")
+    if goal.relation == "in" and kinds[goal.target] != "space":
+        raise SceneError(path, key, f"{goal.target!r} is not a space")
+    return goal
+
+
+def load_scene(source: str | Path) -> Scene:
+    """Parse and validate a scene file (or TOML text)."""
+    if isinstance(source, Path) or "\n" not in str(source):
+        path = str(source)
+        try:
+            raw = Path(source).read_bytes()
+        except OSError as exc:
+            raise SceneError(path, "", f"cannot read scene file: {exc.strerror}") from None
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError:
+            raise SceneError(path, "", "not a TOML text file (not UTF-8)") from None
+    else:
+        path, text = "<scene>", str(source)
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(path, "", f"TOML syntax: {exc}") from None
+    _check_keys(path, "", data, {"scene", "task", *KINDS}, {"scene", "task"})
+    sc = data["scene"]
+    _check_keys(path, "scene", sc, {"name", "description", "robot_base", "up",
+                                    "tabletop_prefix", "free_tabletop_parts"},
+                {"name", "robot_base"})
+    items: list[Item] = []
+    for kind in KINDS:
+        entries = data.get(kind, [])
+        if not isinstance(entries, list):
+            raise SceneError(path, kind, f"expected [[{kind}]] entries")
+        items += [_item(path, kind, i, t) for i, t in enumerate(entries)]
+    seen: dict[str, int] = {}
+    for it in items:
+        if it.name in seen:
+            raise SceneError(path, it.kind, f"duplicate name {it.name!r}")
+        seen[it.name] = 1
+    solid = [i for i in items if i.kind != "space"]
+    for i, a in enumerate(solid):
+        for b in solid[i + 1:]:
+            if _overlap(a, b):
+                raise SceneError(path, f"{b.kind} {b.name}", f"overlaps {a.kind} {a.name}")
+    tables = [i for i in items if i.kind == "table"]
+    for o in (i for i in items if i.kind == "object"):
+        low = o.pose.position[2] - float(np.abs(o.pose.rotation[2]) @ o.size) / 2
+        supported = low <= 1e-6 or any(
+            abs(low - (t.pose.position[2] + t.size[2] / 2)) < 1e-4 for t in tables) or any(
+            _overlap_xy(o, s) for s in items if s.kind in ("support", "object", "space")
+            and s is not o)
+        on_some_table = any(_inside_xy(o, t) for t in tables)
+        if tables and not on_some_table and not any(
+                s.kind == "space" and s.box().contains(o.pose.position) for s in items):
+            raise SceneError(path, f"object {o.name}", "is off the table")
+        if not supported:
+            raise SceneError(path, f"object {o.name}", "floats: nothing is under it")
+    task = _task(path, data["task"], {i.name for i in items},
+                 {i.name: i.kind for i in items})
+    try:
+        return Scene(name=str(sc["name"]), path=path,
+                     robot_base=_vec(path, "scene.robot_base", sc["robot_base"]),
+                     items=tuple(items), task=task, description=str(sc.get("description", "")),
+                     up=_vec(path, "scene.up", sc.get("up", [0, 0, 1])),
+                     tabletop_prefix=str(sc.get("tabletop_prefix", "table")),
+                     free_tabletop_parts=bool(sc.get("free_tabletop_parts", False)))
+    except GeometryError as exc:
+        raise SceneError(path, "scene", str(exc)) from None
+
+
+def _inside_xy(o: Item, t: Item) -> bool:
+    c = o.pose.position - t.pose.position
+    return bool(np.all(np.abs(c[:2]) <= t.size[:2] / 2 + 1e-9))
+
+
+def _overlap_xy(o: Item, s: Item) -> bool:
+    """Is ``s`` directly under ``o`` (touching from below, footprints overlapping)?"""
+    top = s.pose.position[2] + float(np.abs(s.pose.rotation[2]) @ s.size) / 2
+    low = o.pose.position[2] - float(np.abs(o.pose.rotation[2]) @ o.size) / 2
+    if abs(top - low) > 1e-4 and not (s.kind == "space" and s.box().contains(
+            o.pose.position)):
+        return False
+    d = np.abs(o.pose.position[:2] - s.pose.position[:2])
+    return bool(np.all(d < (o.size[:2] + s.size[:2]) / 2))
+
+
+def _task(path: str, t, names: set[str], kinds: dict[str, str]) -> Task:
+    if not isinstance(t, dict):
+        raise SceneError(path, "task", "expected a table")
+    _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal"}, {"mode", "goal"})
+    mode = t["mode"]
+    if mode not in MODES:
+        raise SceneError(path, "task.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
+    grasps = tuple(tuple(g) for g in t.get("grasps", legal_grasps()))
+    for i, g in enumerate(grasps):
+        if g not in legal_grasps():
+            raise SceneError(path, f"task.grasps[{i}]", f"{list(g)} is not a legal grasp "
+                             "(palm, finger1, finger2: fingers on opposite sides)")
+    placements = tuple(tuple(p) for p in t.get("placements", legal_placements()))
+    for i, p in enumerate(placements):
+        if p not in legal_placements():
+            raise SceneError(path, f"task.placements[{i}]", f"{list(p)} is not a placement "
+                             "(two sides, or [in, in])")
+    goals = t["goal"]
+    if not isinstance(goals, list) or not goals:
+        raise SceneError(path, "task.goal", "expected a non-empty list of goal strings")
+    return Task(mode, grasps, placements,
+                tuple(_goal(path, i, g, names, kinds) for i, g in enumerate(goals)))

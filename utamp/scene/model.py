@@ -1,0 +1,77 @@
+"""The scene model: what a scene file describes, as small frozen dataclasses.
+
+Tables are large supports that get dynamic tabletop parts; objects move; supports (plates,
+appliances) hold objects and never move; spaces are container regions. The task says which
+actions (mode), grasps and placements are allowed and what the goal is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..geometry import Box, Pose, tabletop_parts
+
+
+@dataclass(frozen=True)
+class Item:
+    name: str
+    size: np.ndarray
+    pose: Pose
+    kind: str                      # "table" | "object" | "support" | "space"
+    tags: tuple[str, ...] = ()     # e.g. ("dishwasher",), ("blue", "block")
+
+    def box(self) -> Box:
+        return Box(self.name, self.size, self.pose, "support" if self.kind == "table"
+                   else self.kind)
+
+
+@dataclass(frozen=True)
+class Goal:
+    """One goal item: ``(relation, subject, object)``; object is "" for unary ones."""
+
+    relation: str                  # "in" | "on" | "cooked" | "cleaned" | "hand-empty" | "start"
+    subject: str = ""
+    target: str = ""
+
+    def text(self) -> str:
+        return " ".join(x for x in (self.subject, self.relation, self.target) if x)
+
+
+@dataclass(frozen=True)
+class Task:
+    mode: str                                       # "support" | "container" | "hybrid"
+    grasps: tuple[tuple[str, str, str], ...]
+    placements: tuple[tuple[str, str], ...]
+    goal: tuple[Goal, ...]
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    path: str
+    robot_base: np.ndarray
+    items: tuple[Item, ...]
+    task: Task
+    description: str = ""
+    up: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
+    tabletop_prefix: str = "table"
+    free_tabletop_parts: bool = False
+
+    def of_kind(self, kind: str) -> list[Item]:
+        return [i for i in self.items if i.kind == kind]
+
+    @property
+    def boxes(self) -> list[Box]:
+        """Everything perception sees: objects, supports, spaces and tabletop parts (tables
+        themselves are represented by their parts)."""
+        out = [i.box() for i in self.items if i.kind != "table"]
+        objects = [i.box() for i in self.items if i.kind == "object"]
+        tables = self.of_kind("table")
+        for t in tables:
+            prefix = self.tabletop_prefix if len(tables) == 1 else f"{t.name}-part"
+            if objects:
+                out.extend(tabletop_parts(t.box(), objects, prefix=prefix,
+                                          free_room=self.free_tabletop_parts))
+        return out
