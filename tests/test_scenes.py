@@ -42,24 +42,29 @@ def test_solve_and_export_cli(tmp_path, capsys):
 STACK = scene_path("stack").read_text()
 
 
-@pytest.mark.parametrize("edit,message", [
-    (('goal = ["b1 on b2", "hand empty"]', 'goal = ["b9 on b2"]'), "task.goal[0]: unknown object 'b9'"),
-    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, -0.18, 0.025]'), "overlaps object b1"),
-    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, 0.9, 0.025]'), "object b2: is off the table"),
-    (('size = [0.05, 0.05, 0.05]\nposition = [0.0, 0.2', 'size = [0.05, -0.05, 0.05]\nposition = [0.0, 0.2'),
+B2 = "position = [0.0, 0.2, 0.025]"
+BAD_SCENES = [
+    (('goal = ["b1 on b2", "hand empty"]', 'goal = ["b9 on b2"]'),
+     "task.goal[0]: unknown object 'b9'"),
+    ((B2, "position = [0.0, -0.18, 0.025]"), "overlaps object b1"),
+    ((B2, "position = [0.0, 0.9, 0.025]"), "object b2: is off the table"),
+    (("size = [0.05, 0.05, 0.05]\n" + B2, "size = [0.05, -0.05, 0.05]\n" + B2),
      "object[1].size: sizes must be positive"),
     (('grasps = [["front", "left", "right"]]', 'grasps = [["front", "top", "right"]]'),
      "task.grasps[0]: ['front', 'top', 'right'] is not a legal grasp"),
     (('name = "b2"', 'name = "b1"'), "duplicate name 'b1'"),
     (('mode = "support"', 'mode = "juggle"'), "task.mode: expected one of"),
     (('mode = "support"', 'mode = "support"\ncolour = "red"'), "task.colour: unknown key"),
-    (('robot_base = [0.8, 0.0, 0.0]', 'robot_base = [0.8, 0.0]'), "scene.robot_base: expected a list of 3"),
-    (('[scene]', '[scene'), "TOML syntax"),
-    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, 0.2, 0.3]'), "object b2: floats"),
+    (("robot_base = [0.8, 0.0, 0.0]", "robot_base = [0.8, 0.0]"),
+     "scene.robot_base: expected a list of 3"),
+    (("[scene]", "[scene"), "TOML syntax"),
+    ((B2, "position = [0.0, 0.2, 0.3]"), "object b2: floats"),
     # resting on an edge (lowest corner on the table): valid geometry, but not perceivable
-    (('position = [0.0, 0.2, 0.025]', 'position = [0.0, 0.2, 0.032763]\nrpy = [0.4, 0, 0]'),
-     "b2 is tilted"),
-])
+    ((B2, "position = [0.0, 0.2, 0.032763]\nrpy = [0.4, 0, 0]"), "b2 is tilted"),
+]
+
+
+@pytest.mark.parametrize("edit,message", BAD_SCENES)
 def test_bad_scene_files(tmp_path, capsys, edit, message):
     bad = STACK.replace(*edit)
     assert bad != STACK
