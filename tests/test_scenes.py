@@ -75,3 +75,24 @@ def test_bad_scene_files(tmp_path, capsys, edit, message):
     assert code == 31, cap.err
     assert message in cap.err and "bad.toml" in cap.err
     assert cap.out == "" and "Traceback" not in cap.err
+
+
+def test_paper_layouts_match_the_shipped_files(tmp_path):
+    from utamp.scene.layouts import LAYOUTS, write_all
+    write_all(tmp_path)
+    for name in LAYOUTS:
+        assert (tmp_path / f"{name}.toml").read_text() == scene_path(name).read_text(), name
+
+
+def test_green_blocks_task(tmp_path):
+    """Task 1: the greens end behind the cyans, blue and cyan blocks where they started."""
+    scene = load_scene(scene_path("green-blocks"))
+    assert len([i for i in scene.items if i.kind == "object"]) == 11
+    task = utamp_task(scene)
+    res = solve(task.domain, task.problem)
+    assert res.solved
+    assert_plan_valid(tmp_path, task.domain, task.problem, res.plan)
+    steps = [paper_notation(s) for s in res.plan]
+    assert all(s.startswith(("Pk-s(", "Pl-s(")) for s in steps)
+    assert {"Pl-s(bgreen1,sgreeng1)", "Pl-s(bgreen2,sgreeng2)", "Pl-s(bgreen3,sgreeng3)"} <= \
+        set(steps)
