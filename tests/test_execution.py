@@ -1,0 +1,117 @@
+"""Execution: TAMP actions and trajectories; replaying them reproduces the goal when the
+final scene is perceived again."""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from utamp.execution import solve_scene
+from utamp.geometry import Box, perceive
+from utamp.scene import load_scene, scene_path, shipped_scenes
+
+from .conftest import assert_plan_valid
+
+
+def reperceived(solution) -> set[str]:
+    """Facts of the final scene: objects at their final poses, everything else unchanged
+    (tabletop parts are not regenerated: they stay where they were made)."""
+    boxes = [Box(b.name, b.size, solution.final_poses.get(b.name, b.pose), b.kind)
+             for b in solution.scene.boxes]
+    return set(perceive(boxes, solution.scene.robot_base).pddl())
+
+
+def geometric_goal(solution) -> list[str]:
+    return [g for g in solution.task.goal_atoms if g.startswith("(oc ") and
+            "hand" not in g]
+
+
+@pytest.mark.parametrize("name", shipped_scenes())
+def test_replay_reproduces_the_goal(tmp_path, name):
+    sol = solve_scene(load_scene(scene_path(name)))
+    assert sol.solved
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+    facts = reperceived(sol)
+    missing = [g for g in geometric_goal(sol) if g not in facts]
+    assert not missing, missing
+    kinds = [a.kind for a in sol.actions]
+    assert kinds == ["moveF", "grasp", "moveH", "release"] * (len(sol.plan) // 2)
+
+
+def test_trajectories_pass_through_their_keypoints():
+    sol = solve_scene(load_scene(scene_path("stack")), samples=41)
+    for a, tr in zip(sol.actions, sol.trajectories, strict=True):
+        if tr is None:
+            continue
+        assert np.allclose(tr.positions[0], a.hand_start.position)
+        assert np.allclose(tr.positions[-1], a.hand_end.position)
+        assert np.allclose(tr.rotations[-1], a.hand_end.rotation, atol=1e-9)
+        for R in tr.rotations:
+            assert np.allclose(R.T @ R, np.eye(3), atol=1e-9)
+        # the pre-pose lies on the path: the sample nearest t = 0.6 is close to it
+        i = int(np.argmin(np.abs(tr.times - 0.6)))
+        assert np.linalg.norm(tr.positions[i] - a.pre.position) < 0.05
+
+
+def test_second_move_starts_where_the_first_left():
+    sol = solve_scene(load_scene(scene_path("shelf")))
+    moves = [a for a in sol.actions if a.kind == "moveF" and a.obj == "b2"]
+    releases = [a for a in sol.actions if a.kind == "release" and a.obj == "b2"]
+    assert len(moves) == 2
+    assert moves[1].object_pose.isclose(releases[0].object_pose)
+
+
+def test_solution_json(tmp_path):
+    sol = solve_scene(load_scene(scene_path("stack")))
+    obj = json.loads(json.dumps(sol.to_json()))
+    assert obj["paper_notation"] == ["Pk(b1,table1)", "Pl(b1,b2)"]
+    assert len(obj["tamp_actions"]) == 4 and obj["trajectories"][1] is None
+    assert len(obj["trajectories"][0]["position"]) == 50
+
+
+def _shelf_scene(cols: int, blocks: list[int], goal_space: int, mover: int) -> str:
+    """A one-row shelf of ``cols`` spaces with hand room around; blocks in some spaces."""
+    lines = ['[scene]\nname = "rnd"\nrobot_base = [1.0, 0.0, 0.05]\n',
+             '[task]\nmode = "container"\ngrasps = [["front", "left", "right"]]\n'
+             f'goal = ["b{mover} in s{goal_space}", "hand empty"]\n']
+
+    def space(name, x, y, room):
+        tag = '\ntags = ["room"]' if room else ""
+        lines.append(f'[[space]]\nname = "{name}"\nsize = [0.1, 0.1, 0.1]\n'
+                     f'position = [{x}, {y:.2f}, 0.05]{tag}\n')
+    for c in range(cols):
+        y = 0.1 * c
+        space(f"s{c}", 0.0, y, False)
+        space(f"f{c}", 0.1, y, True)
+    space("endl", 0.0, -0.1, True)
+    space("endr", 0.0, 0.1 * cols, True)
+    for i, c in enumerate(blocks):
+        lines.append(f'[[object]]\nname = "b{i}"\nsize = [0.05, 0.05, 0.05]\n'
+                     f'position = [0.0, {0.1 * c:.2f}, 0.025]\n')
+    return "\n".join(lines)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(3, 6).flatmap(lambda n: st.tuples(
+    st.just(n), st.lists(st.integers(0, n - 1), min_size=1, max_size=n - 1, unique=True),
+    st.integers(0, n - 1))))
+def test_random_shelves(args):
+    """Random shelves and goals: when a plan exists it is valid and replaying its poses
+    puts the block in the goal space as perceived again."""
+    cols, blocks, goal = args
+    if goal in blocks[1:]:
+        return  # the goal space holds another block: not a move we ask for
+    scene = load_scene(_shelf_scene(cols, blocks, goal, 0))
+    sol = solve_scene(scene)
+    if not sol.solved:
+        assert sol.status == "unsolvable"
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        assert_plan_valid(Path(tmp), sol.task.domain, sol.task.problem, sol.plan)
+    assert f"(oc in s{goal} b0)" in reperceived(sol)

@@ -1,0 +1,58 @@
+"""``solve_scene``: a scene in; a plan, its TAMP actions and trajectories out."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from ..domains.problem import UTampTask, paper_notation, utamp_task
+from ..geometry import Pose
+from ..scene.model import Scene
+from ..search import solve
+from .tamp import TampAction, tamp_actions
+from .trajectory import Trajectory, spline_trajectory
+
+
+@dataclass
+class Solution:
+    scene: Scene
+    status: str
+    plan: list[str]
+    actions: list[TampAction]
+    trajectories: list[Trajectory | None]   # one per action; None for grasp/release
+    final_poses: dict[str, Pose]
+    task: UTampTask
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    def paper_plan(self) -> list[str]:
+        return [paper_notation(s) for s in self.plan]
+
+    def to_json(self) -> dict:
+        stats = {k: (float(v) if hasattr(v, "item") else v) for k, v in self.stats.items()}
+        return {"scene": self.scene.name, "status": self.status, "plan": self.plan,
+                "paper_notation": self.paper_plan(),
+                "tamp_actions": [a.to_json() for a in self.actions],
+                "trajectories": [None if t is None else t.to_json()
+                                 for t in self.trajectories],
+                "final_poses": {n: {"position": p.position.tolist(), "rpy": list(p.rpy())}
+                                for n, p in self.final_poses.items()},
+                "stats": stats}
+
+
+def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
+                progress: bool = False) -> Solution:
+    t0 = time.perf_counter()
+    task = utamp_task(scene)
+    t1 = time.perf_counter()
+    res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress)
+    t2 = time.perf_counter()
+    actions, final = tamp_actions(scene, res.plan) if res.solved else ([], {})
+    trajs = [spline_trajectory(a.hand_start, a.pre, a.hand_end, samples)
+             if a.kind in ("moveF", "moveH") else None for a in actions]
+    stats = dict(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
+                 plan_length=len(res.plan))
+    return Solution(scene, res.status, res.plan, actions, trajs, final, task, stats)

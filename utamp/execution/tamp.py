@@ -1,0 +1,113 @@
+"""A U-TAMP plan turned into TAMP actions with real-valued parameters (paper, III-F).
+
+Pick / Pick-space become ``moveF`` (free motion to the grasp, through the pre-grasp pose)
+and ``grasp``; Place / Place-space become ``moveH`` (holding, through the pre-place pose)
+and ``release``. The hand-object pose 1ξh comes from the grasp parts, the object-support
+pose 2ξ1 from the placement parts, the hand's final pose from the kinematic chain. Object
+poses are updated along the plan, so a second move of an object starts where the first
+left it. ``clean`` and ``cook`` move nothing.
+
+Placing into a space: the paper's ``in``/``in`` placement aligns the object with the space;
+here the object is also lowered onto the space's floor (centred in its footprint), since a
+5 cm block cannot float in the middle of a 10 cm space. The pre-place pose for a space is
+the pre-grasp pose of that final object pose (the hand arrives along its approach axis),
+because the in/in offset 2p1 is zero and 3 × 0 gives no approach.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..geometry import Pose, grasp_pose, placement_pose
+from ..geometry.kinematics import APPROACH_FACTOR
+from ..scene.model import Scene
+
+
+@dataclass(frozen=True)
+class TampAction:
+    kind: str                 # "moveF" | "grasp" | "moveH" | "release" | "process"
+    step: int                 # index of the symbolic plan step it comes from
+    obj: str
+    support: str
+    hand_start: Pose
+    hand_end: Pose
+    pre: Pose | None = None   # pre-grasp / pre-place pose the motion passes through
+    object_pose: Pose | None = None  # the object's pose when the action ends
+    grasp: tuple[str, str, str] | None = None
+    placement: tuple[str, str] | None = None
+
+    def to_json(self) -> dict:
+        def pose(p):
+            return None if p is None else {"position": p.position.tolist(),
+                                           "rpy": list(p.rpy())}
+        return {"kind": self.kind, "step": self.step, "object": self.obj,
+                "support": self.support, "hand_start": pose(self.hand_start),
+                "hand_end": pose(self.hand_end), "pre": pose(self.pre),
+                "object_pose": pose(self.object_pose),
+                "grasp": list(self.grasp) if self.grasp else None,
+                "placement": list(self.placement) if self.placement else None}
+
+
+def home_pose(scene: Scene) -> Pose:
+    """Where the hand starts: 40 cm above the robot base, palm down."""
+    return Pose(scene.robot_base + np.array([0.0, 0.0, 0.4]),
+                np.diag([1.0, -1.0, -1.0]))
+
+
+def _args(step: str) -> tuple[str, list[str]]:
+    w = step.strip("()").split()
+    return w[0], w[1:]
+
+
+def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose:
+    """An object aligned with a space, centred in its footprint, resting on its floor."""
+    drop = (space_size[2] - size[2]) / 2.0
+    return space @ Pose(np.array([0.0, 0.0, -drop]), np.eye(3))
+
+
+def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[str, Pose]]:
+    """The TAMP actions of ``plan`` and the object poses at its end."""
+    boxes = {b.name: b for b in scene.boxes}
+    world = {n: b.pose for n, b in boxes.items()}
+    size = {n: b.size for n, b in boxes.items()}
+    hand = home_pose(scene)
+    held: tuple[str, tuple[str, str, str]] | None = None
+    out: list[TampAction] = []
+    for k, step in enumerate(plan):
+        name, a = _args(step)
+        if name in ("pick", "pick-space"):
+            o1, o2 = a[0], a[1]
+            g = (a[4], a[5], a[6]) if name == "pick" else (a[2], a[3], a[4])
+            gp = grasp_pose(*g, size[o1])
+            end = world[o1] @ gp
+            pre = world[o1] @ Pose(APPROACH_FACTOR * gp.position, gp.rotation)
+            pl = (a[2], a[3]) if name == "pick" else ("in", "in")
+            out.append(TampAction("moveF", k, o1, o2, hand, end, pre, world[o1], g, pl))
+            out.append(TampAction("grasp", k, o1, o2, end, end, None, world[o1], g, pl))
+            hand, held = end, (o1, g)
+        elif name in ("place", "place-space"):
+            o1, o2 = a[0], a[1]
+            if held is None or held[0] != o1:
+                raise ValueError(f"step {k + 1} {step}: places {o1}, which is not held")
+            g = held[1]
+            gp = grasp_pose(*g, size[o1])
+            if name == "place":
+                pl = (a[2], a[3])
+                rel = placement_pose(*pl, size[o1], size[o2])
+                target = world[o2] @ rel
+                pre_obj = world[o2] @ Pose(APPROACH_FACTOR * rel.position, rel.rotation)
+                pre = pre_obj @ gp
+            else:
+                pl = ("in", "in")
+                target = in_space_pose(world[o2], size[o2], size[o1])
+                pre = target @ Pose(APPROACH_FACTOR * gp.position, gp.rotation)
+            end = target @ gp
+            out.append(TampAction("moveH", k, o1, o2, hand, end, pre, target, g, pl))
+            out.append(TampAction("release", k, o1, o2, end, end, None, target, g, pl))
+            world[o1] = target
+            hand, held = end, None
+        else:  # clean, cook: a process on an object where it stands
+            out.append(TampAction("process", k, a[0], a[1], hand, hand, None, world[a[0]]))
+    return out, {n: world[n] for n in world if boxes[n].kind == "object"}
