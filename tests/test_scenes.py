@@ -96,3 +96,12 @@ def test_green_blocks_task(tmp_path):
     assert all(s.startswith(("Pk-s(", "Pl-s(")) for s in steps)
     assert {"Pl-s(bgreen1,sgreeng1)", "Pl-s(bgreen2,sgreeng2)", "Pl-s(bgreen3,sgreeng3)"} <= \
         set(steps)
+
+
+def test_demo_cli(tmp_path, capsys):
+    out = tmp_path / "demo.json"
+    assert main(["demo", "--quiet", "--json", str(out)]) == 0
+    obj = json.loads(out.read_text())
+    assert obj["scene"] == "green-blocks" and obj["status"] == "solved"
+    assert len(obj["tamp_actions"]) == 2 * len(obj["plan"])
+    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("; cost = ")

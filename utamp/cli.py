@@ -122,34 +122,44 @@ def _scene_task(name: str):
 
 
 def cmd_solve(args) -> int:
-    from .domains.problem import paper_notation
-    from .search import solve
+    from .execution import solve_scene
+    from .geometry import GeometryError
+    from .scene import SceneError, load_scene, scene_path
     t0 = time.perf_counter()
-    scene, task = _scene_task(args.scene)
-    t1 = time.perf_counter()
-    res = solve(task.domain, task.problem, time_limit=args.time_limit,
-                progress=not args.quiet)
+    path = scene_path(args.scene)
+    scene = load_scene(path)
+    try:
+        sol = solve_scene(scene, time_limit=args.time_limit, progress=not args.quiet)
+    except (GeometryError, ValueError) as exc:  # e.g. a tilted box perception cannot read
+        raise SceneError(str(path), "", str(exc)) from None
     wall = time.perf_counter() - t0
-    if res.solved:
-        sys.stdout.write(res.plan_text())
+    if sol.solved:
+        sys.stdout.write("\n".join([*sol.plan, f"; cost = {len(sol.plan)} (unit cost)"]) +
+                         "\n")
     if args.json:
-        stats = {k: (float(v) if hasattr(v, "item") else v) for k, v in res.stats.items()}
-        _write_atomic(args.json, json.dumps(
-            {"scene": scene.name, "status": res.status, "plan": res.plan,
-             "paper_notation": [paper_notation(s) for s in res.plan],
-             "perceive_s": t1 - t0, "stats": stats, "wall_s": wall}, indent=1) + "\n")
+        obj = sol.to_json()
+        obj["wall_s"] = wall
+        _write_atomic(args.json, json.dumps(obj, indent=1) + "\n")
     if not args.quiet:
-        s = res.stats
+        s = sol.stats
+        moves = sum(a.kind in ("moveF", "moveH") for a in sol.actions)
         print("\n".join([
             f"scene: {scene.name} ({scene.task.mode}): {scene.description}",
-            f"status: {res.status}" + (f" ({s['reason']})" if "reason" in s else ""),
-            "plan (paper notation): " + " ".join(paper_notation(x) for x in res.plan),
-            f"plan length: {len(res.plan)}",
+            f"status: {sol.status}" + (f" ({s['reason']})" if "reason" in s else ""),
+            "plan (paper notation): " + " ".join(sol.paper_plan()),
+            f"plan length: {len(sol.plan)}; TAMP actions: {len(sol.actions)} "
+            f"({moves} spline trajectories)",
             f"ground: {s['facts']} facts, {s['ground_actions']} actions",
-            f"time: perceive+PDDL {t1 - t0:.3f}s, parse {s['parse_s']:.3f}s, ground "
-            f"{s['ground_s']:.3f}s, search {s.get('search_s', 0.0):.3f}s, "
-            f"numba load {s.get('jit_s', 0.0):.3f}s, total {wall:.3f}s"]), file=sys.stderr)
-    return STATUS_EXIT[res.status]
+            f"time: perceive+PDDL {s['perceive_s']:.3f}s, parse {s['parse_s']:.3f}s, ground "
+            f"{s['ground_s']:.3f}s, search {s.get('search_s', 0.0):.3f}s, motion "
+            f"{s['execution_s']:.3f}s, numba load {s.get('jit_s', 0.0):.3f}s, "
+            f"total {wall:.3f}s"]), file=sys.stderr)
+    return STATUS_EXIT[sol.status]
+
+
+def cmd_demo(args) -> int:
+    args.scene = "green-blocks"
+    return cmd_solve(args)
 
 
 def cmd_export(args) -> int:
@@ -193,6 +203,11 @@ def build_parser() -> argparse.ArgumentParser:
     so.add_argument("--time-limit", type=float, metavar="S")
     so.add_argument("--quiet", action="store_true")
     so.set_defaults(func=cmd_solve)
+    de = sub.add_parser("demo", help="solve the paper's Task 1 (green-blocks) end to end")
+    de.add_argument("--json", metavar="FILE", help="write plan, TAMP actions, trajectories")
+    de.add_argument("--time-limit", type=float, metavar="S")
+    de.add_argument("--quiet", action="store_true")
+    de.set_defaults(func=cmd_demo)
     ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
     ex.add_argument("scene")
     ex.add_argument("-o", "--output", required=True, metavar="DIR")
