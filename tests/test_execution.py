@@ -40,8 +40,11 @@ def test_replay_reproduces_the_goal(tmp_path, name):
     facts = reperceived(sol)
     missing = [g for g in geometric_goal(sol) if g not in facts]
     assert not missing, missing
-    kinds = [a.kind for a in sol.actions]
-    assert kinds == ["moveF", "grasp", "moveH", "release"] * (len(sol.plan) // 2)
+    expected = {"pick": ["moveF", "grasp"], "pick-space": ["moveF", "grasp"],
+                "place": ["moveH", "release"], "place-space": ["moveH", "release"],
+                "clean": ["process"], "cook": ["process"]}
+    kinds = [k for step in sol.plan for k in expected[step.strip("()").split()[0]]]
+    assert [a.kind for a in sol.actions] == kinds
 
 
 def test_trajectories_pass_through_their_keypoints():

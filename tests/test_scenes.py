@@ -105,3 +105,17 @@ def test_demo_cli(tmp_path, capsys):
     assert obj["scene"] == "green-blocks" and obj["status"] == "solved"
     assert len(obj["tamp_actions"]) == 2 * len(obj["plan"])
     assert capsys.readouterr().out.strip().splitlines()[-1].startswith("; cost = ")
+
+
+def test_dinner_for_two_task(tmp_path):
+    """Task 2: cabbages cleaned before cooking, cooked, plated; glasses washed and set."""
+    task = utamp_task(load_scene(scene_path("dinner-for-two")))
+    res = solve(task.domain, task.problem)
+    assert res.solved
+    assert_plan_valid(tmp_path, task.domain, task.problem, res.plan)
+    steps = [paper_notation(s) for s in res.plan]
+    for k in (1, 2):
+        i_clean = steps.index(f"clean(bcabbage{k},dishw)")
+        i_cook = steps.index(f"cook(bcabbage{k},microw)")
+        assert i_clean < i_cook < steps.index(f"Pl(bcabbage{k},plate{k})")
+    assert {"Pl(bglass1,table-glass1)", "Pl(bglass2,table-glass2)"} <= set(steps)

@@ -156,6 +156,8 @@ def load_scene(source: str | Path) -> Scene:
     solid = [i for i in items if i.kind != "space"]
     for i, a in enumerate(solid):
         for b in solid[i + 1:]:
+            if {a.kind, b.kind} == {"table", "support"}:
+                continue  # a support may be set into a table, like a tabletop part
             if _overlap(a, b):
                 raise SceneError(path, f"{b.kind} {b.name}", f"overlaps {a.kind} {a.name}")
     tables = [i for i in items if i.kind == "table"]

@@ -67,7 +67,10 @@ class Scene:
         """Everything perception sees: objects, supports, spaces and tabletop parts (tables
         themselves are represented by their parts)."""
         out = [i.box() for i in self.items if i.kind != "table"]
-        objects = [i.box() for i in self.items if i.kind == "object"]
+        spaces = [i.box() for i in self.items if i.kind == "space"]
+        # objects inside a container space belong to it, not to a tabletop part
+        objects = [i.box() for i in self.items if i.kind == "object"
+                   and not any(s.contains(i.pose.position) for s in spaces)]
         tables = self.of_kind("table")
         for t in tables:
             prefix = self.tabletop_prefix if len(tables) == 1 else f"{t.name}-part"
