@@ -118,3 +118,32 @@ def test_random_shelves(args):
     with tempfile.TemporaryDirectory() as tmp:
         assert_plan_valid(Path(tmp), sol.task.domain, sol.task.problem, sol.plan)
     assert f"(oc in s{goal} b0)" in reperceived(sol)
+
+
+def _table_scene(positions: list[tuple[float, float]], top: int, bottom: int) -> str:
+    lines = ['[scene]\nname = "rnd-stack"\nrobot_base = [1.0, 0.0, 0.0]\n',
+             '[task]\nmode = "support"\ngrasps = [["front", "left", "right"]]\n'
+             f'placements = [["under", "on"]]\ngoal = ["b{top} on b{bottom}", "hand empty"]\n',
+             '[[table]]\nname = "table"\nsize = [1.0, 1.0, 0.05]\n'
+             'position = [0.0, 0.0, -0.025]\n']
+    for i, (x, y) in enumerate(positions):
+        lines.append(f'[[object]]\nname = "b{i}"\nsize = [0.05, 0.05, 0.05]\n'
+                     f'position = [{x:.3f}, {y:.3f}, 0.025]\n')
+    return "\n".join(lines)
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3)), min_size=2, max_size=4,
+                unique=True), st.data())
+def test_random_stacks(cells, data):
+    """Random blocks on a table and a random "bi on bj": a valid plan whose replayed poses,
+    perceived again, put bi on bj."""
+    positions = [(-0.3 + 0.2 * cx, -0.3 + 0.2 * cy) for cx, cy in cells]
+    top = data.draw(st.integers(0, len(cells) - 1))
+    bottom = data.draw(st.integers(0, len(cells) - 1).filter(lambda b: b != top))
+    sol = solve_scene(load_scene(_table_scene(positions, top, bottom)))
+    assert sol.solved
+    with tempfile.TemporaryDirectory() as tmp:
+        assert_plan_valid(Path(tmp), sol.task.domain, sol.task.problem, sol.plan)
+    facts = reperceived(sol)
+    assert f"(oc under b{top} b{bottom})" in facts and f"(oc on b{bottom} b{top})" in facts
