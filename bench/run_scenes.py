@@ -28,7 +28,7 @@ from utamp.scene import load_scene, scene_path, shipped_scenes  # noqa: E402
 from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
 
-PAPER = {"green-blocks": (46, 0.31)}
+PAPER = {"green-blocks": (46, 0.31), "dinner-for-two": (57, 0.94)}
 
 
 def main() -> None:
@@ -80,6 +80,12 @@ def main() -> None:
                  f"{r['expanded']:,} / {r['fd_expanded']:,} | {r['full']:.3f} | "
                  f"{r['plan']:.3f} | {r['fd']:.3f} | {r['fd'] / r['plan']:.1f}× | "
                  f"{paper[1] if paper else '—'} |")
+    L += ["", "Notes. The paper's figures (46 and 57 actions in 0.31 s and 0.94 s) are for its "
+          "own, unpublished layouts, planned with FD; ours are the layouts of docs/scenes.md. "
+          "Where utamp's search expands more states than FD's on the same PDDL, the cause is "
+          "the tie-breaking of the encoding, not the search: on FD's own translation of the "
+          "exported PDDL utamp expands exactly as many states as FD (`utamp export-pddl "
+          "SCENE -o X && python3 bench/fd_sas.py X/domain.pddl X/problem.pddl`)."]
     out = ROOT / "docs" / "benchmarks-scenes.md"
     out.write_text("\n".join(L) + "\n")
     print(f"wrote {out}", file=sys.stderr)
