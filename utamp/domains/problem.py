@@ -42,9 +42,9 @@ def utamp_task(scene: Scene) -> UTampTask:
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
     # spaces tagged "room" only give the hand room: nothing may be placed in them
-    room = {i.name for i in scene.items if i.kind == "space" and "room" in i.tags}
-    init = ["(oc in hand air)",
-            *(f for f in percept.pddl() if not any(f == f"(force {r} in)" for r in room))]
+    no_force = {f"(force {i.name} in)" for i in scene.items
+                if i.kind == "space" and "room" in i.tags}
+    init = ["(oc in hand air)", *(f for f in percept.pddl() if f not in no_force)]
     init += [f"({tag} {n})" for n in names for tag in ("dishwasher", "microwave")
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)

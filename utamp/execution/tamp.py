@@ -20,8 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..geometry import Pose, grasp_pose, placement_pose
-from ..geometry.kinematics import APPROACH_FACTOR
+from ..geometry import Pose, hand_pose_grasping, object_pose_placed, pre_grasp_pose, pre_place_pose
 from ..scene.model import Scene
 
 
@@ -80,9 +79,8 @@ def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[
         if name in ("pick", "pick-space"):
             o1, o2 = a[0], a[1]
             g = (a[4], a[5], a[6]) if name == "pick" else (a[2], a[3], a[4])
-            gp = grasp_pose(*g, size[o1])
-            end = world[o1] @ gp
-            pre = world[o1] @ Pose(APPROACH_FACTOR * gp.position, gp.rotation)
+            end = hand_pose_grasping(world[o1], g, size[o1])
+            pre = pre_grasp_pose(world[o1], g, size[o1])
             pl = (a[2], a[3]) if name == "pick" else ("in", "in")
             out.append(TampAction("moveF", k, o1, o2, hand, end, pre, world[o1], g, pl))
             out.append(TampAction("grasp", k, o1, o2, end, end, None, world[o1], g, pl))
@@ -92,18 +90,15 @@ def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[
             if held is None or held[0] != o1:
                 raise ValueError(f"step {k + 1} {step}: places {o1}, which is not held")
             g = held[1]
-            gp = grasp_pose(*g, size[o1])
             if name == "place":
                 pl = (a[2], a[3])
-                rel = placement_pose(*pl, size[o1], size[o2])
-                target = world[o2] @ rel
-                pre_obj = world[o2] @ Pose(APPROACH_FACTOR * rel.position, rel.rotation)
-                pre = pre_obj @ gp
+                target = object_pose_placed(world[o2], pl, size[o1], size[o2])
+                pre = pre_place_pose(world[o2], pl, g, size[o1], size[o2])
             else:
                 pl = ("in", "in")
                 target = in_space_pose(world[o2], size[o2], size[o1])
-                pre = target @ Pose(APPROACH_FACTOR * gp.position, gp.rotation)
-            end = target @ gp
+                pre = pre_grasp_pose(target, g, size[o1])
+            end = hand_pose_grasping(target, g, size[o1])
             out.append(TampAction("moveH", k, o1, o2, hand, end, pre, target, g, pl))
             out.append(TampAction("release", k, o1, o2, end, end, None, target, g, pl))
             world[o1] = target

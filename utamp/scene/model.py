@@ -8,6 +8,7 @@ actions (mode), grasps and placements are allowed and what the goal is.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -62,10 +63,10 @@ class Scene:
     def of_kind(self, kind: str) -> list[Item]:
         return [i for i in self.items if i.kind == kind]
 
-    @property
+    @cached_property
     def boxes(self) -> list[Box]:
         """Everything perception sees: objects, supports, spaces and tabletop parts (tables
-        themselves are represented by their parts)."""
+        themselves are represented by their parts). Computed once per scene."""
         out = [i.box() for i in self.items if i.kind != "table"]
         spaces = [i.box() for i in self.items if i.kind == "space"]
         # objects inside a container space belong to it, not to a tabletop part
