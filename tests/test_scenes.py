@@ -119,3 +119,15 @@ def test_dinner_for_two_task(tmp_path):
         i_cook = steps.index(f"cook(bcabbage{k},microw)")
         assert i_clean < i_cook < steps.index(f"Pl(bcabbage{k},plate{k})")
     assert {"Pl(bglass1,table-glass1)", "Pl(bglass2,table-glass2)"} <= set(steps)
+
+
+def test_at_start_without_support(tmp_path, capsys):
+    """'at start' for an object on no support and in no space: exit 31, named."""
+    text = ('[scene]\nname = "x"\nrobot_base = [1, 0, 0]\n[task]\nmode = "support"\n'
+            'goal = ["b at start"]\n[[object]]\nname = "b"\nsize = [0.05, 0.05, 0.05]\n'
+            'position = [0, 0, 0.025]\n')
+    f = tmp_path / "nosupport.toml"
+    f.write_text(text)
+    code = main(["solve", str(f), "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 31 and "nosupport.toml" in err and "b at start" in err

@@ -117,7 +117,7 @@ def _scene_task(name: str):
     scene = load_scene(path)
     try:
         return scene, utamp_task(scene)
-    except (GeometryError, ValueError) as exc:  # e.g. a tilted box perception cannot read
+    except GeometryError as exc:  # e.g. a tilted box perception cannot read
         raise SceneError(str(path), "", str(exc)) from None
 
 
@@ -130,7 +130,7 @@ def cmd_solve(args) -> int:
     scene = load_scene(path)
     try:
         sol = solve_scene(scene, time_limit=args.time_limit, progress=not args.quiet)
-    except (GeometryError, ValueError) as exc:  # e.g. a tilted box perception cannot read
+    except GeometryError as exc:  # e.g. a tilted box perception cannot read
         raise SceneError(str(path), "", str(exc)) from None
     wall = time.perf_counter() - t0
     if sol.solved:

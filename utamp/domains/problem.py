@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..geometry import PARTS, Percept, perceive
+from ..geometry import PARTS, GeometryError, Percept, perceive
 from ..scene.model import Goal, Scene
 from . import domain_text, static_facts
 
@@ -32,7 +32,8 @@ def _goal_atoms(goal: Goal, percept: Percept) -> list[str]:
         return [f"(oc in {percept.absorbed[s]} {s})"]
     under = [f[3] for f in percept.facts if f[:3] == ("oc", "under", s) and f[3] != "air"]
     if not under:
-        raise ValueError(f"{s} rests on nothing: 'at start' has no relation to keep")
+        raise GeometryError(f"goal '{s} at start': {s} is in no space and rests on no "
+                            "support, so there is no relation to keep")
     return [f"(oc under {s} {under[0]})", f"(oc on {under[0]} {s})"]
 
 
