@@ -47,8 +47,8 @@ def test_replay_reproduces_the_goal(tmp_path, name):
     assert [a.kind for a in sol.actions] == kinds
 
 
-def test_trajectories_pass_through_their_keypoints():
-    sol = solve_scene(load_scene(scene_path("stack")), samples=41)
+def test_trajectories_pass_through_their_waypoints():
+    sol = solve_scene(load_scene(scene_path("stack")), samples=400)
     for a, tr in zip(sol.actions, sol.trajectories, strict=True):
         if tr is None:
             continue
@@ -57,9 +57,34 @@ def test_trajectories_pass_through_their_keypoints():
         assert np.allclose(tr.rotations[-1], a.hand_end.rotation, atol=1e-9)
         for R in tr.rotations:
             assert np.allclose(R.T @ R, np.eye(3), atol=1e-9)
-        # the pre-pose lies on the path: the sample nearest t = 0.6 is close to it
-        i = int(np.argmin(np.abs(tr.times - 0.6)))
-        assert np.linalg.norm(tr.positions[i] - a.pre.position) < 0.05
+        assert any(w.isclose(a.pre) for w in a.via)
+        for w in a.via:  # every waypoint, the pre-pose among them, lies on the path
+            assert np.linalg.norm(tr.positions - w.position, axis=1).min() < 5e-3
+        # the last leg is the approach: straight from the pre-pose to the contact
+        tail = tr.positions[tr.times >= tr.times[np.argmin(
+            np.linalg.norm(tr.positions - a.pre.position, axis=1))]]
+        d = a.hand_end.position - a.pre.position
+        off = np.cross(tail - a.pre.position, d / np.linalg.norm(d))
+        assert np.abs(off).max() < 1e-6
+
+
+@pytest.mark.parametrize("name", shipped_scenes())
+def test_hand_origin_never_inside_another_box(name):
+    """A first, partial collision check (the full one, with the hand's palm and fingers and
+    the held object, belongs to the simulator): along every trajectory the hand's origin
+    stays out of every other object and support, at their current poses."""
+    sol = solve_scene(load_scene(scene_path(name)), samples=120)
+    boxes = {b.name: b for b in sol.scene.boxes if b.kind in ("object", "support")}
+    world = {n: b.pose for n, b in boxes.items()}
+    for a, tr in zip(sol.actions, sol.trajectories, strict=True):
+        if tr is not None:
+            for p in tr.positions:
+                for n, b in boxes.items():
+                    if n != a.obj:
+                        assert not Box(n, b.size, world[n]).contains(p, eps=-1e-6), (
+                            a.step, a.kind, a.obj, n)
+        if a.kind == "release":
+            world[a.obj] = a.object_pose
 
 
 def test_second_move_starts_where_the_first_left():

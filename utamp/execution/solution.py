@@ -51,8 +51,8 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress)
     t2 = time.perf_counter()
     actions, final = tamp_actions(scene, res.plan) if res.solved else ([], {})
-    trajs = [spline_trajectory(a.hand_start, a.pre, a.hand_end, samples)
-             if a.kind in ("moveF", "moveH") else None for a in actions]
+    trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
+             else None for a in actions]
     stats = dict(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
                  plan_length=len(res.plan))
     return Solution(scene, res.status, res.plan, actions, trajs, final, task, stats)

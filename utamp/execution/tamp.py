@@ -33,6 +33,7 @@ class TampAction:
     hand_start: Pose
     hand_end: Pose
     pre: Pose | None = None   # pre-grasp / pre-place pose the motion passes through
+    via: tuple[Pose, ...] = ()  # every waypoint of the motion, start and end included
     object_pose: Pose | None = None  # the object's pose when the action ends
     grasp: tuple[str, str, str] | None = None
     placement: tuple[str, str] | None = None
@@ -44,6 +45,7 @@ class TampAction:
         return {"kind": self.kind, "step": self.step, "object": self.obj,
                 "support": self.support, "hand_start": pose(self.hand_start),
                 "hand_end": pose(self.hand_end), "pre": pose(self.pre),
+                "via": [pose(p) for p in self.via],
                 "object_pose": pose(self.object_pose),
                 "grasp": list(self.grasp) if self.grasp else None,
                 "placement": list(self.placement) if self.placement else None}
@@ -53,6 +55,20 @@ def home_pose(scene: Scene) -> Pose:
     """Where the hand starts: 40 cm above the robot base, palm down."""
     return Pose(scene.robot_base + np.array([0.0, 0.0, 0.4]),
                 np.diag([1.0, -1.0, -1.0]))
+
+
+SAFE_CLEARANCE = 0.1  # metres above the tallest box top for travelling between places
+
+
+def motion_waypoints(start: Pose, retreat: Pose | None, pre: Pose, end: Pose,
+                     height: float) -> tuple[Pose, ...]:
+    """start -> retreat (the last pre-pose) -> up to ``height`` -> over ``pre`` -> pre ->
+    end. Orientation changes while travelling high; the approach keeps pre's."""
+    first = retreat if retreat is not None else start
+    up1 = Pose(np.array([first.position[0], first.position[1], height]), first.rotation)
+    up2 = Pose(np.array([pre.position[0], pre.position[1], height]), pre.rotation)
+    pts = [start] + ([retreat] if retreat is not None else []) + [up1, up2, pre, end]
+    return tuple(pts)
 
 
 def _args(step: str) -> tuple[str, list[str]]:
@@ -72,6 +88,10 @@ def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[
     world = {n: b.pose for n, b in boxes.items()}
     size = {n: b.size for n, b in boxes.items()}
     hand = home_pose(scene)
+    height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
+                 for b in boxes.values()) + SAFE_CLEARANCE
+    height = max(height, float(hand.position[2]))
+    retreat: Pose | None = None   # the pre-pose of the last contact, to back off through
     held: tuple[str, tuple[str, str, str]] | None = None
     out: list[TampAction] = []
     for k, step in enumerate(plan):
@@ -82,9 +102,10 @@ def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[
             end = hand_pose_grasping(world[o1], g, size[o1])
             pre = pre_grasp_pose(world[o1], g, size[o1])
             pl = (a[2], a[3]) if name == "pick" else ("in", "in")
-            out.append(TampAction("moveF", k, o1, o2, hand, end, pre, world[o1], g, pl))
-            out.append(TampAction("grasp", k, o1, o2, end, end, None, world[o1], g, pl))
-            hand, held = end, (o1, g)
+            via = motion_waypoints(hand, retreat, pre, end, height)
+            out.append(TampAction("moveF", k, o1, o2, hand, end, pre, via, world[o1], g, pl))
+            out.append(TampAction("grasp", k, o1, o2, end, end, None, (), world[o1], g, pl))
+            hand, held, retreat = end, (o1, g), pre
         elif name in ("place", "place-space"):
             o1, o2 = a[0], a[1]
             if held is None or held[0] != o1:
@@ -99,10 +120,12 @@ def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[
                 target = in_space_pose(world[o2], size[o2], size[o1])
                 pre = pre_grasp_pose(target, g, size[o1])
             end = hand_pose_grasping(target, g, size[o1])
-            out.append(TampAction("moveH", k, o1, o2, hand, end, pre, target, g, pl))
-            out.append(TampAction("release", k, o1, o2, end, end, None, target, g, pl))
+            via = motion_waypoints(hand, retreat, pre, end, height)
+            out.append(TampAction("moveH", k, o1, o2, hand, end, pre, via, target, g, pl))
+            out.append(TampAction("release", k, o1, o2, end, end, None, (), target, g, pl))
             world[o1] = target
-            hand, held = end, None
+            hand, held, retreat = end, None, pre
         else:  # clean, cook: a process on an object where it stands
-            out.append(TampAction("process", k, a[0], a[1], hand, hand, None, world[a[0]]))
+            out.append(TampAction("process", k, a[0], a[1], hand, hand, None, (),
+                                  world[a[0]]))
     return out, {n: world[n] for n in world if boxes[n].kind == "object"}
