@@ -182,9 +182,12 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     radix = max(len(objects), 1)
     obj_types = [problem.objects[o] for o in objects]
     fluent = {a.pred for act in domain.actions for a in (*act.add, *act.delete)}
+    by_pred: dict[str, list[list[int]]] = {p: [] for p in domain.predicates}
+    for a in problem.init:
+        by_pred[a.pred].append([oid[x] for x in a.args])
     rel: dict[str, np.ndarray] = {}
     for pred, arity in domain.predicates.items():
-        rows = [[oid[x] for x in a.args] for a in problem.init if a.pred == pred]
+        rows = by_pred[pred]
         rel[pred] = unique_rows(np.array(rows, dtype=np.int32).reshape(len(rows), arity), radix)
     init_rel = {p: r.copy() for p, r in rel.items()}
     grounders = [_ActionGrounder(a, oid, obj_types, fluent) for a in domain.actions]
