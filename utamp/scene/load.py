@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
+from ..geometry.collision import boxes_overlap
 from ..geometry.parts import PARTS
 from ..search.errors import PlanningError
 from .model import Goal, Item, Scene, Task
@@ -74,22 +75,8 @@ def _item(path: str, kind: str, idx: int, t: dict) -> Item:
 
 
 def _overlap(a: Item, b: Item) -> bool:
-    """Do two boxes' interiors intersect? (separating axis test on the 15 axes)."""
-    Ra, Rb = a.pose.rotation, b.pose.rotation
-    ha, hb = a.size / 2 - 1e-6, b.size / 2 - 1e-6
-    d = b.pose.position - a.pose.position
-    axes = [Ra[:, i] for i in range(3)] + [Rb[:, i] for i in range(3)]
-    axes += [np.cross(Ra[:, i], Rb[:, j]) for i in range(3) for j in range(3)]
-    for ax in axes:
-        n = np.linalg.norm(ax)
-        if n < 1e-9:
-            continue
-        ax = ax / n
-        ra = np.sum(ha * np.abs(Ra.T @ ax))
-        rb = np.sum(hb * np.abs(Rb.T @ ax))
-        if abs(float(d @ ax)) >= ra + rb:
-            return False
-    return True
+    """Do two items' interiors intersect (by more than a micrometre)?"""
+    return boxes_overlap(a.pose, a.size, b.pose, b.size, margin=1e-6)
 
 
 def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> Goal:
