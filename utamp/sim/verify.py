@@ -59,24 +59,40 @@ def _solids(solution: Solution) -> dict[str, Box]:
     return boxes
 
 
-def _hits(pose: Pose, size, world: dict[str, Pose], solids: dict[str, Box],
-          skip: set[str]) -> list[str]:
-    """Solids whose interior the box (pose, size) enters. Bounding spheres first (numpy,
-    all at once), the exact separating-axis test only for the few that pass."""
-    names = list(solids)
-    centers = np.array([world[n].position for n in names])
-    radii = np.array([np.linalg.norm(solids[n].size) / 2 for n in names])
-    near = np.linalg.norm(centers - pose.position, axis=1) < radii + np.linalg.norm(size) / 2
-    return [names[j] for j in np.flatnonzero(near) if names[j] not in skip and
-            boxes_overlap(pose, size, world[names[j]], solids[names[j]].size,
-                          margin=TOLERANCE)]
+class _World:
+    """Poses of the solid boxes, with their centres and bounding radii as arrays so that
+    each query first culls by bounding spheres (numpy, all boxes at once); only the few
+    that pass get the exact separating-axis test."""
+
+    def __init__(self, solids: dict[str, Box]):
+        self.solids = solids
+        self.names = list(solids)
+        self.poses = {n: b.pose for n, b in solids.items()}
+        self.centers = np.array([self.poses[n].position for n in self.names])
+        self.radii = np.array([np.linalg.norm(solids[n].size) / 2 for n in self.names])
+
+    def move(self, name: str, pose: Pose) -> None:
+        self.poses[name] = pose
+        self.centers[self.names.index(name)] = pose.position
+
+    def hits(self, pose: Pose, size, skip: set[str]) -> list[str]:
+        r = float(np.linalg.norm(size)) / 2
+        near = np.linalg.norm(self.centers - pose.position, axis=1) < self.radii + r
+        out = []
+        for j in np.flatnonzero(near):
+            n = self.names[j]
+            if n not in skip and boxes_overlap(pose, size, self.poses[n],
+                                               self.solids[n].size, margin=TOLERANCE):
+                out.append(n)
+        return out
 
 
 def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
     """Run and check every TAMP action of ``solution`` (see the module docstring)."""
     t0 = time.perf_counter()
     solids = _solids(solution)
-    world = {n: b.pose for n, b in solids.items()}
+    W = _World(solids)
+    world = W.poses
     size = {n: b.size for n, b in solids.items()}
     steps = [paper_notation(s) for s in solution.plan]
     samples = 0
@@ -89,7 +105,6 @@ def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
 
     for i, (a, traj) in enumerate(zip(solution.actions, solution.trajectories, strict=True)):
         if a.kind in ("moveF", "moveH"):
-            grasp = held and a.grasp
             parts = hand_parts(a.grasp if a.kind == "moveH" or a.grasp else None,
                                size.get(a.obj, np.full(3, 0.08)))
             for k in range(len(traj.times)):
@@ -97,19 +112,18 @@ def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
                 hand = traj.pose(k)
                 skip = set()
                 for p in parts:
-                    hit = _hits(hand @ p.offset, p.size, world, solids, skip)
+                    hit = W.hits(hand @ p.offset, p.size, skip)
                     if hit:
                         return fail(i, a, "collision", [f"hand {p.name}", *hit],
                                     float(traj.times[k]),
                                     f"the {p.name} enters {', '.join(hit)}")
                 if held is not None:
                     obj_pose = hand @ held[1]
-                    hit = _hits(obj_pose, size[held[0]], world, solids, {held[0]})
+                    hit = W.hits(obj_pose, size[held[0]], {held[0]})
                     if hit:
                         return fail(i, a, "collision", [held[0], *hit],
                                     float(traj.times[k]),
                                     f"the held {held[0]} enters {', '.join(hit)}")
-            del grasp
         elif a.kind == "grasp":
             if held is not None:
                 return fail(i, a, "grasp", [a.obj, held[0]], None,
@@ -127,10 +141,10 @@ def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
             if held is None or held[0] != a.obj:
                 return fail(i, a, "placement", [a.obj], None, f"{a.obj} is not held")
             pose = a.hand_end @ held[1]
-            msg = _placement_problem(a.obj, pose, size[a.obj], a.support, world, solids)
+            msg = _placement_problem(a.obj, pose, size[a.obj], a.support, W)
             if msg:
                 return fail(i, a, "placement", [a.obj, a.support], None, msg)
-            world[a.obj] = pose
+            W.move(a.obj, pose)
             held = None
             samples += 1
     # the goal, perceived again
@@ -148,10 +162,10 @@ def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
     return Report(True, None, samples, time.perf_counter() - t0)
 
 
-def _placement_problem(name: str, pose: Pose, size, support: str, world, solids
-                       ) -> str | None:
+def _placement_problem(name: str, pose: Pose, size, support: str, W: _World) -> str | None:
     """Why ``name`` at ``pose`` is not stably placed on ``support`` (None when it is)."""
-    others = _hits(pose, size, world, solids, {name})
+    world, solids = W.poses, W.solids
+    others = W.hits(pose, size, {name})
     if others:
         return f"{name} would overlap {', '.join(others)}"
     sup = solids.get(support)
