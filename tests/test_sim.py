@@ -85,3 +85,11 @@ def test_a_trajectory_shifted_through_a_neighbour(stack):
     assert not r.ok
     assert (r.failure.action, r.failure.check) == (0, "collision")
     assert "b2" in r.failure.objects and r.failure.t is not None
+
+
+def test_simulate_cli_with_picture(tmp_path, capsys):
+    from utamp.cli import main
+    png = tmp_path / "shelf.png"
+    assert main(["simulate", "shelf", "--png", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    assert "ok" in capsys.readouterr().out

@@ -157,6 +157,29 @@ def cmd_solve(args) -> int:
     return STATUS_EXIT[sol.status]
 
 
+def cmd_simulate(args) -> int:
+    from .execution import solve_scene
+    from .geometry import GeometryError
+    from .scene import SceneError, load_scene, scene_path
+    from .sim import execute
+    path = scene_path(args.scene)
+    scene = load_scene(path)
+    try:
+        sol = solve_scene(scene, time_limit=args.time_limit)
+    except GeometryError as exc:
+        raise SceneError(str(path), "", str(exc)) from None
+    if not sol.solved:
+        print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
+        return STATUS_EXIT[sol.status]
+    report = execute(sol)
+    if args.png:
+        from .sim.render import draw_png
+        draw_png(sol, args.png)
+    print(f"{scene.name}: {len(sol.actions)} TAMP actions, {report.samples} samples checked "
+          f"in {report.seconds:.3f}s: " + ("ok" if report.ok else f"FAILED: {report.failure}"))
+    return 0 if report.ok else E.EXIT_PLAN_INVALID
+
+
 def cmd_demo(args) -> int:
     args.scene = "green-blocks"
     return cmd_solve(args)
@@ -208,6 +231,11 @@ def build_parser() -> argparse.ArgumentParser:
     de.add_argument("--time-limit", type=float, metavar="S")
     de.add_argument("--quiet", action="store_true")
     de.set_defaults(func=cmd_demo)
+    si = sub.add_parser("simulate", help="solve a scene, execute and verify the solution")
+    si.add_argument("scene")
+    si.add_argument("--png", metavar="FILE", help="top-down picture of start and end")
+    si.add_argument("--time-limit", type=float, metavar="S")
+    si.set_defaults(func=cmd_simulate)
     ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
     ex.add_argument("scene")
     ex.add_argument("-o", "--output", required=True, metavar="DIR")
