@@ -7,11 +7,15 @@ import dataclasses
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from utamp.execution import Trajectory, solve_scene
 from utamp.geometry import Pose
 from utamp.scene import load_scene, scene_path, shipped_scenes
 from utamp.sim import execute, hand_parts
+
+from .test_execution import _table_scene
 
 
 @pytest.fixture(scope="module")
@@ -93,3 +97,28 @@ def test_simulate_cli_with_picture(tmp_path, capsys):
     assert main(["simulate", "shelf", "--png", str(png)]) == 0
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
     assert "ok" in capsys.readouterr().out
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3)), min_size=3, max_size=4,
+                unique=True), st.data())
+def test_an_object_nudged_into_the_hand_path_is_reported(cells, data):
+    """Random stacks: the plan executes ok; then a bystander block is moved onto a point of
+    the first motion's path (after planning), and the simulator reports that collision."""
+    positions = [(-0.3 + 0.2 * cx, -0.3 + 0.2 * cy) for cx, cy in cells]
+    top, bottom = 0, 1
+    scene = load_scene(_table_scene(positions, top, bottom))
+    sol = solve_scene(scene, samples=40)
+    assert execute(sol).ok
+    first = next(k for k, t in enumerate(sol.trajectories) if t is not None)
+    tr = sol.trajectories[first]
+    k = data.draw(st.integers(5, 34))                  # a point well inside the path
+    p = tr.positions[k]
+    bystander = "b2"
+    moved = [dataclasses.replace(i, pose=Pose(p, np.eye(3))) if i.name == bystander else i
+             for i in scene.items]
+    nudged = dataclasses.replace(sol, scene=dataclasses.replace(scene, items=tuple(moved)))
+    r = execute(nudged)
+    assert not r.ok
+    assert r.failure.check == "collision" and bystander in r.failure.objects
+    assert r.failure.action <= first

@@ -171,7 +171,11 @@ def cmd_simulate(args) -> int:
     if not sol.solved:
         print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
         return STATUS_EXIT[sol.status]
-    report = execute(sol)
+    def show(done: int, total: int) -> None:
+        if done % max(1, total // 10) == 0:
+            print(f"executing: {done}/{total} actions", file=sys.stderr, flush=True)
+
+    report = execute(sol, progress=None if args.quiet else show)
     if args.png:
         from .sim.render import draw_png
         draw_png(sol, args.png)
@@ -235,6 +239,7 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("scene")
     si.add_argument("--png", metavar="FILE", help="top-down picture of start and end")
     si.add_argument("--time-limit", type=float, metavar="S")
+    si.add_argument("--quiet", action="store_true", help="no progress on stderr")
     si.set_defaults(func=cmd_simulate)
     ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
     ex.add_argument("scene")

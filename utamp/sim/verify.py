@@ -87,8 +87,10 @@ class _World:
         return out
 
 
-def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
-    """Run and check every TAMP action of ``solution`` (see the module docstring)."""
+def execute(solution: Solution, progress=None) -> Report:
+    """Run and check every TAMP action of ``solution`` (see the module docstring).
+
+    ``progress(done, total)``, if given, is called after every action."""
     t0 = time.perf_counter()
     solids = _solids(solution)
     W = _World(solids)
@@ -104,6 +106,8 @@ def execute(solution: Solution, tolerance: float = TOLERANCE) -> Report:
                       time.perf_counter() - t0)
 
     for i, (a, traj) in enumerate(zip(solution.actions, solution.trajectories, strict=True)):
+        if progress is not None and i:
+            progress(i, len(solution.actions))
         if a.kind in ("moveF", "moveH"):
             parts = hand_parts(a.grasp if a.kind == "moveH" or a.grasp else None,
                                size.get(a.obj, np.full(3, 0.08)))
