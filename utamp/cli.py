@@ -109,29 +109,24 @@ def cmd_validate(args) -> int:
     return E.EXIT_PLAN_INVALID
 
 
-def _scene_task(name: str):
-    from .domains.problem import utamp_task
+def _with_scene(name: str, work):
+    """Load a scene and run ``work(scene)``; what perception cannot read (say, a tilted
+    box) is an input error naming the scene file, like any other bad scene."""
     from .geometry import GeometryError
     from .scene import SceneError, load_scene, scene_path
     path = scene_path(name)
     scene = load_scene(path)
     try:
-        return scene, utamp_task(scene)
-    except GeometryError as exc:  # e.g. a tilted box perception cannot read
+        return scene, work(scene)
+    except GeometryError as exc:
         raise SceneError(str(path), "", str(exc)) from None
 
 
 def cmd_solve(args) -> int:
     from .execution import solve_scene
-    from .geometry import GeometryError
-    from .scene import SceneError, load_scene, scene_path
     t0 = time.perf_counter()
-    path = scene_path(args.scene)
-    scene = load_scene(path)
-    try:
-        sol = solve_scene(scene, time_limit=args.time_limit, progress=not args.quiet)
-    except GeometryError as exc:  # e.g. a tilted box perception cannot read
-        raise SceneError(str(path), "", str(exc)) from None
+    scene, sol = _with_scene(args.scene, lambda sc: solve_scene(
+        sc, time_limit=args.time_limit, progress=not args.quiet))
     wall = time.perf_counter() - t0
     if sol.solved:
         sys.stdout.write("\n".join([*sol.plan, f"; cost = {len(sol.plan)} (unit cost)"]) +
@@ -159,15 +154,9 @@ def cmd_solve(args) -> int:
 
 def cmd_simulate(args) -> int:
     from .execution import solve_scene
-    from .geometry import GeometryError
-    from .scene import SceneError, load_scene, scene_path
     from .sim import execute
-    path = scene_path(args.scene)
-    scene = load_scene(path)
-    try:
-        sol = solve_scene(scene, time_limit=args.time_limit)
-    except GeometryError as exc:
-        raise SceneError(str(path), "", str(exc)) from None
+    scene, sol = _with_scene(args.scene,
+                             lambda sc: solve_scene(sc, time_limit=args.time_limit))
     if not sol.solved:
         print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
         return STATUS_EXIT[sol.status]
@@ -190,7 +179,8 @@ def cmd_demo(args) -> int:
 
 
 def cmd_export(args) -> int:
-    scene, task = _scene_task(args.scene)
+    from .domains.problem import utamp_task
+    scene, task = _with_scene(args.scene, utamp_task)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     _write_atomic(str(out / "domain.pddl"), task.domain)

@@ -46,11 +46,9 @@ class Box:
             raise GeometryError(f"{self.name}: kind must be one of {', '.join(KINDS)}, "
                                 f"got {self.kind!r}")
 
-    def contains(self, point, local_center=None, eps: float = 1e-9) -> bool:
-        """Is ``point`` inside this box, or inside the box of the same size and orientation
-        centred at ``local_center`` (in this box's frame)?"""
-        c = np.zeros(3) if local_center is None else local_center
-        local = self.pose.rotation.T @ (np.asarray(point, dtype=float) - self.pose.position) - c
+    def contains(self, point, eps: float = 1e-9) -> bool:
+        """Is ``point`` inside this box (``eps`` < 0: strictly inside)?"""
+        local = self.pose.rotation.T @ (np.asarray(point, dtype=float) - self.pose.position)
         return bool(np.all(np.abs(local) <= self.size / 2.0 + eps))
 
 

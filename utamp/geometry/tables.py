@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from functools import cache
 
-import numpy as np
-
 from .grasps import legal_grasps
 from .parts import SIDES, normal, opposite, part_from_normal
 from .placements import legal_placements, placement_rotation
@@ -35,14 +33,3 @@ def base2base() -> tuple[tuple[str, str, str, str], ...]:
 def free_parts_of_grasp() -> dict[tuple[str, str, str], tuple[str, str, str]]:
     """The three sides a grasp leaves untouched, in SIDES order (for Pick-space's effect)."""
     return {g: tuple(p for p in SIDES if p not in g) for g in legal_grasps()}
-
-
-def up_side(rotation: np.ndarray, up=(0.0, 0.0, 1.0), tol_deg: float = 1.0) -> str | None:
-    """The side whose world normal points along ``up`` (within ``tol_deg``), else None."""
-    up = np.asarray(up, dtype=float) / np.linalg.norm(up)
-    best, best_cos = None, np.cos(np.radians(tol_deg))
-    for p in SIDES:
-        c = float((rotation @ normal(p)) @ up)
-        if c >= best_cos:
-            best, best_cos = p, c
-    return best

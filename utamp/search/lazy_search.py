@@ -33,8 +33,8 @@ RUNNING, SOLVED, EXHAUSTED, NEED_STATES, NEED_TABLE, NEED_ENTRIES, NEED_KEYS, BU
 (SC_STATUS, SC_NSTATES, SC_EXPANDED, SC_EVALUATED, SC_GENERATED, SC_DEAD, SC_BEST_H,
  SC_PRIO0, SC_PRIO1, SC_PENDING, SC_GOAL_STATE, SC_NEVENTS, SC_STARTED, SC_STAMP,
  SC_SIZE0, SC_SIZE1, SC_MIN0, SC_MIN1, SC_FREE0, SC_FREE1, SC_HW0, SC_HW1,
- SC_PENDING_H, SC_EVALS, SC_PENDING_NPREF, SC_NFREE0, SC_NFREE1) = range(27)
-N_SCALARS = 27
+ SC_PENDING_H, SC_PENDING_NPREF, SC_NFREE0, SC_NFREE1) = range(26)
+N_SCALARS = 26
 BOOST = 1000
 EMPTY = -1
 
@@ -142,7 +142,6 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
         st_parent[s] = -1
         st_op[s] = -1
         h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
-        sc[SC_EVALS] += 1
         sc[SC_EVALUATED] += 1
         st_h[s] = h
         sc[SC_STARTED] = 1
@@ -178,7 +177,6 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
             st_parent[s] = parent
             st_op[s] = op
             h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
-            sc[SC_EVALS] += 1
             sc[SC_EVALUATED] += 1
             st_h[s] = h
             if h == H.DEAD_END:
@@ -318,9 +316,9 @@ def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays, setup_s: float = 0.
     return dict(expanded=int(sc[SC_EXPANDED]), evaluated=int(sc[SC_EVALUATED]),
                 setup_s=setup_s,
                 generated=int(sc[SC_GENERATED]), dead_ends=int(sc[SC_DEAD]),
-                registered=int(sc[SC_NSTATES]), evaluations=int(sc[SC_EVALS]),
+                registered=int(sc[SC_NSTATES]), evaluations=int(sc[SC_EVALUATED]),
                 search_s=search_s,
-                evals_per_s=(sc[SC_EVALS] / search_s) if search_s > 0 else 0.0,
+                evals_per_s=(sc[SC_EVALUATED] / search_s) if search_s > 0 else 0.0,
                 search_bytes=arrays.nbytes())
 
 
@@ -380,7 +378,7 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
         if time_limit is not None and now - t_setup > time_limit:
             return SearchOutcome("timeout", [], _stats(sc, now - t0, A, setup_s))
         if progress and status == BUDGET and now - t0 > 1.0:
-            ev = int(sc[SC_EVALS])
+            ev = int(sc[SC_EVALUATED])
             print(f"[t={now - t0:.3f}s] expanded {int(sc[SC_EXPANDED])}, evaluated {ev} "
                   f"({ev / (now - t0):,.0f}/s), best h={int(sc[SC_BEST_H])}",
                   file=sys.stderr)

@@ -109,8 +109,7 @@ def execute(solution: Solution, progress=None) -> Report:
         if progress is not None and i:
             progress(i, len(solution.actions))
         if a.kind in ("moveF", "moveH"):
-            parts = hand_parts(a.grasp if a.kind == "moveH" or a.grasp else None,
-                               size.get(a.obj, np.full(3, 0.08)))
+            parts = hand_parts(a.grasp, size.get(a.obj, np.full(3, 0.08)))
             for k in range(len(traj.times)):
                 samples += 1
                 hand = traj.pose(k)
