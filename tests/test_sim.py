@@ -7,10 +7,11 @@ import dataclasses
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from utamp.execution import Trajectory, solve_scene
+from utamp.execution import Trajectory, solve_scene, spline_trajectory
+from utamp.execution.tamp import tamp_actions
 from utamp.geometry import Pose
 from utamp.scene import load_scene, scene_path, shipped_scenes
 from utamp.sim import execute, hand_parts
@@ -26,7 +27,7 @@ def stack():
 @pytest.mark.parametrize("name", shipped_scenes())
 def test_shipped_solutions_execute_ok(name):
     sol = solve_scene(load_scene(scene_path(name)), samples=20)
-    report = execute(sol)
+    report = execute(sol.scene, sol)
     assert report.ok, str(report.failure)
     moves = sum(a.kind in ("moveF", "moveH") for a in sol.actions)
     assert report.samples >= 20 * moves
@@ -50,7 +51,7 @@ def test_an_action_removed(stack):
     acts = [a for a in stack.actions if a.kind != "grasp"]
     trajs = [t for a, t in zip(stack.actions, stack.trajectories, strict=True)
              if a.kind != "grasp"]
-    r = execute(_copy(stack, acts, trajs))
+    r = execute(stack.scene, _copy(stack, acts, trajs))
     assert not r.ok
     assert (r.failure.check, r.failure.objects) == ("placement", ("b1",))
     assert r.failure.step == "Pl(b1,b2)" and "not held" in r.failure.detail
@@ -60,35 +61,59 @@ def test_a_grasp_part_swapped(stack):
     acts = list(stack.actions)
     i = next(k for k, a in enumerate(acts) if a.kind == "grasp")
     acts[i] = dataclasses.replace(acts[i], grasp=("front", "right", "left"))
-    r = execute(_copy(stack, acts))
+    r = execute(stack.scene, _copy(stack, acts))
     assert not r.ok
     assert (r.failure.action, r.failure.check, r.failure.objects) == (i, "grasp", ("b1",))
     assert r.failure.step == "Pk(b1,table1)"
 
 
 def test_a_place_onto_an_occupied_support(stack):
-    # release b1 where b2 stands (the hand lowered by b2's height)
+    # the plan puts b1 on b2; sent to table2 instead, where b2 stands, the held b1 runs
+    # into b2 at the end of its motion
+    plan = [s.replace("(place b1 b2 ", "(place b1 table2 ") for s in stack.plan]
+    assert plan != stack.plan
+    acts, _ = tamp_actions(stack.scene, plan)
+    trajs = [spline_trajectory(list(a.via), 30) if a.via else None for a in acts]
+    r = execute(stack.scene, _copy(stack, acts, trajs))
+    assert not r.ok
+    i = next(k for k, a in enumerate(acts) if a.kind == "moveH")
+    assert (r.failure.action, r.failure.check, r.failure.objects) == (i, "collision",
+                                                                      ("b1", "b2"))
+    assert r.failure.t == pytest.approx(1.0, abs=0.1)
+
+
+def test_a_release_on_the_wrong_support(stack):
+    # the hand puts b1 on b2 but the release names table2: the support check says so
     acts = list(stack.actions)
     i = next(k for k, a in enumerate(acts) if a.kind == "release")
-    down = Pose(np.array([0.0, 0.0, -0.05]), np.eye(3))
-    acts[i] = dataclasses.replace(acts[i], hand_end=down @ acts[i].hand_end)
-    r = execute(_copy(stack, acts))
-    assert not r.ok
-    assert (r.failure.action, r.failure.check) == (i, "placement")
-    assert "overlap" in r.failure.detail and "b2" in r.failure.detail
+    acts[i] = dataclasses.replace(acts[i], support="table2")
+    r = execute(stack.scene, _copy(stack, acts))
+    assert (r.failure.action, r.failure.check, r.failure.objects) == (i, "placement",
+                                                                      ("b1", "table2"))
+    assert "+0.050 m off table2's top face" in r.failure.detail
 
 
 def test_a_trajectory_shifted_through_a_neighbour(stack):
     # shift the first motion (to b1) by b1 -> b2 and 2 cm further along the approach, so
-    # that the palm pushes into b2 instead of touching b1
+    # that the palm pushes into b2 instead of touching b1; the shift grows in over the
+    # first fifth of the motion, which still starts where the hand is
     trajs = list(stack.trajectories)
     t0 = trajs[0]
+    ramp = np.clip(np.arange(len(t0.times)) / (0.2 * len(t0.times)), 0.0, 1.0)[:, None]
     shift = np.array([-0.02, 0.4, 0.0])
-    trajs[0] = Trajectory(t0.times, t0.positions + shift, t0.rotations)
-    r = execute(_copy(stack, trajectories=trajs))
+    trajs[0] = Trajectory(t0.times, t0.positions + ramp * shift, t0.rotations)
+    r = execute(stack.scene, _copy(stack, trajectories=trajs))
     assert not r.ok
     assert (r.failure.action, r.failure.check) == (0, "collision")
     assert "b2" in r.failure.objects and r.failure.t is not None
+
+
+def test_a_motion_that_does_not_start_at_the_hand(stack):
+    trajs = list(stack.trajectories)
+    t0 = trajs[0]
+    trajs[0] = Trajectory(t0.times, t0.positions + [0.0, 0.0, 0.01], t0.rotations)
+    r = execute(stack.scene, _copy(stack, trajectories=trajs))
+    assert (r.failure.action, r.failure.check) == (0, "motion")
 
 
 def test_simulate_cli_with_picture(tmp_path, capsys):
@@ -103,22 +128,29 @@ def test_simulate_cli_with_picture(tmp_path, capsys):
 @given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3)), min_size=3, max_size=4,
                 unique=True), st.data())
 def test_an_object_nudged_into_the_hand_path_is_reported(cells, data):
-    """Random stacks: the plan executes ok; then a bystander block is moved onto a point of
-    the first motion's path (after planning), and the simulator reports that collision."""
+    """Random stacks: the plan executes ok; then a bystander block is slid along the table
+    to a point of the first motion's path, after planning, and the simulator reports that
+    collision in that motion."""
     positions = [(-0.3 + 0.2 * cx, -0.3 + 0.2 * cy) for cx, cy in cells]
-    top, bottom = 0, 1
-    scene = load_scene(_table_scene(positions, top, bottom))
+    scene = load_scene(_table_scene(positions, 0, 1))
     sol = solve_scene(scene, samples=40)
-    assert execute(sol).ok
+    report = execute(scene, sol)
+    assert report.ok and report.goal_reached
     first = next(k for k, t in enumerate(sol.trajectories) if t is not None)
+    target = sol.actions[first].obj
     tr = sol.trajectories[first]
-    k = data.draw(st.integers(5, 34))                  # a point well inside the path
-    p = tr.positions[k]
-    bystander = "b2"
-    moved = [dataclasses.replace(i, pose=Pose(p, np.eye(3))) if i.name == bystander else i
+    xy = np.array(positions)
+    # path points at table level that a block centred there can stand on, clear of all
+    low = [k for k in range(len(tr.times)) if tr.positions[k, 2] < 0.05
+           and np.min(np.linalg.norm(xy - tr.positions[k, :2], axis=1)) > 0.056]
+    assume(low)
+    k = data.draw(st.sampled_from(low))
+    bystander = data.draw(st.sampled_from([f"b{i}" for i in range(len(cells))
+                                           if f"b{i}" != target]))
+    at = Pose(np.array([*tr.positions[k, :2], 0.025]), np.eye(3))
+    moved = [dataclasses.replace(i, pose=at) if i.name == bystander else i
              for i in scene.items]
-    nudged = dataclasses.replace(sol, scene=dataclasses.replace(scene, items=tuple(moved)))
-    r = execute(nudged)
-    assert not r.ok
-    assert r.failure.check == "collision" and bystander in r.failure.objects
-    assert r.failure.action <= first
+    r = execute(dataclasses.replace(scene, items=tuple(moved)), sol)
+    assert not r.ok and not r.goal_reached
+    assert (r.failure.action, r.failure.check) == (first, "collision")
+    assert bystander in r.failure.objects

@@ -164,7 +164,7 @@ def cmd_simulate(args) -> int:
         if done % max(1, total // 10) == 0:
             print(f"executing: {done}/{total} actions", file=sys.stderr, flush=True)
 
-    report = execute(sol, progress=None if args.quiet else show)
+    report = execute(scene, sol, progress=None if args.quiet else show)
     if args.png:
         from .sim.render import draw_png
         draw_png(sol, args.png)

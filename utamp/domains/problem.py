@@ -37,8 +37,11 @@ def _goal_atoms(goal: Goal, percept: Percept) -> list[str]:
     return [f"(oc under {s} {under[0]})", f"(oc on {under[0]} {s})"]
 
 
-def utamp_task(scene: Scene) -> UTampTask:
-    """The scene's task as PDDL (domain and problem text) with what perception saw."""
+def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None) -> UTampTask:
+    """The scene's task as PDDL (domain and problem text) with what perception saw.
+
+    ``goal_atoms`` replaces the scene's goal (replanning after a disturbance keeps the
+    atoms of the first plan, since "at start" then means the first start)."""
     percept = perceive(scene)
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
@@ -49,8 +52,8 @@ def utamp_task(scene: Scene) -> UTampTask:
     init += [f"({tag} {n})" for n in names for tag in ("dishwasher", "microwave")
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)
-    goal: list[str] = []
-    for g in scene.task.goal:
+    goal: list[str] = list(goal_atoms) if goal_atoms is not None else []
+    for g in scene.task.goal if goal_atoms is None else ():
         goal += [a for a in _goal_atoms(g, percept) if a not in goal]
     parts = " ".join(PARTS)
     problem = (f"(define (problem {scene.name}) (:domain utamp)\n"

@@ -44,13 +44,18 @@ class Solution:
 
 
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
-                progress: bool = False) -> Solution:
+                progress: bool = False, goal_atoms: tuple[str, ...] | None = None,
+                hand: Pose | None = None, retreat: Pose | None = None) -> Solution:
+    """Perceive, plan, and turn the plan into TAMP actions and trajectories (``samples``
+    per motion). ``goal_atoms``, ``hand`` and ``retreat`` continue from an executed state:
+    the goal of the first plan, the hand where it is and the pre-pose to back off through."""
     t0 = time.perf_counter()
-    task = utamp_task(scene)
+    task = utamp_task(scene, goal_atoms)
     t1 = time.perf_counter()
     res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress)
     t2 = time.perf_counter()
-    actions, final = tamp_actions(scene, res.plan) if res.solved else ([], {})
+    actions, final = (tamp_actions(scene, res.plan, hand, retreat) if res.solved
+                      else ([], {}))
     trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
              else None for a in actions]
     stats = dict(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,

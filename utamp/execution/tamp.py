@@ -82,16 +82,19 @@ def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose
     return space @ Pose(np.array([0.0, 0.0, -drop]), np.eye(3))
 
 
-def tamp_actions(scene: Scene, plan: list[str]) -> tuple[list[TampAction], dict[str, Pose]]:
-    """The TAMP actions of ``plan`` and the object poses at its end."""
+def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
+                 retreat: Pose | None = None) -> tuple[list[TampAction], dict[str, Pose]]:
+    """The TAMP actions of ``plan`` and the object poses at its end. The hand starts at
+    ``hand`` (default: ``home_pose``), backing off through ``retreat`` first if given (when
+    a plan continues from where another one left the hand)."""
     boxes = {b.name: b for b in scene.boxes}
     world = {n: b.pose for n, b in boxes.items()}
     size = {n: b.size for n, b in boxes.items()}
-    hand = home_pose(scene)
+    hand = home_pose(scene) if hand is None else hand
     height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
                  for b in boxes.values()) + SAFE_CLEARANCE
     height = max(height, float(hand.position[2]))
-    retreat: Pose | None = None   # the pre-pose of the last contact, to back off through
+    # retreat: the pre-pose of the last contact, to back off through
     held: tuple[str, tuple[str, str, str]] | None = None
     out: list[TampAction] = []
     for k, step in enumerate(plan):

@@ -36,9 +36,14 @@ def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
 
 
 def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str = "table",
-                   margin: float = 0.0, free_room: bool = True, tol: float = 1e-6
-                   ) -> list[Box]:
-    """Support boxes for ``table`` (axis-aligned; yaw of the table not supported)."""
+                   margin: float = 0.0, free_room: bool = True, tol: float = 1e-6,
+                   fixed: tuple[Box, ...] | list[Box] = ()) -> list[Box]:
+    """Support boxes for ``table`` (axis-aligned; yaw of the table not supported).
+
+    ``fixed`` parts are kept as they are, with their names (a goal that names ``table3``
+    must still mean the same place after the scene changed): an object standing with its
+    centroid over a fixed part gets no part of its own, new parts avoid the fixed ones and
+    take the lowest free numbers."""
     if not np.allclose(table.pose.rotation, np.eye(3), atol=1e-9):
         raise GeometryError(f"{table.name}: tabletop parts need an axis-aligned table")
     top = table.pose.position[2] + table.size[2] / 2.0
@@ -58,15 +63,29 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
             raise GeometryError("part_size is needed when there are no objects")
         part_size = np.max([o.size for o in objects], axis=0)
     ps = check_size(part_size, "part_size")
-    parts: list[Box] = []
+    parts: list[Box] = list(fixed)
+    used = {p.name for p in parts}
+    counter = [0]
+
+    def fresh() -> str:
+        while True:
+            counter[0] += 1
+            name = f"{prefix}{counter[0]}"
+            if name not in used:
+                used.add(name)
+                return name
+
     taken = [_footprint(o) for o in objects]
     for o in sorted(standing, key=lambda b: b.name):
+        if any(f.contains(np.array([*o.pose.position[:2], f.pose.position[2]]))
+               for f in fixed):
+            continue
         # the object's own footprint, height and yaw: it rests on the part face to face, and
         # each centroid lies at the centre of the other's adjacent space
         up_axis = int(np.argmax(np.abs(o.pose.rotation.T @ np.array([0.0, 0.0, 1.0]))))
         height = o.size[up_axis]
         center = np.array([o.pose.position[0], o.pose.position[1], top - height / 2.0])
-        parts.append(Box(f"{prefix}{len(parts) + 1}", o.size.copy(),
+        parts.append(Box(fresh(), o.size.copy(),
                          Pose(center, o.pose.rotation), "support"))
     if free_room:
         taken += [_footprint(p) for p in parts]
@@ -79,7 +98,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
                 fp = np.array([cx - ps[0] / 2, cy - ps[1] / 2, cx + ps[0] / 2, cy + ps[1] / 2])
                 if any(_overlap(fp, t, margin - 1e-9) for t in taken):
                     continue
-                b = Box(f"{prefix}{len(parts) + 1}", ps.copy(),
+                b = Box(fresh(), ps.copy(),
                         Pose(np.array([cx, cy, top - ps[2] / 2.0]), np.eye(3)), "support")
                 parts.append(b)
                 taken.append(fp)

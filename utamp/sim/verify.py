@@ -1,46 +1,75 @@
-"""Execute a Solution's TAMP actions in a kinematic world and verify them.
+"""Execute a Solution's TAMP actions in a 2.5D kinematic world and verify every step.
 
-At every trajectory sample the hand (palm, fingers) and the held object are checked against
-every other solid box (objects, supports, tabletop parts, the table): a collision is an
-interior overlap deeper than ``tolerance``, so touching is allowed. At ``grasp`` the hand
-must sit on the object exactly as the grasp parts say; at ``release`` the object must rest
-on the support's top face with its centre over the support and overlap nothing. At the end
-the scene, perceived again, must satisfy the goal's geometric facts. The report names the
-first failing action, the check, the objects and the sample time.
+Checks (``utamp.sim.world`` says what a collision is):
 
-This is the verification core of the simulator (issue 5): no pictures, disturbances or
-falling yet.
+- motion: every motion starts where the hand is;
+- collision, at every checked sample (``utamp.sim.motion``: no point moves more than 4 mm
+  between two): palm, fingers and the held object against every other solid — objects,
+  supports, tables, the walls of solid containers;
+- grasp, at ``grasp``: the hand sits where the grasp parts put it on the object; the object
+  then moves rigidly with the hand. Whatever rested on it loses its support and falls;
+- placement, at ``release``: the object overlaps nothing, its bottom lies on the named
+  support's top face (or inside the named space), its centre of mass is over the support,
+  and something holds it up; otherwise it falls;
+- process, at ``clean``/``cook``: the object is on or in the appliance;
+- goal: the final scene, perceived again, has the goal's facts.
+
+With ``disturb`` > 0 objects are pushed between actions (``utamp.sim.disturb``); each time
+the scene is perceived again, the tabletop parts made anew and a plan made from there to
+the same goal atoms, which is then executed in turn.
 """
 
 from __future__ import annotations
 
 import time
+from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..domains.problem import paper_notation
-from ..execution import Solution
+from ..execution import Solution, solve_scene
+from ..execution.tamp import home_pose
 from ..geometry import Box, Pose, grasp_pose, perceive
-from ..geometry.collision import boxes_overlap
+from ..scene.model import Scene
+from .disturb import Disturbance, Replan, displace, scene_now
 from .hand import hand_parts
+from .motion import RESOLUTION, densify
+from .walls import container_walls
+from .world import TOLERANCE, World, box_corners
 
-TOLERANCE = 1e-3   # metres of interpenetration that still count as touching
+__all__ = ["Failure", "Frame", "Report", "execute", "TOLERANCE"]
 
 
 @dataclass(frozen=True)
 class Failure:
-    action: int        # index into solution.actions
+    action: int        # index into the actions of the plan that was executing
     step: str          # the plan step, paper notation
-    check: str         # "collision" | "grasp" | "placement" | "goal" | "plan"
+    check: str         # "motion" | "collision" | "grasp" | "placement" | "fall" |
+    #                    "process" | "goal" | "replan"
     objects: tuple[str, ...]
-    t: float | None
+    t: float | None    # trajectory time in [0, 1] of the failing sample, for motions
     detail: str
+    plan: int = 0      # 0: the first plan; k: the plan made after disturbance k
 
     def __str__(self) -> str:
-        at = f" at t={self.t:.2f}" if self.t is not None else ""
-        return (f"action {self.action} ({self.step}){at}: {self.check} failed: {self.detail} "
-                f"[{', '.join(self.objects)}]")
+        at = f" at t={self.t:.3f}" if self.t is not None else ""
+        of = f" of plan {self.plan}" if self.plan else ""
+        return (f"action {self.action}{of} ({self.step}){at}: {self.check} failed: "
+                f"{self.detail} [{', '.join(self.objects)}]")
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One checked sample, kept when ``record`` is set (for the animation)."""
+
+    plan: int
+    action: int
+    hand: Pose
+    grasp: tuple[str, str, str] | None
+    held: tuple[str, Pose] | None       # the held object and its world pose
+    objects: dict[str, Pose]            # every object not in the hand (shared snapshot)
 
 
 @dataclass
@@ -48,138 +77,312 @@ class Report:
     ok: bool
     failure: Failure | None = None
     samples: int = 0
-    seconds: float = 0.0
+    seconds: float = 0.0                 # checking only: replanning time is in replans
     checks: dict = field(default_factory=dict)
+    disturbances: list[Disturbance] = field(default_factory=list)
+    goal_reached: bool = False
+    final_scene: Scene | None = None
+    solutions: list[Solution] = field(default_factory=list)
+    frames: list[Frame] = field(default_factory=list)
+
+    @property
+    def replans(self) -> list[Replan]:
+        return [d.replan for d in self.disturbances if d.replan is not None]
+
+    def summary(self) -> str:
+        lines = [str(d) for d in self.disturbances]
+        lines.append(f"{self.samples} samples checked in {self.seconds:.3f}s"
+                     + (f" (+{sum(r.seconds for r in self.replans):.3f}s replanning)"
+                        if self.replans else "") + ": "
+                     + ("ok" if self.ok else f"FAILED: {self.failure}"))
+        return "\n".join(lines)
 
 
-def _solids(solution: Solution) -> dict[str, Box]:
-    boxes = {b.name: b for b in solution.scene.boxes if b.kind != "space"}
-    for t in solution.scene.of_kind("table"):
-        boxes[t.name] = t.box()
-    return boxes
+def solids_of(scene: Scene) -> list[tuple[Box, str]]:
+    """What the hand can bump into, with kinds: objects, supports, tables, and the walls
+    of solid containers."""
+    out = [(i.box(), i.kind) for i in scene.items if i.kind != "space"]
+    for s in scene.of_kind("space"):
+        if "solid" in s.tags:
+            out += [(b, "wall") for b in container_walls(s, scene.robot_base)]
+    return out
 
 
-class _World:
-    """Poses of the solid boxes, with their centres and bounding radii as arrays so that
-    each query first culls by bounding spheres (numpy, all boxes at once); only the few
-    that pass get the exact separating-axis test."""
+class _Run:
+    def __init__(self, scene: Scene, solution: Solution, resolution: float, record: bool,
+                 progress: Callable[[int, int], None] | None):
+        self.scene = scene
+        self.spaces = [i.box() for i in scene.items if i.kind == "space"]
+        self.world = World(solids_of(scene), self.spaces)
+        items = {i.name for i in scene.items}
+        self.goal = solution.task.goal_atoms
+        words = {w.strip("()") for g in self.goal for w in g.split()}
+        self.pinned = tuple(b for b in scene.boxes if b.name not in items and b.name in words)
+        self._regions(scene)
+        self.resolution, self.record, self.progress = resolution, record, progress
+        self.samples = 0
+        self.checks: Counter = Counter()
+        self.frames: list[Frame] = []
+        self.snapshot = self._snapshot()
+        self.facts: set[str] = set()        # cleaned / cooked
+        self.held: tuple[str, Pose] | None = None   # object and its pose in the hand frame
+        self.grasp: tuple[str, str, str] | None = None
+        self.plan_no = 0
+        self.steps: list[str] = []
 
-    def __init__(self, solids: dict[str, Box]):
-        self.solids = solids
-        self.names = list(solids)
-        self.poses = {n: b.pose for n, b in solids.items()}
-        self.centers = np.array([self.poses[n].position for n in self.names])
-        self.radii = np.array([np.linalg.norm(solids[n].size) / 2 for n in self.names])
+    def _regions(self, scene: Scene) -> None:
+        items = {i.name for i in scene.items}
+        self.regions = {b.name: b for b in scene.boxes if b.name not in items}
 
-    def move(self, name: str, pose: Pose) -> None:
-        self.poses[name] = pose
-        self.centers[self.names.index(name)] = pose.position
+    def _snapshot(self) -> dict[str, Pose]:
+        w = self.world
+        return {n: w.poses[n] for n in w.names if w.kind[w.index[n]] == "object"
+                and w.active[w.index[n]]}
 
-    def hits(self, pose: Pose, size, skip: set[str]) -> list[str]:
-        r = float(np.linalg.norm(size)) / 2
-        near = np.linalg.norm(self.centers - pose.position, axis=1) < self.radii + r
-        out = []
-        for j in np.flatnonzero(near):
-            n = self.names[j]
-            if n not in skip and boxes_overlap(pose, size, self.poses[n],
-                                               self.solids[n].size, margin=TOLERANCE):
-                out.append(n)
-        return out
+    def fail(self, i: int, a, check: str, objs, t, detail: str) -> Failure:
+        step = self.steps[a.step] if a is not None and a.step < len(self.steps) else "start"
+        return Failure(i, step, check, tuple(objs), t, detail, self.plan_no)
 
+    # -- actions ------------------------------------------------------------------------
 
-def execute(solution: Solution, progress=None) -> Report:
-    """Run and check every TAMP action of ``solution`` (see the module docstring).
+    def motion(self, i: int, a, traj, hand: Pose) -> tuple[Failure | None, Pose]:
+        self.checks["motion"] += 1
+        if not Pose(traj.positions[0], traj.rotations[0]).isclose(hand, atol=1e-6):
+            return self.fail(i, a, "motion", [], 0.0, "the motion does not start where "
+                             "the hand is"), hand
+        w = self.world
+        size = w.size[w.index[a.obj]] if a.obj in w.index else np.full(3, 0.08)
+        parts = hand_parts(self.grasp if self.held else a.grasp, size)
+        offsets = [(p.offset, p.size, f"hand {p.name}") for p in parts]
+        if self.held is not None:
+            offsets.append((self.held[1], size, self.held[0]))
+        reach = max(float(np.abs(o.position).sum() + np.linalg.norm(s) / 2)
+                    for o, s, _ in offsets)
+        d = densify(traj, reach, self.resolution)
+        # part poses at every sample: (K, P, ...)
+        off_r = np.stack([o.rotation for o, _, _ in offsets])
+        off_p = np.stack([o.position for o, _, _ in offsets])
+        R = d.rotations[:, None] @ off_r[None]
+        P = d.positions[:, None, :] + (d.rotations[:, None] @ off_p[None, :, :, None])[..., 0]
+        sizes = np.stack([s for _, s, _ in offsets])
+        hit = w.first_hit(P, R, sizes)
+        n = hit.sample + 1 if hit else len(d.times)
+        self.samples += n
+        self.checks["collision"] += n * len(offsets)
+        if self.record:
+            for k in range(n):
+                held = None
+                if self.held is not None:
+                    held = (self.held[0], Pose(P[k, -1], R[k, -1]))
+                self.frames.append(Frame(self.plan_no, i, d.pose(k), self.grasp
+                                         if self.held else a.grasp, held, self.snapshot))
+        if hit:
+            who = offsets[hit.part][2]
+            return self.fail(i, a, "collision", [who, hit.other], float(d.times[hit.sample]),
+                             f"{'the held ' if self.held and who == self.held[0] else 'the '}"
+                             f"{who} enters {hit.other} by {hit.depth * 1000:.1f} mm"), hand
+        return None, d.pose(len(d.times) - 1)
 
-    ``progress(done, total)``, if given, is called after every action."""
-    t0 = time.perf_counter()
-    solids = _solids(solution)
-    W = _World(solids)
-    world = W.poses
-    size = {n: b.size for n, b in solids.items()}
-    steps = [paper_notation(s) for s in solution.plan]
-    samples = 0
-    held: tuple[str, Pose] | None = None   # object and its pose in the hand frame
-
-    def fail(i, a, check, objs, t, detail):
-        return Report(False, Failure(i, steps[a.step] if a.step < len(steps) else "?", check,
-                                     tuple(objs), t, detail), samples,
-                      time.perf_counter() - t0)
-
-    for i, (a, traj) in enumerate(zip(solution.actions, solution.trajectories, strict=True)):
-        if progress is not None and i:
-            progress(i, len(solution.actions))
-        if a.kind in ("moveF", "moveH"):
-            parts = hand_parts(a.grasp, size.get(a.obj, np.full(3, 0.08)))
-            for k in range(len(traj.times)):
-                samples += 1
-                hand = traj.pose(k)
-                skip = set()
-                for p in parts:
-                    hit = W.hits(hand @ p.offset, p.size, skip)
-                    if hit:
-                        return fail(i, a, "collision", [f"hand {p.name}", *hit],
-                                    float(traj.times[k]),
-                                    f"the {p.name} enters {', '.join(hit)}")
-                if held is not None:
-                    obj_pose = hand @ held[1]
-                    hit = W.hits(obj_pose, size[held[0]], {held[0]})
-                    if hit:
-                        return fail(i, a, "collision", [held[0], *hit],
-                                    float(traj.times[k]),
-                                    f"the held {held[0]} enters {', '.join(hit)}")
-        elif a.kind == "grasp":
-            if held is not None:
-                return fail(i, a, "grasp", [a.obj, held[0]], None,
-                            f"the hand already holds {held[0]}")
-            if a.obj not in world:
-                return fail(i, a, "grasp", [a.obj], None, f"{a.obj} does not exist")
-            expected = world[a.obj] @ grasp_pose(*a.grasp, size[a.obj])
-            if not expected.isclose(a.hand_end, atol=1e-6):
-                return fail(i, a, "grasp", [a.obj], None,
-                            "the hand is not on the grasp parts "
-                            f"{'/'.join(a.grasp)} of {a.obj}")
-            held = (a.obj, a.hand_end.inverse() @ world[a.obj])
-            samples += 1
-        elif a.kind == "release":
-            if held is None or held[0] != a.obj:
-                return fail(i, a, "placement", [a.obj], None, f"{a.obj} is not held")
-            pose = a.hand_end @ held[1]
-            msg = _placement_problem(a.obj, pose, size[a.obj], a.support, W)
-            if msg:
-                return fail(i, a, "placement", [a.obj, a.support], None, msg)
-            W.move(a.obj, pose)
-            held = None
-            samples += 1
-    # the goal, perceived again
-    boxes = [Box(b.name, b.size, world.get(b.name, b.pose), b.kind)
-             for b in solution.scene.boxes]
-    facts = set(perceive(boxes, solution.scene.robot_base).pddl())
-    missing = [g for g in solution.task.goal_atoms
-               if g.startswith("(oc ") and "hand" not in g and g not in facts]
-    if missing:
-        last = solution.actions[-1] if solution.actions else None
-        return Report(False, Failure(len(solution.actions) - 1, steps[last.step] if last
-                                     else "-", "goal", (), None,
-                                     f"not perceived at the end: {', '.join(missing)}"),
-                      samples, time.perf_counter() - t0)
-    return Report(True, None, samples, time.perf_counter() - t0)
-
-
-def _placement_problem(name: str, pose: Pose, size, support: str, W: _World) -> str | None:
-    """Why ``name`` at ``pose`` is not stably placed on ``support`` (None when it is)."""
-    world, solids = W.poses, W.solids
-    others = W.hits(pose, size, {name})
-    if others:
-        return f"{name} would overlap {', '.join(others)}"
-    sup = solids.get(support)
-    if sup is None:  # a container space: the object must stand on something below it
+    def grasp_(self, i: int, a, hand: Pose) -> Failure | None:
+        w = self.world
+        self.checks["grasp"] += 1
+        if self.held is not None:
+            return self.fail(i, a, "grasp", [a.obj, self.held[0]], None,
+                             f"the hand already holds {self.held[0]}")
+        if a.obj not in w.index or w.kind[w.index[a.obj]] != "object":
+            return self.fail(i, a, "grasp", [a.obj], None, f"{a.obj} is not an object")
+        size = w.size[w.index[a.obj]]
+        expected = w.poses[a.obj] @ grasp_pose(*a.grasp, size)
+        if not expected.isclose(hand, atol=1e-6):
+            return self.fail(i, a, "grasp", [a.obj], None, "the hand is not on the grasp "
+                             f"parts {'/'.join(a.grasp)} of {a.obj}")
+        above = w.resting_on(a.obj)
+        w.set_active(a.obj, False)
+        self.held, self.grasp = (a.obj, hand.inverse() @ w.poses[a.obj]), a.grasp
+        self.snapshot = self._snapshot()
+        for o in above:
+            self.checks["support"] += 1
+            if not w.supports_under(o):
+                return self.fail(i, a, "fall", [o, a.obj], None, f"{o} loses its support "
+                                 f"when {a.obj} is picked up, and falls")
         return None
-    top = float((world[support].position + np.abs(world[support].rotation) @ sup.size
-                 / 2)[2])
-    bottom = float((pose.position - np.abs(pose.rotation) @ np.asarray(size) / 2)[2])
-    if abs(bottom - top) > TOLERANCE:
-        return f"{name}'s bottom is {bottom - top:+.3f} m off {support}'s top face"
-    local = world[support].inverse().apply(pose.position)
-    if np.any(np.abs(local[:2]) > sup.size[:2] / 2 + 1e-9):
-        return f"{name}'s centre of mass is not over {support}"
-    return None
+
+    def release(self, i: int, a, hand: Pose) -> Failure | None:
+        w = self.world
+        self.checks["placement"] += 1
+        if self.held is None or self.held[0] != a.obj:
+            return self.fail(i, a, "placement", [a.obj], None, f"{a.obj} is not held")
+        name, size = a.obj, w.size[w.index[a.obj]]
+        pose = hand @ self.held[1]
+        others = w.overlaps(pose, size, {name})
+        if others:
+            return self.fail(i, a, "placement", [name, *others], None,
+                             f"{name} would overlap {', '.join(others)}")
+        msg = self._on_named_support(name, pose, size, a.support)
+        if msg:
+            return self.fail(i, a, "placement", [name, a.support], None, msg)
+        w.move(name, pose)
+        w.set_active(name, True)
+        self.checks["support"] += 1
+        if not w.supports_under(name):
+            return self.fail(i, a, "fall", [name], None, f"nothing holds {name} up where it "
+                             "is released, and it falls")
+        self.held = self.grasp = None
+        self.snapshot = self._snapshot()
+        return None
+
+    def _on_named_support(self, name: str, pose: Pose, size, support: str) -> str | None:
+        w = self.world
+        space = next((s for s in self.spaces if s.name == support), None)
+        if space is not None:
+            return None if space.contains(pose.position) else \
+                f"{name}'s centre is not inside {support}"
+        if support in w.index:
+            top, sup_pose, sup_size = w.top(support), w.poses[support], \
+                w.size[w.index[support]]
+        elif support in self.regions:
+            r = self.regions[support]
+            sup_pose, sup_size = r.pose, r.size
+            top = float(box_corners(r.pose.position, r.pose.rotation, r.size)[:, 2].max())
+        else:
+            return f"{support} is not in the scene"
+        bottom = float(box_corners(pose.position, pose.rotation, np.asarray(size))[:, 2].min())
+        if abs(bottom - top) > TOLERANCE:
+            return f"{name}'s bottom is {bottom - top:+.3f} m off {support}'s top face"
+        local = sup_pose.inverse().apply(pose.position)
+        if np.any(np.abs(local[:2]) > sup_size[:2] / 2 + 1e-9):
+            return f"{name}'s centre of mass is not over {support}"
+        return None
+
+    def process(self, i: int, a, plan: list[str]) -> Failure | None:
+        self.checks["process"] += 1
+        words = plan[a.step].strip("()").split()
+        verb, obj, where = words[0], words[1], words[2]
+        w = self.world
+        inside = any(s.name == where and s.contains(w.poses[obj].position)
+                     for s in self.spaces)
+        if not inside and where not in w.supports_under(obj):
+            return self.fail(i, a, "process", [obj, where], None,
+                             f"{obj} is neither in nor on {where}")
+        if verb == "clean":
+            self.facts.add(f"(cleaned {obj})")
+        elif verb == "cook":
+            self.facts.add(f"(cooked {obj})")
+            self.facts.discard(f"(cleaned {obj})")
+        return None
+
+    # -- the whole run --------------------------------------------------------------------
+
+    def current_scene(self) -> Scene:
+        return scene_now(self.scene, dict(self.world.poses), self.pinned)
+
+    def run(self, solution: Solution, disturb: int, rng: np.random.Generator,
+            time_limit: float | None) -> tuple[Failure | None, list[Disturbance],
+                                               list[Solution]]:
+        w = self.world
+        for n in w.names:
+            if w.kind[w.index[n]] == "object":
+                self.checks["support"] += 1
+                if not w.supports_under(n):
+                    return self.fail(0, None, "fall", [n], None, f"nothing holds {n} up at "
+                                     "the start"), [], [solution]
+        sol, done = solution, []
+        hand = sol.actions[0].hand_start if sol.actions else home_pose(self.scene)
+        total = len(sol.actions)
+        executed = 0
+        disturbances: list[Disturbance] = []
+        last_pre: Pose | None = None
+        while True:
+            done.append(sol)
+            self.steps = [paper_notation(s) for s in sol.plan]
+            releases = [k for k, a in enumerate(sol.actions) if a.kind == "release"]
+            chances = releases[:-1]          # between actions: never after the last place
+            restart = False
+            for i, (a, traj) in enumerate(zip(sol.actions, sol.trajectories, strict=True)):
+                if a.kind in ("moveF", "moveH"):
+                    f, hand = self.motion(i, a, traj, hand)
+                    last_pre = a.pre if a.pre is not None else last_pre
+                elif a.kind == "grasp":
+                    f = self.grasp_(i, a, hand)
+                elif a.kind == "release":
+                    f = self.release(i, a, hand)
+                else:
+                    f = self.process(i, a, sol.plan)
+                if f is not None:
+                    return f, disturbances, done
+                executed += 1
+                if self.progress is not None:
+                    self.progress(executed, total)
+                left = disturb - len(disturbances)
+                if a.kind == "release" and i in chances and left > 0:
+                    k = len([c for c in chances if c >= i])
+                    if rng.uniform() < left / k:
+                        d, new = self._disturb(i, hand, last_pre, rng, time_limit,
+                                               len(disturbances) + 1)
+                        disturbances.append(d)
+                        if new is None:
+                            continue
+                        if not new.solved:
+                            return (self.fail(i, a, "replan", [d.obj], None,
+                                              f"after disturbance {d.number} no plan "
+                                              f"reaches the goal: {new.status}"),
+                                    disturbances, done)
+                        self.plan_no = d.number
+                        sol, restart = new, True
+                        total = executed + len(new.actions)
+                        break
+            if not restart:
+                break
+        return self.goal_check(sol), disturbances, done
+
+    def _disturb(self, i, hand, last_pre, rng, time_limit, number):
+        parts = hand_parts(None, np.full(3, 0.08)) if self.grasp is None else []
+        hand_boxes = [(hand @ p.offset, p.size) for p in parts]
+        got = displace(self.world, hand_boxes, rng)
+        if got is None:
+            return Disturbance(number, self.plan_no, i, "-", (0.0, 0.0), 0.0,
+                               Replan("nothing could be pushed", 0.0, 0)), None
+        obj, shift, yaw = got
+        self.snapshot = self._snapshot()
+        t0 = time.perf_counter()
+        now = self.current_scene()
+        new = solve_scene(now, goal_atoms=self.goal, hand=hand, retreat=last_pre,
+                          time_limit=time_limit)
+        self._regions(now)
+        rp = Replan(new.status, time.perf_counter() - t0, len(new.plan))
+        return Disturbance(number, self.plan_no, i, obj, shift, yaw, rp), new
+
+    def goal_check(self, sol: Solution) -> Failure | None:
+        self.checks["goal"] += 1
+        now = self.current_scene()
+        facts = set(perceive(now).pddl()) | self.facts
+        if self.held is not None:
+            facts.add(f"(oc in hand {self.held[0]})")
+        else:
+            facts.add("(oc in hand air)")
+        missing = [g for g in self.goal if g not in facts]
+        if missing:
+            last = sol.actions[-1] if sol.actions else None
+            return self.fail(len(sol.actions) - 1, last, "goal", (), None,
+                             f"not perceived at the end: {', '.join(missing)}")
+        return None
+
+
+def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0,
+            resolution: float = RESOLUTION, time_limit: float | None = 60.0,
+            progress: Callable[[int, int], None] | None = None,
+            record: bool = False) -> Report:
+    """Execute ``solution`` in ``scene`` (usually ``solution.scene``; another scene checks
+    the plan against a world that changed after planning) and check every step; see the
+    module docstring. ``disturb`` pushes as many objects between actions (``seed``), each
+    followed by perception and a new plan (``time_limit`` seconds each). ``progress(done,
+    total)`` is called after every action; ``record`` keeps every sample as a ``Frame``."""
+    t0 = time.perf_counter()
+    run = _Run(scene, solution, resolution, record, progress)
+    rng = np.random.default_rng(seed)
+    failure, disturbances, done = run.run(solution, disturb, rng, time_limit)
+    replanning = sum(d.replan.seconds for d in disturbances if d.replan is not None)
+    return Report(failure is None, failure, run.samples,
+                  time.perf_counter() - t0 - replanning, dict(run.checks), disturbances,
+                  goal_reached=failure is None,
+                  final_scene=run.current_scene(), solutions=done, frames=run.frames)
