@@ -37,11 +37,14 @@ def _goal_atoms(goal: Goal, percept: Percept) -> list[str]:
     return [f"(oc under {s} {under[0]})", f"(oc on {under[0]} {s})"]
 
 
-def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None) -> UTampTask:
+def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
+               known: tuple[str, ...] = ()) -> UTampTask:
     """The scene's task as PDDL (domain and problem text) with what perception saw.
 
     ``goal_atoms`` replaces the scene's goal (replanning after a disturbance keeps the
-    atoms of the first plan, since "at start" then means the first start)."""
+    atoms of the first plan, since "at start" then means the first start); ``known``
+    atoms join the initial state: what the executor did that no camera sees
+    (``(cleaned o)``, ``(cooked o)``)."""
     percept = perceive(scene)
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
@@ -52,6 +55,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None) -> UTamp
     init += [f"({tag} {n})" for n in names for tag in ("dishwasher", "microwave")
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)
+    init += [a for a in known if a not in init]
     goal: list[str] = list(goal_atoms) if goal_atoms is not None else []
     for g in scene.task.goal if goal_atoms is None else ():
         goal += [a for a in _goal_atoms(g, percept) if a not in goal]

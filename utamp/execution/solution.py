@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from ..domains.problem import UTampTask, paper_notation, utamp_task
 from ..geometry import Pose
 from ..scene.model import Scene
-from ..search import solve
+from ..search import parse_domain, parse_problem, solve, validate_plan
 from .tamp import TampAction, tamp_actions
 from .trajectory import Trajectory, spline_trajectory
 
@@ -45,19 +45,38 @@ class Solution:
 
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
                 progress: bool = False, goal_atoms: tuple[str, ...] | None = None,
-                hand: Pose | None = None, retreat: Pose | None = None) -> Solution:
+                hand: Pose | None = None, retreat: Pose | None = None,
+                known: tuple[str, ...] = ()) -> Solution:
     """Perceive, plan, and turn the plan into TAMP actions and trajectories (``samples``
-    per motion). ``goal_atoms``, ``hand`` and ``retreat`` continue from an executed state:
-    the goal of the first plan, the hand where it is and the pre-pose to back off through."""
+    per motion). ``goal_atoms``, ``hand``, ``retreat`` and ``known`` continue from an
+    executed state: the goal of the first plan, the hand where it is, the pre-pose to back
+    off through, and the facts perception cannot see (``utamp_task``)."""
     t0 = time.perf_counter()
-    task = utamp_task(scene, goal_atoms)
+    task = utamp_task(scene, goal_atoms, known)
     t1 = time.perf_counter()
     res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress)
     t2 = time.perf_counter()
-    actions, final = (tamp_actions(scene, res.plan, hand, retreat) if res.solved
+    out = plan_solution(scene, task, res.plan if res.solved else None, hand=hand,
+                        retreat=retreat, samples=samples, status=res.status)
+    out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
+                     plan_length=len(res.plan))
+    return out
+
+
+def plan_solution(scene: Scene, task: UTampTask, plan: list[str] | None, *,
+                  hand: Pose | None = None, retreat: Pose | None = None, samples: int = 50,
+                  status: str = "solved") -> Solution:
+    """A Solution for a plan already known to reach ``task``'s goal (None: not solved):
+    its TAMP actions and trajectories."""
+    plan = plan or []
+    actions, final = (tamp_actions(scene, plan, hand, retreat) if status == "solved"
                       else ([], {}))
     trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
              else None for a in actions]
-    stats = dict(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
-                 plan_length=len(res.plan))
-    return Solution(scene, res.status, res.plan, actions, trajs, final, task, stats)
+    return Solution(scene, status, list(plan), actions, trajs, final, task, {})
+
+
+def plan_holds(task: UTampTask, plan: list[str]) -> bool:
+    """Does ``plan`` reach ``task``'s goal from its initial state (the lifted validator)?"""
+    domain = parse_domain(task.domain)
+    return validate_plan(domain, parse_problem(task.problem, domain), plan).valid

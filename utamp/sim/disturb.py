@@ -29,6 +29,7 @@ class Replan:
     status: str         # "solved" | "unsolvable" | ...
     seconds: float      # perceive + plan + motion parameters
     length: int         # symbolic plan length (0 when not solved)
+    source: str = "search"   # "search", or "previous plan" (its rest still held)
 
 
 @dataclass(frozen=True)
@@ -48,7 +49,9 @@ class Disturbance:
         if self.replan is not None:
             r = self.replan
             s += (f"; replanned in {r.seconds:.3f}s: {r.status}" +
-                  (f", {r.length} steps" if r.status == "solved" else ""))
+                  (f", {r.length} steps" if r.status == "solved" else "") +
+                  (f" (the search timed out; kept the {r.length} remaining steps of the "
+                   "previous plan, still valid)" if r.source != "search" else ""))
         return s
 
 

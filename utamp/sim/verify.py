@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..domains.problem import paper_notation
-from ..execution import Solution, solve_scene
+from ..execution import Solution, plan_holds, plan_solution, solve_scene
 from ..execution.tamp import home_pose
 from ..geometry import Box, Pose, grasp_pose, perceive
 from ..scene.model import Scene
@@ -127,6 +127,7 @@ class _Run:
         self.facts: set[str] = set()        # cleaned / cooked
         self.held: tuple[str, Pose] | None = None   # object and its pose in the hand frame
         self.grasp: tuple[str, str, str] | None = None
+        self.opening: tuple[tuple[str, str, str] | None, np.ndarray] = (None, np.full(3, 0.08))
         self.plan_no = 0
         self.steps: list[str] = []
 
@@ -199,6 +200,7 @@ class _Run:
         above = w.resting_on(a.obj)
         w.set_active(a.obj, False)
         self.held, self.grasp = (a.obj, hand.inverse() @ w.poses[a.obj]), a.grasp
+        self.opening = (a.grasp, size)   # the fingers stay so after the release
         self.snapshot = self._snapshot()
         for o in above:
             self.checks["support"] += 1
@@ -318,7 +320,7 @@ class _Run:
                     k = len([c for c in chances if c >= i])
                     if rng.uniform() < left / k:
                         d, new = self._disturb(i, hand, last_pre, rng, time_limit,
-                                               len(disturbances) + 1)
+                                               len(disturbances) + 1, sol.plan[a.step + 1:])
                         disturbances.append(d)
                         if new is None:
                             continue
@@ -335,9 +337,8 @@ class _Run:
                 break
         return self.goal_check(sol), disturbances, done
 
-    def _disturb(self, i, hand, last_pre, rng, time_limit, number):
-        parts = hand_parts(None, np.full(3, 0.08)) if self.grasp is None else []
-        hand_boxes = [(hand @ p.offset, p.size) for p in parts]
+    def _disturb(self, i, hand, last_pre, rng, time_limit, number, remainder):
+        hand_boxes = [(hand @ p.offset, p.size) for p in hand_parts(*self.opening)]
         got = displace(self.world, hand_boxes, rng)
         if got is None:
             return Disturbance(number, self.plan_no, i, "-", (0.0, 0.0), 0.0,
@@ -347,9 +348,15 @@ class _Run:
         t0 = time.perf_counter()
         now = self.current_scene()
         new = solve_scene(now, goal_atoms=self.goal, hand=hand, retreat=last_pre,
-                          time_limit=time_limit)
+                          time_limit=time_limit, known=tuple(sorted(self.facts)))
+        source = "search"
+        if not new.solved and new.status != "unsolvable" and remainder:
+            # the search gave up: the rest of the plan being executed may still hold
+            if plan_holds(new.task, remainder):
+                new = plan_solution(now, new.task, remainder, hand=hand, retreat=last_pre)
+                source = "previous plan"
         self._regions(now)
-        rp = Replan(new.status, time.perf_counter() - t0, len(new.plan))
+        rp = Replan(new.status, time.perf_counter() - t0, len(new.plan), source)
         return Disturbance(number, self.plan_no, i, obj, shift, yaw, rp), new
 
     def goal_check(self, sol: Solution) -> Failure | None:
@@ -369,13 +376,15 @@ class _Run:
 
 
 def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0,
-            resolution: float = RESOLUTION, time_limit: float | None = 60.0,
+            resolution: float = RESOLUTION, time_limit: float | None = 10.0,
             progress: Callable[[int, int], None] | None = None,
             record: bool = False) -> Report:
     """Execute ``solution`` in ``scene`` (usually ``solution.scene``; another scene checks
     the plan against a world that changed after planning) and check every step; see the
     module docstring. ``disturb`` pushes as many objects between actions (``seed``), each
-    followed by perception and a new plan (``time_limit`` seconds each). ``progress(done,
+    followed by perception and a new plan (a search of ``time_limit`` seconds; should it
+    give up without proving the goal unreachable, the rest of the plan being executed is
+    kept when it still holds in the perceived state). ``progress(done,
     total)`` is called after every action; ``record`` keeps every sample as a ``Frame``."""
     t0 = time.perf_counter()
     run = _Run(scene, solution, resolution, record, progress)
