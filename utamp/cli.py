@@ -155,22 +155,53 @@ def cmd_solve(args) -> int:
 def cmd_simulate(args) -> int:
     from .execution import solve_scene
     from .sim import execute
+    if args.disturb < 0:
+        print("utamp simulate: --disturb must be at least 0", file=sys.stderr)
+        return E.EXIT_USAGE
+    for opt in ("png", "gif", "glb"):
+        out = getattr(args, opt)
+        if out and not Path(out).resolve().parent.is_dir():
+            print(f"utamp simulate: --{opt} {out}: no such directory", file=sys.stderr)
+            return E.EXIT_USAGE
     scene, sol = _with_scene(args.scene,
                              lambda sc: solve_scene(sc, time_limit=args.time_limit))
     if not sol.solved:
         print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
         return STATUS_EXIT[sol.status]
+
     def show(done: int, total: int) -> None:
-        if done % max(1, total // 10) == 0:
+        if done % max(1, total // 10) == 0 or done == total:
             print(f"executing: {done}/{total} actions", file=sys.stderr, flush=True)
 
-    report = execute(scene, sol, progress=None if args.quiet else show)
-    if args.png:
-        from .sim.render import draw_png
-        draw_png(sol, args.png)
-    print(f"{scene.name}: {len(sol.actions)} TAMP actions, {report.samples} samples checked "
-          f"in {report.seconds:.3f}s: " + ("ok" if report.ok else f"FAILED: {report.failure}"))
-    return 0 if report.ok else E.EXIT_PLAN_INVALID
+    report = execute(scene, sol, disturb=args.disturb, seed=args.seed,
+                     time_limit=args.replan_limit, record=bool(args.gif),
+                     progress=None if args.quiet else show)
+    print(f"{scene.name}: plan of {len(sol.plan)} steps, {len(sol.actions)} TAMP actions")
+    print(report.summary())
+    if args.disturb:
+        print(f"goal reached: {'yes' if report.goal_reached else 'no'}")
+    from .sim import render
+    try:
+        if args.png:
+            render.draw_png(scene, report, args.png)
+            print(f"wrote {args.png}")
+        if args.gif:
+            if not args.quiet:
+                print(f"drawing {args.gif} ...", file=sys.stderr, flush=True)
+            n = render.draw_gif(scene, report, args.gif)
+            print(f"wrote {args.gif} ({n} frames)")
+        if args.glb:
+            render.export_glb(scene, report, args.glb)
+            print(f"wrote {args.glb}")
+    except RuntimeError as exc:   # matplotlib missing
+        print(f"utamp simulate: {exc}", file=sys.stderr)
+        return E.EXIT_USAGE
+    if report.ok:
+        return 0
+    if report.failure.check == "replan":
+        return STATUS_EXIT.get(report.solutions[-1].status if report.solutions else
+                               "unsolvable", E.EXIT_UNSOLVABLE)
+    return E.EXIT_PLAN_INVALID
 
 
 def cmd_demo(args) -> int:
@@ -228,6 +259,13 @@ def build_parser() -> argparse.ArgumentParser:
     si = sub.add_parser("simulate", help="solve a scene, execute and verify the solution")
     si.add_argument("scene")
     si.add_argument("--png", metavar="FILE", help="top-down picture of start and end")
+    si.add_argument("--gif", metavar="FILE", help="animation of the execution, top-down")
+    si.add_argument("--glb", metavar="FILE", help="the final 3D scene (binary glTF)")
+    si.add_argument("--disturb", type=int, default=0, metavar="N",
+                    help="push an object N times between actions, then replan")
+    si.add_argument("--seed", type=int, default=0, help="seed of the disturbances")
+    si.add_argument("--replan-limit", type=float, default=10.0, metavar="S",
+                    help="search time limit of each replan (default 10)")
     si.add_argument("--time-limit", type=float, metavar="S")
     si.add_argument("--quiet", action="store_true", help="no progress on stderr")
     si.set_defaults(func=cmd_simulate)

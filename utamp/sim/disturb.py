@@ -35,7 +35,7 @@ class Replan:
 @dataclass(frozen=True)
 class Disturbance:
     number: int                  # 1, 2, ...
-    plan: int                    # the plan executing when it happened (0 = the first)
+    plan: int                    # the plan executing then: index into Report.solutions
     after_action: int            # index of the action after which it happened
     obj: str
     shift: tuple[float, float]   # metres

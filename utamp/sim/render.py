@@ -1,5 +1,11 @@
-"""Top-down pictures of a scene: footprints coloured by kind, heights shaded, the hand's
-path. matplotlib is optional (``pip install "utamp[sim]"``)."""
+"""Pictures of an execution: top-down PNG (start and end), animated GIF, and the final 3D
+scene as GLB.
+
+Top-down views: footprints coloured by tag (kind when untagged), lighter for lower tops,
+container spaces dashed, solid walls dark, the hand's palm and fingers in magenta, its path,
+labels, a legend and a 10 cm scale. matplotlib (and pillow for the GIF) are optional:
+``pip install "utamp[sim]"``; the GLB goes through trimesh.
+"""
 
 from __future__ import annotations
 
@@ -7,103 +13,299 @@ import re
 
 import numpy as np
 
-from ..execution import Solution
-from ..geometry import Box, Pose
+from ..geometry import Pose
+from ..scene.model import Scene
+from .hand import hand_parts
+from .verify import Report, solids_of
+from .world import box_corners
 
 _COLOURS = {"blue": "#3b6fd8", "cyan": "#34c6d3", "green": "#3fae49", "red": "#d8463b",
             "orange": "#f0a030", "yellow": "#f2d43a", "glass": "#9fb7d9"}
-_KIND = {"object": "#777777", "support": "#c9b48a", "space": "none", "table": "#eeeeee"}
+_KIND = {"object": "#777777", "support": "#c9b48a", "space": "none", "table": "#f3f1ec",
+         "wall": "#444444"}
+HAND = "#c2185b"
+PATH = "#aa3377"
 
 
-def _corners(box_pose: Pose, size) -> np.ndarray:
-    c = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]) * np.asarray(size) / 2
-    return box_pose.apply(c)[:, :2]
-
-
-def _colour(box: Box, tags: tuple[str, ...]) -> str:
-    for t in tags:
-        if t in _COLOURS:
-            return _COLOURS[t]
-    return _KIND[box.kind]
-
-
-def draw_png(solution: Solution, path: str, final: bool = True) -> None:
-    """Start (left) and end (right) of a solution, seen from above; the hand's path in the
-    end view. Labels on every box, a legend, a 10 cm scale bar."""
+def _plt():
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        from matplotlib.patches import Polygon
     except ImportError as exc:
         raise RuntimeError('pictures need matplotlib: pip install "utamp[sim]"') from exc
-    scene = solution.scene
-    tags = {i.name: i.tags for i in scene.items}
-    boxes = scene.boxes
-    tables = [t.box() for t in scene.of_kind("table")]
-    allpts = np.concatenate([_corners(b.pose, b.size) for b in [*boxes, *tables]]
-                            + [scene.robot_base[None, :2]])
-    ext = allpts.max(axis=0) - allpts.min(axis=0) + 0.1
-    h = 7.0
-    w = max(4.0, min(9.0, h * ext[0] / ext[1] + 1.5))
-    fig, axes = plt.subplots(1, 2 if final else 1, figsize=((2 if final else 1) * w, h + 0.6),
-                             squeeze=False)
-    views = [("start", {b.name: b.pose for b in boxes})]
-    if final:
-        views.append(("end", {**{b.name: b.pose for b in boxes}, **solution.final_poses}))
-    zmax = max(float(b.pose.position[2] + b.size[2] / 2) for b in boxes)
-    for ax, (title, poses) in zip(axes[0], views, strict=True):
-        for t in tables:
-            ax.add_patch(Polygon(_corners(t.pose, t.size), closed=True, fc="#f3f1ec",
-                                 ec="#bbbbbb", lw=1))
-        order = sorted(boxes, key=lambda b: (b.kind != "space", poses[b.name].position[2]))
-        for b in order:
-            if b.kind == "space" and "room" in tags.get(b.name, ()):
+    return plt
+
+
+def _corners(box_pose: Pose, size) -> np.ndarray:
+    """The footprint: convex hull of the 8 corners seen from above (a tilted or lying box
+    has other corners outermost than its top face's)."""
+    pts = box_corners(box_pose.position, box_pose.rotation, np.asarray(size, float))[:, :2]
+    pts = np.unique(pts.round(12), axis=0)
+    if len(pts) < 3:
+        return pts
+
+    def half(points):
+        out: list = []
+        for p in points:
+            while len(out) >= 2 and np.cross(out[-1] - out[-2], p - out[-2]) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    order = pts[np.lexsort((pts[:, 1], pts[:, 0]))]
+    return np.array(half(order) + half(order[::-1]))
+
+
+def _colour(kind: str, tags: tuple[str, ...]) -> str:
+    for t in tags:
+        if t in _COLOURS:
+            return _COLOURS[t]
+    return _KIND.get(kind, "#777777")
+
+
+class _View:
+    """One top-down axes: the fixed things drawn once, objects and hand redrawn."""
+
+    def __init__(self, ax, scene: Scene):
+        from matplotlib.patches import Polygon
+        self.ax, self.scene, self.Polygon = ax, scene, Polygon
+        self.tags = {i.name: i.tags for i in scene.items}
+        self.size = {i.name: i.size for i in scene.items}
+        solids = solids_of(scene)
+        self.zmax = max([float(b.pose.position[2] + b.size[2] / 2) for b, _ in solids] + [1e-3])
+        boxes = [b for b, _ in solids] + [i.box() for i in scene.of_kind("space")]
+        pts = np.concatenate([_corners(b.pose, b.size) for b in boxes]
+                             + [scene.robot_base[None, :2]])
+        lo, hi = pts.min(axis=0) - 0.05, pts.max(axis=0) + 0.05
+        for b, kind in solids:          # tables first, then the rest by height
+            if kind == "table":
+                ax.add_patch(Polygon(_corners(b.pose, b.size), closed=True,
+                                     fc=_KIND["table"], ec="#bbbbbb", lw=1, zorder=0))
+        for s in scene.of_kind("space"):
+            if "room" in s.tags:
                 continue
-            poly = _corners(poses[b.name], b.size)
-            top = float(poses[b.name].position[2] + b.size[2] / 2)
-            shade = 0.45 + 0.55 * max(0.0, min(1.0, top / zmax)) if zmax > 0 else 1.0
-            if b.kind == "space":
-                ax.add_patch(Polygon(poly, closed=True, fc="none", ec="#555555", lw=0.8,
-                                     ls="--"))
-            else:
-                ax.add_patch(Polygon(poly, closed=True, fc=_colour(b, tags.get(b.name, ())),
-                                     ec="black", lw=0.6, alpha=shade))
-            c = poses[b.name].position
-            if b.kind == "object":      # objects labelled to the left, spaces to the right
-                ax.annotate(b.name, (c[0], c[1]), xytext=(-4, 0), textcoords="offset points",
-                            fontsize=6, ha="right", va="center")
-            elif b.kind == "space" or not re.fullmatch(rf"{scene.tabletop_prefix}\d+", b.name):
-                ax.annotate(b.name, (c[0], c[1]), xytext=(4, 0), textcoords="offset points",
-                            fontsize=5, ha="left", va="center", color="#444444")
-        if title == "end":
-            for tr in solution.trajectories:
-                if tr is not None:
-                    ax.plot(tr.positions[:, 0], tr.positions[:, 1], lw=0.5, color="#aa3377",
-                            alpha=0.6)
+            c = s.pose.position
+            ax.add_patch(Polygon(_corners(s.pose, s.size), closed=True, fc="none",
+                                 ec="#555555", lw=0.8, ls="--", zorder=1))
+            ax.annotate(s.name, (c[0], c[1]), xytext=(4, 0), textcoords="offset points",
+                        fontsize=5, ha="left", va="center", color="#444444", zorder=6)
+        for b, kind in solids:
+            if kind in ("support", "wall"):
+                self._box(b.pose, b.size, kind, self.tags.get(b.name.split("/")[0], ()),
+                          zorder=2)
+                if kind == "support" and not re.fullmatch(
+                        rf"{scene.tabletop_prefix}\d+", b.name):
+                    c = b.pose.position
+                    ax.annotate(b.name, (c[0], c[1]), xytext=(4, -6),
+                                textcoords="offset points", fontsize=5, color="#444444",
+                                zorder=6)
         rb = scene.robot_base
         ax.plot([rb[0]], [rb[1]], marker="s", ms=10, color="black")
         ax.annotate("robot", (rb[0], rb[1]), xytext=(6, 6), textcoords="offset points",
                     fontsize=8)
-        pts = np.concatenate([_corners(b.pose, b.size) for b in [*boxes, *tables]]
-                             + [rb[None, :2]])
-        lo, hi = pts.min(axis=0) - 0.05, pts.max(axis=0) + 0.05
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])
         ax.set_aspect("equal")
         ax.plot([lo[0] + 0.03, lo[0] + 0.13], [lo[1] + 0.03] * 2, color="black", lw=2)
         ax.annotate("10 cm", (lo[0] + 0.08, lo[1] + 0.04), ha="center", fontsize=7)
-        ax.set_title(f"{scene.name}: {title}", fontsize=10)
         ax.set_xlabel("x (m), towards the robot →")
         ax.set_ylabel("y (m)")
+        self.dynamic: list = []
+
+    def _box(self, pose: Pose, size, kind: str, tags, zorder: int = 3, **kw):
+        top = float(pose.position[2] + np.abs(pose.rotation[2]) @ np.asarray(size) / 2)
+        shade = 0.45 + 0.55 * max(0.0, min(1.0, top / self.zmax))
+        p = self.Polygon(_corners(pose, size), closed=True, fc=_colour(kind, tags),
+                         ec="black", lw=0.6, alpha=kw.pop("alpha", shade), zorder=zorder, **kw)
+        self.ax.add_patch(p)
+        return p
+
+    def clear(self) -> None:
+        for a in self.dynamic:
+            a.remove()
+        self.dynamic = []
+
+    def objects(self, poses: dict[str, Pose], held: tuple[str, Pose] | None = None) -> None:
+        items = sorted(poses.items(), key=lambda kv: kv[1].position[2])
+        if held is not None:
+            items.append(held)
+        for name, pose in items:
+            p = self._box(pose, self.size[name], "object", self.tags.get(name, ()),
+                          zorder=5 if held and name == held[0] else 3)
+            c = pose.position
+            t = self.ax.annotate(name, (c[0], c[1]), xytext=(-4, 0),
+                                 textcoords="offset points", fontsize=6, ha="right",
+                                 va="center", zorder=6)
+            self.dynamic += [p, t]
+
+    def hand(self, pose: Pose, grasp, size) -> None:
+        for part in hand_parts(grasp, size):
+            hp = pose @ part.offset
+            p = self.Polygon(_corners(hp, part.size), closed=True, fc=HAND, ec="black",
+                             lw=0.4, alpha=0.85, zorder=7)
+            self.ax.add_patch(p)
+            self.dynamic.append(p)
+
+    def path(self, xy: np.ndarray, **kw) -> None:
+        if len(xy):
+            (line,) = self.ax.plot(xy[:, 0], xy[:, 1], lw=kw.pop("lw", 0.6), color=PATH,
+                                   alpha=0.6, zorder=4, **kw)
+            self.dynamic.append(line)
+
+
+class _Layer(_View):
+    """Artists drawn over a view and replaced every frame (the hand, the held object)."""
+
+    def __init__(self, base: _View):
+        self.ax, self.scene, self.Polygon = base.ax, base.scene, base.Polygon
+        self.tags, self.size, self.zmax = base.tags, base.size, base.zmax
+        self.dynamic = []
+
+
+def _legend(fig, ncol: int = 6) -> None:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     handles = [Patch(fc=_KIND["object"], ec="black", label="object (tag colour)"),
-               Patch(fc=_KIND["support"], ec="black", label="support / tabletop part"),
+               Patch(fc=_KIND["support"], ec="black", label="support"),
                Patch(fc="none", ec="#555555", ls="--", label="container space"),
-               Line2D([0], [0], color="#aa3377", lw=1, label="hand path"),
+               Patch(fc=HAND, ec="black", label="hand: palm, fingers"),
+               Line2D([0], [0], color=PATH, lw=1, label="hand path"),
                Patch(fc="white", ec="black", alpha=0.5, label="lighter = lower top")]
-    fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
+
+
+def _figsize(scene: Scene, panels: int) -> tuple[float, float]:
+    pts = np.concatenate([_corners(b.pose, b.size) for b, _ in solids_of(scene)]
+                         + [_corners(i.pose, i.size) for i in scene.of_kind("space")]
+                         + [scene.robot_base[None, :2]])
+    ext = pts.max(axis=0) - pts.min(axis=0) + 0.1
+    h = 7.0
+    return panels * max(4.0, min(9.0, h * ext[0] / ext[1] + 1.5)), h + 0.6
+
+
+def _paths(report: Report) -> np.ndarray:
+    segs = [np.vstack([tr.positions[:, :2], [[np.nan, np.nan]]])
+            for sol in report.solutions for tr in sol.trajectories if tr is not None]
+    return np.vstack(segs) if segs else np.zeros((0, 2))
+
+
+def draw_png(scene: Scene, report: Report, path: str) -> None:
+    """Start (left) and end (right) of an execution seen from above, the hand's path in
+    the end view, and the verdict in the title."""
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=_figsize(scene, 2), squeeze=False)
+    start = _View(axes[0][0], scene)
+    start.objects({i.name: i.pose for i in scene.of_kind("object")})
+    axes[0][0].set_title(f"{scene.name}: start", fontsize=10)
+    end_scene = report.final_scene or scene
+    end = _View(axes[0][1], scene)
+    end.objects({i.name: i.pose for i in end_scene.of_kind("object")})
+    end.path(_paths(report))
+    verdict = "ok" if report.ok else f"FAILED: {report.failure.check}"
+    dist = f", {len(report.disturbances)} disturbances" if report.disturbances else ""
+    axes[0][1].set_title(f"{scene.name}: end ({verdict}{dist})", fontsize=10)
+    _legend(fig)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
+             fps: int = 15) -> int:
+    """The execution as an animated GIF of at most ``frames`` frames, evenly spaced over
+    the checked samples (``report`` must come from ``execute(..., record=True)``); the
+    title names the plan step being executed. Returns the number of frames written."""
+    plt = _plt()
+    try:
+        from PIL import Image
+    except ImportError as exc:
+        raise RuntimeError('the GIF needs pillow: pip install "utamp[sim]"') from exc
+    if not report.frames:
+        raise ValueError("the report holds no frames: execute(..., record=True)")
+    fig, ax = plt.subplots(figsize=_figsize(scene, 1), dpi=80)
+    view = _View(ax, scene)
+    _legend(fig, ncol=3)
+    fig.tight_layout(rect=(0, 0.1, 1, 0.97))
+    title = fig.text(0.5, 0.985, "", ha="center", va="top", fontsize=9)
+    # the fixed drawing is rendered once; each frame restores it and draws what moves
+    fig.canvas.draw()
+    background = fig.canvas.copy_from_bbox(fig.bbox)
+    pick = np.unique(np.linspace(0, len(report.frames) - 1, frames).round().astype(int))
+    hand_xy = np.array([f.hand.position[:2] for f in report.frames])
+    sols = report.solutions
+    steps = [sol.paper_plan() for sol in sols]
+    layer = _Layer(view)
+    shown = None
+    images = []
+    for n in pick:
+        f = report.frames[n]
+        if f.objects is not shown:                   # the objects moved: a new snapshot
+            view.clear()
+            view.objects(f.objects)
+            shown = f.objects
+        layer.clear()
+        if f.held is not None:
+            layer.objects({f.held[0]: f.held[1]})
+        size = view.size[f.held[0]] if f.held else np.full(3, 0.05)
+        layer.hand(f.hand, f.grasp, size)
+        layer.path(hand_xy[: n + 1])
+        a = sols[f.plan].actions[f.action]
+        step = steps[f.plan][a.step] if a.step < len(steps[f.plan]) else ""
+        title.set_text(f"{scene.name}: plan {f.plan}, action {f.action + 1}/"
+                       f"{len(sols[f.plan].actions)} {a.kind} {step} "
+                       f"(hand z = {f.hand.position[2]:.3f} m)")
+        fig.canvas.restore_region(background)
+        for artist in [*view.dynamic, *layer.dynamic]:
+            ax.draw_artist(artist)
+        fig.draw_artist(title)
+        w, h = fig.canvas.get_width_height()
+        img = Image.frombuffer("RGBA", (w, h), bytes(fig.canvas.buffer_rgba()), "raw",
+                               "RGBA", 0, 1)
+        images.append(img.convert("RGB").convert("P", palette=Image.Palette.ADAPTIVE))
+    plt.close(fig)
+    images[0].save(path, save_all=True, append_images=images[1:],
+                   duration=int(1000 / fps), loop=0)
+    return len(images)
+
+
+def export_glb(scene: Scene, report: Report, path: str) -> None:
+    """The final 3D scene (tables, supports, walls, objects and the hand at its last pose)
+    as binary glTF through trimesh, for any 3D viewer; metres, z up."""
+    import trimesh
+    final = report.final_scene or scene
+    tags = {i.name: i.tags for i in scene.items}
+    out = trimesh.Scene()
+
+    def add(name: str, pose: Pose, size, colour: str) -> None:
+        m = trimesh.creation.box(extents=np.asarray(size, float), transform=pose.matrix())
+        rgb = [int(colour[k:k + 2], 16) for k in (1, 3, 5)] if colour.startswith("#") \
+            else [200, 200, 200]
+        m.visual.face_colors = [*rgb, 255]
+        out.add_geometry(m, node_name=name, geom_name=name)
+
+    for b, kind in solids_of(final):
+        add(b.name, b.pose, b.size, _colour(kind, tags.get(b.name.split("/")[0], ())))
+    hand = _last_hand(report)
+    if hand is not None:
+        pose, grasp, size = hand
+        for part in hand_parts(grasp, size):
+            add(f"hand/{part.name}", pose @ part.offset, part.size, HAND)
+    out.export(path, file_type="glb")
+
+
+def _last_hand(report: Report):
+    if report.frames:
+        f = report.frames[-1]
+        size = next((i.size for i in (report.final_scene.items if report.final_scene else ())
+                     if f.held and i.name == f.held[0]), np.full(3, 0.05))
+        return f.hand, f.grasp, size
+    for sol in reversed(report.solutions):
+        if sol.actions:
+            a = sol.actions[-1]
+            size = next((i.size for i in sol.scene.items if i.name == a.obj), np.full(3, 0.05))
+            return a.hand_end, a.grasp, size
+    return None
+
+
+__all__ = ["draw_gif", "draw_png", "export_glb"]

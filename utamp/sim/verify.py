@@ -51,7 +51,7 @@ class Failure:
     objects: tuple[str, ...]
     t: float | None    # trajectory time in [0, 1] of the failing sample, for motions
     detail: str
-    plan: int = 0      # 0: the first plan; k: the plan made after disturbance k
+    plan: int = 0      # index into Report.solutions: 0 the first plan, then each replan
 
     def __str__(self) -> str:
         at = f" at t={self.t:.3f}" if self.t is not None else ""
@@ -329,7 +329,7 @@ class _Run:
                                               f"after disturbance {d.number} no plan "
                                               f"reaches the goal: {new.status}"),
                                     disturbances, done)
-                        self.plan_no = d.number
+                        self.plan_no += 1
                         sol, restart = new, True
                         total = executed + len(new.actions)
                         break
