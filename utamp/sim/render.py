@@ -17,7 +17,7 @@ from ..geometry import Pose
 from ..scene.model import Scene
 from .hand import hand_parts
 from .verify import Report, solids_of
-from .world import box_corners
+from .world import box_corners, footprint
 
 _COLOURS = {"blue": "#3b6fd8", "cyan": "#34c6d3", "green": "#3fae49", "red": "#d8463b",
             "orange": "#f0a030", "yellow": "#f2d43a", "glass": "#9fb7d9"}
@@ -40,21 +40,8 @@ def _plt():
 def _corners(box_pose: Pose, size) -> np.ndarray:
     """The footprint: convex hull of the 8 corners seen from above (a tilted or lying box
     has other corners outermost than its top face's)."""
-    pts = box_corners(box_pose.position, box_pose.rotation, np.asarray(size, float))[:, :2]
-    pts = np.unique(pts.round(12), axis=0)
-    if len(pts) < 3:
-        return pts
-
-    def half(points):
-        out: list = []
-        for p in points:
-            while len(out) >= 2 and np.cross(out[-1] - out[-2], p - out[-2]) <= 0:
-                out.pop()
-            out.append(p)
-        return out[:-1]
-
-    order = pts[np.lexsort((pts[:, 1], pts[:, 0]))]
-    return np.array(half(order) + half(order[::-1]))
+    return np.array(footprint(box_corners(box_pose.position, box_pose.rotation,
+                                          np.asarray(size, float))))
 
 
 def _colour(kind: str, tags: tuple[str, ...]) -> str:

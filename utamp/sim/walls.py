@@ -1,6 +1,9 @@
-"""The walls of a solid container: a space tagged ``solid`` gets a floor, a ceiling and
-three side walls just outside its box, open on the side that faces the robot (the hand
-reaches in from there). Walls are ``WALL`` thick and named ``{space}/floor`` etc."""
+"""The walls of a solid container: a space tagged ``solid`` gets a floor and three side
+walls just outside its box, open on the side that faces the robot (the hand reaches in from
+there) and at the top: the hand descends onto the pre-grasp pose in front of the space with
+its fingers reaching over the space's front edge, so a lid would be hit (a bin or a tray,
+not a closed cupboard). Walls are ``WALL`` thick and named ``{space}/floor``,
+``{space}/back``, ``{space}/left``, ... by the space's own axes."""
 
 from __future__ import annotations
 
@@ -13,8 +16,8 @@ WALL = 0.005   # metres
 
 
 def container_walls(space: Item, robot_base: np.ndarray) -> list[Box]:
-    """Five boxes around ``space``; the side whose outward normal points most towards the
-    robot base (in the table plane) stays open."""
+    """Four boxes around ``space``; the side whose outward normal points most towards the
+    robot base (in the table plane) stays open, and so does the top."""
     R, c, h = space.pose.rotation, space.pose.position, np.asarray(space.size) / 2.0
     to_robot = np.asarray(robot_base, float) - c
     to_robot[2] = 0.0
@@ -23,7 +26,7 @@ def container_walls(space: Item, robot_base: np.ndarray) -> list[Box]:
     names = {(0, -1.0): "back", (0, 1.0): "front", (1, -1.0): "right", (1, 1.0): "left",
              (2, -1.0): "floor", (2, 1.0): "ceiling"}
     out = []
-    for ax, sg in [*sides, (2, -1.0), (2, 1.0)]:
+    for ax, sg in [*sides, (2, -1.0)]:
         if (ax, sg) == open_side:
             continue
         size = 2 * h + 2 * WALL

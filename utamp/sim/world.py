@@ -11,7 +11,9 @@ so the test errs on the side of reporting.
 
 Queries are made for a whole motion at once: the axis-aligned bounds of every moving part
 at every sample against those of every solid, in numpy (the broad phase); only the pairs
-whose bounds overlap on all three axes go to pymunk's polygon query (the narrow phase).
+whose bounds overlap on all three axes get the exact footprint test (separating axes on
+the two convex footprints, ``penetration``). The footprints also live in a pymunk space,
+which answers the support queries (is a centre of mass over a footprint?).
 """
 
 from __future__ import annotations
@@ -35,6 +37,45 @@ def box_corners(positions: np.ndarray, rotations: np.ndarray, sizes: np.ndarray
     sizes (..., 3), all in metres."""
     local = _UNIT * (np.asarray(sizes)[..., None, :] / 2.0)
     return positions[..., None, :] + local @ np.swapaxes(rotations, -1, -2)
+
+
+def footprint(corners: np.ndarray) -> list[tuple[float, float]]:
+    """The convex hull, counter-clockwise, of the corners (n, 3) seen from above: what
+    pymunk's ``unsafe_set_vertices`` needs (it does not take the hull itself)."""
+    pts = sorted({(round(float(x), 12), round(float(y), 12)) for x, y in corners[:, :2]})
+    if len(pts) < 3:
+        return pts
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    upper: list = []
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def penetration(a: np.ndarray, b: np.ndarray) -> float:
+    """How deep convex polygons ``a`` (n, 2) and ``b`` (m, 2) overlap: the smallest
+    overlap of their projections on the edge normals of both (separating axes); <= 0 when
+    they are apart. pymunk's own query reports depth 0 for two coincident polygons (an
+    object released exactly where another stands), so depth is measured here."""
+    best = np.inf
+    for poly in (a, b):
+        e = np.roll(poly, -1, axis=0) - poly
+        n = np.stack([e[:, 1], -e[:, 0]], axis=1)
+        n /= np.linalg.norm(n, axis=1, keepdims=True)
+        pa, pb = a @ n.T, b @ n.T
+        best = min(best, float(np.min(np.minimum(pa.max(axis=0) - pb.min(axis=0),
+                                                 pb.max(axis=0) - pa.min(axis=0)))))
+    return best
 
 
 @dataclass(frozen=True)
@@ -69,18 +110,14 @@ class World:
         self.active = np.ones(n, dtype=bool)
         self.space = pymunk.Space()
         self.shapes: list[pymunk.Poly] = []
-        self.of_shape: dict[pymunk.Shape, int] = {}
+        self.polygons: list[np.ndarray] = []
         for i, b in enumerate(solids):
             c = self._corners(i, b.pose)
-            shape = pymunk.Poly(self.space.static_body, [tuple(p) for p in c[:, :2]])
+            self.polygons.append(np.array(footprint(c)))
+            shape = pymunk.Poly(self.space.static_body, footprint(c))
             self.space.add(shape)
             self.shapes.append(shape)
-            self.of_shape[shape] = i
             self.lo[i], self.hi[i] = c.min(axis=0), c.max(axis=0)
-        # a probe shape outside the world's space, set to each footprint queried
-        self._probe_space = pymunk.Space()
-        self._probe = pymunk.Poly(self._probe_space.static_body, [(0, 0), (1, 0), (0, 1)])
-        self._probe_space.add(self._probe)
 
     def _corners(self, i: int, pose: Pose) -> np.ndarray:
         return box_corners(pose.position, pose.rotation, self.size[i])
@@ -90,7 +127,8 @@ class World:
         self.poses[name] = pose
         c = self._corners(i, pose)
         self.lo[i], self.hi[i] = c.min(axis=0), c.max(axis=0)
-        self.shapes[i].unsafe_set_vertices([tuple(p) for p in c[:, :2]])
+        self.polygons[i] = np.array(footprint(c))
+        self.shapes[i].unsafe_set_vertices(footprint(c))
         self.space.reindex_shape(self.shapes[i])
 
     def set_active(self, name: str, active: bool) -> None:
@@ -104,16 +142,11 @@ class World:
     def _footprint_hits(self, corners: np.ndarray, candidates: np.ndarray
                         ) -> list[tuple[int, float]]:
         """(solid, depth) for the candidates whose footprint the footprint of ``corners``
-        (8, 3) enters deeper than TOLERANCE."""
-        self._probe.unsafe_set_vertices([tuple(p) for p in corners[:, :2]])
-        self._probe.cache_bb()
-        wanted = set(candidates.tolist())
+        (8, 3) enters deeper than TOLERANCE, deepest first."""
+        probe = np.array(footprint(corners))
         out = []
-        for info in self.space.shape_query(self._probe):
-            j = self.of_shape.get(info.shape)
-            if j is None or j not in wanted:
-                continue
-            depth = -min(p.distance for p in info.contact_point_set.points)
+        for j in candidates.tolist():
+            depth = penetration(probe, self.polygons[j])
             if depth > TOLERANCE:
                 out.append((j, depth))
         return sorted(out, key=lambda x: -x[1])
