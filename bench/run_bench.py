@@ -310,7 +310,13 @@ def main() -> None:
         data = run(args)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".json").write_text(json.dumps(data, indent=1, default=float))
-    out.write_text(report(data))
+    old = out.read_text() if out.exists() else ""
+    text = report(data)
+    if "<!-- simulator:begin -->" in old:     # bench/run_sim.py's section stays
+        a = old.index("<!-- simulator:begin -->")
+        b = old.index("<!-- simulator:end -->") + len("<!-- simulator:end -->")
+        text = text.rstrip("\n") + "\n\n" + old[a:b] + "\n"
+    out.write_text(text)
     print(f"wrote {out}", file=sys.stderr)
     try:
         import plot

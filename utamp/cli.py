@@ -199,8 +199,8 @@ def cmd_simulate(args) -> int:
     if report.ok:
         return 0
     if report.failure.check == "replan":
-        return STATUS_EXIT.get(report.solutions[-1].status if report.solutions else
-                               "unsolvable", E.EXIT_UNSOLVABLE)
+        status = report.replans[-1].status if report.replans else "unsolvable"
+        return STATUS_EXIT.get(status, E.EXIT_UNSOLVABLE)
     return E.EXIT_PLAN_INVALID
 
 
