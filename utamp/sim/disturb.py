@@ -41,6 +41,7 @@ class Disturbance:
     shift: tuple[float, float]   # metres
     yaw: float                   # degrees
     replan: Replan | None = None
+    at: tuple[float, float] = (0.0, 0.0)   # where the push left the object's centre (x, y)
 
     def __str__(self) -> str:
         s = (f"disturbance {self.number}: {self.obj} pushed by ({self.shift[0]:+.3f}, "

@@ -25,6 +25,7 @@ _KIND = {"object": "#777777", "support": "#c9b48a", "space": "none", "table": "#
          "wall": "#444444"}
 HAND = "#c2185b"
 PATH = "#aa3377"
+PUSH = "#e66100"
 
 
 def _plt():
@@ -150,7 +151,7 @@ class _Layer(_View):
         self.dynamic = []
 
 
-def _legend(fig, ncol: int = 6) -> None:
+def _legend(fig, ncol: int = 7) -> None:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     handles = [Patch(fc=_KIND["object"], ec="black", label="object (tag colour)"),
@@ -158,6 +159,7 @@ def _legend(fig, ncol: int = 6) -> None:
                Patch(fc="none", ec="#555555", ls="--", label="container space"),
                Patch(fc=HAND, ec="black", label="hand: palm, fingers"),
                Line2D([0], [0], color=PATH, lw=1, label="hand path"),
+               Line2D([0], [0], color=PUSH, lw=1.2, marker=">", label="push"),
                Patch(fc="white", ec="black", alpha=0.5, label="lighter = lower top")]
     fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
 
@@ -189,6 +191,13 @@ def draw_png(scene: Scene, report: Report, path: str) -> None:
     end = _View(axes[0][1], scene)
     end.objects({i.name: i.pose for i in end_scene.of_kind("object")})
     end.path(_paths(report))
+    for d in report.disturbances:
+        if d.obj == "-":
+            continue
+        x, y = d.at
+        axes[0][1].annotate(f"push {d.number}", (x, y), xytext=(x - d.shift[0] * 3,
+                            y - d.shift[1] * 3), fontsize=7, color=PUSH, zorder=8,
+                            arrowprops={"arrowstyle": "->", "color": PUSH, "lw": 1.2})
     verdict = "ok" if report.ok else f"FAILED: {report.failure.check}"
     dist = f", {len(report.disturbances)} disturbances" if report.disturbances else ""
     axes[0][1].set_title(f"{scene.name}: end ({verdict}{dist})", fontsize=10)
@@ -210,11 +219,12 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
         raise RuntimeError('the GIF needs pillow: pip install "utamp[sim]"') from exc
     if not report.frames:
         raise ValueError("the report holds no frames: execute(..., record=True)")
-    fig, ax = plt.subplots(figsize=_figsize(scene, 1), dpi=80)
+    size_in = _figsize(scene, 1)
+    fig, ax = plt.subplots(figsize=(size_in[0], size_in[1] + 0.6), dpi=80)
     view = _View(ax, scene)
-    _legend(fig, ncol=3)
-    fig.tight_layout(rect=(0, 0.1, 1, 0.97))
-    title = fig.text(0.5, 0.985, "", ha="center", va="top", fontsize=9)
+    _legend(fig, ncol=max(2, int(size_in[0] / 2.2)))
+    fig.tight_layout(rect=(0, 0.12, 1, 0.94))
+    title = fig.text(0.5, 0.99, "", ha="center", va="top", fontsize=9)
     # the fixed drawing is rendered once; each frame restores it and draws what moves
     fig.canvas.draw()
     background = fig.canvas.copy_from_bbox(fig.bbox)
@@ -240,7 +250,7 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
         a = sols[f.plan].actions[f.action]
         step = steps[f.plan][a.step] if a.step < len(steps[f.plan]) else ""
         title.set_text(f"{scene.name}: plan {f.plan}, action {f.action + 1}/"
-                       f"{len(sols[f.plan].actions)} {a.kind} {step} "
+                       f"{len(sols[f.plan].actions)}\n{a.kind} {step} "
                        f"(hand z = {f.hand.position[2]:.3f} m)")
         fig.canvas.restore_region(background)
         for artist in [*view.dynamic, *layer.dynamic]:

@@ -357,7 +357,9 @@ class _Run:
                 source = "previous plan"
         self._regions(now)
         rp = Replan(new.status, time.perf_counter() - t0, len(new.plan), source)
-        return Disturbance(number, self.plan_no, i, obj, shift, yaw, rp), new
+        at = self.world.poses[obj].position
+        return Disturbance(number, self.plan_no, i, obj, shift, yaw, rp,
+                           (float(at[0]), float(at[1]))), new
 
     def goal_check(self, sol: Solution) -> Failure | None:
         self.checks["goal"] += 1
