@@ -65,6 +65,20 @@ def test_a_grasp_part_swapped(stack):
     assert not r.ok
     assert (r.failure.action, r.failure.check, r.failure.objects) == (i, "grasp", ("b1",))
     assert r.failure.step == "Pk(b1,table1)"
+    assert r.failure.detail == "the finger1 does not face b1's right face"
+
+
+def test_a_grasp_short_of_the_face(stack):
+    # the first motion stops 5 mm before b1's front face: the palm does not touch it
+    trajs = list(stack.trajectories)
+    t0 = trajs[0]
+    back = -t0.rotations[-1][:, 2] * 0.005          # against the approach direction
+    ramp = np.clip((np.arange(len(t0.times)) - (len(t0.times) - 5)) / 4, 0.0, 1.0)[:, None]
+    trajs[0] = Trajectory(t0.times, t0.positions + ramp * back, t0.rotations)
+    acts = list(stack.actions)
+    r = execute(stack.scene, _copy(stack, acts, trajs))
+    assert (r.failure.action, r.failure.check, r.failure.objects) == (1, "grasp", ("b1",))
+    assert "the palm is 5.0 mm short of b1's front face" in r.failure.detail
 
 
 def test_a_place_onto_an_occupied_support(stack):

@@ -6,8 +6,9 @@ Checks (``utamp.sim.world`` says what a collision is):
 - collision, at every checked sample (``utamp.sim.motion``: no point moves more than 4 mm
   between two): palm, fingers and the held object against every other solid — objects,
   supports, tables, the walls of solid containers;
-- grasp, at ``grasp``: the hand sits where the grasp parts put it on the object; the object
-  then moves rigidly with the hand. Whatever rested on it loses its support and falls;
+- grasp, at ``grasp``: the palm's front face lies on the object's palm-part face and each
+  finger's inner face on its finger part's face (within the tolerance); the object then
+  moves rigidly with the hand. Whatever rested on it loses its support and falls;
 - placement, at ``release``: the object overlaps nothing, its bottom lies on the named
   support's top face (or inside the named space), its centre of mass is over the support,
   and something holds it up; otherwise it falls;
@@ -31,7 +32,8 @@ import numpy as np
 from ..domains.problem import paper_notation
 from ..execution import Solution, plan_holds, plan_solution, solve_scene
 from ..execution.tamp import home_pose
-from ..geometry import Box, Pose, grasp_pose, perceive
+from ..geometry import Box, Pose, perceive
+from ..geometry.parts import axis, centroid, normal
 from ..scene.model import Scene
 from .disturb import Disturbance, Replan, displace, scene_now
 from .hand import hand_parts
@@ -193,10 +195,9 @@ class _Run:
         if a.obj not in w.index or w.kind[w.index[a.obj]] != "object":
             return self.fail(i, a, "grasp", [a.obj], None, f"{a.obj} is not an object")
         size = w.size[w.index[a.obj]]
-        expected = w.poses[a.obj] @ grasp_pose(*a.grasp, size)
-        if not expected.isclose(hand, atol=1e-6):
-            return self.fail(i, a, "grasp", [a.obj], None, "the hand is not on the grasp "
-                             f"parts {'/'.join(a.grasp)} of {a.obj}")
+        msg = _contact_problem(hand, a.grasp, a.obj, w.poses[a.obj], size)
+        if msg:
+            return self.fail(i, a, "grasp", [a.obj], None, msg)
         above = w.resting_on(a.obj)
         w.set_active(a.obj, False)
         self.held, self.grasp = (a.obj, hand.inverse() @ w.poses[a.obj]), a.grasp
@@ -375,6 +376,37 @@ class _Run:
             return self.fail(len(sol.actions) - 1, last, "goal", (), None,
                              f"not perceived at the end: {', '.join(missing)}")
         return None
+
+
+# each hand part's contact face, as (part index, axis, sign) in the part's frame
+_CONTACT_FACES = ((0, 2, 1.0), (1, 1, 1.0), (2, 1, -1.0))   # palm +z, finger1 +y, finger2 -y
+
+
+def _contact_problem(hand: Pose, grasp: tuple[str, str, str], name: str, obj: Pose,
+                     size: np.ndarray) -> str | None:
+    """Why the hand does not hold ``name`` by ``grasp`` (None when it does): the palm's
+    front face must lie on the object's palm-part face and each finger's inner face on its
+    finger part's face, facing it, within TOLERANCE, and inside the face. Independent of
+    ``grasp_pose``: only the box's faces and the hand's boxes are used."""
+    parts = hand_parts(grasp, size)
+    for (k, ax, sign), face in zip(_CONTACT_FACES, grasp, strict=True):
+        part = parts[k]
+        hp = hand @ part.offset
+        n_h = sign * hp.rotation[:, ax]
+        c_h = hp.position + n_h * part.size[ax] / 2.0
+        n_o = obj.rotation @ normal(face)
+        c_o = obj.apply(centroid(face, size))
+        if float(n_h @ n_o) > -1.0 + 1e-6:
+            return f"the {part.name} does not face {name}'s {face} face"
+        gap = float((c_h - c_o) @ n_o)
+        if abs(gap) > TOLERANCE:
+            where = "short of" if gap > 0 else "inside"
+            return f"the {part.name} is {abs(gap) * 1000:.1f} mm {where} {name}'s {face} face"
+        local = np.abs(obj.rotation.T @ (c_h - c_o))
+        local[axis(face)] = 0.0
+        if np.any(local > size / 2.0 + 1e-9):
+            return f"the {part.name} is beside {name}'s {face} face, not on it"
+    return None
 
 
 def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0,
