@@ -115,7 +115,22 @@ def report(data: dict) -> str:
                      f"{sum(r['disturbances'] for r in runs)} | "
                      + (f"{statistics.median(times):.3f} s / {max(times):.3f} s" if times
                         else "—") + f" | {sum(r['kept_previous'] for r in runs)} |")
-    lines += ["", "Runs that did not reach the goal:", ""]
+    lines.append("")
+    for d in di:
+        runs = d["runs"]
+        proved = sum(r["outcome"] == "replan unsolvable" for r in runs)
+        ok = sum(r["goal_reached"] for r in runs)
+        lines.append(f"- {d['task']}: {ok} of the {len(runs) - proved} runs not proved "
+                     f"unsolvable after a push reach the goal (target: all).")
+    lines += ["", "Why the others did not (docs/sim.md, \"Disturbances\"): a block pushed "
+              "into a hand-room cell (`room*`) cannot be picked from it (room cells have no "
+              "`(force s in)`, which `pick-space` needs), so the planner proves the goal "
+              "unreachable; a pushed object left "
+              "straddling a support set into the table (the dishwasher, a glass's place) "
+              "is perceived on a new tabletop part that overlaps that support, and a later "
+              "place onto the support runs into it: the abstraction relates objects by "
+              "their centroids and cannot see the overlap.", "",
+              "Runs that did not reach the goal:", ""]
     for d in di:
         for r in d["runs"]:
             if not r["goal_reached"]:
@@ -143,15 +158,20 @@ def main() -> None:
     ap.add_argument("--disturb", type=int, default=3)
     ap.add_argument("--replan-limit", type=float, default=10.0)
     ap.add_argument("--out", default=str(ROOT / "docs" / "benchmarks-sim.md"))
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite the tables from the .json of an earlier run")
     args = ap.parse_args()
-    warm_up()
-    data = {"when": time.strftime("%Y-%m-%d"), "repeats": args.repeats, "seeds": args.seeds,
-            "disturb_n": args.disturb,
-            "speed": [speed(t, args.repeats) for t in TASKS],
-            "disturb": [disturbances(t, args.seeds, args.disturb, args.replan_limit)
-                        for t in TASKS]}
     out = Path(args.out)
-    out.with_suffix(".json").write_text(json.dumps(data, indent=1))
+    if args.report_only:
+        data = json.loads(out.with_suffix(".json").read_text())
+    else:
+        warm_up()
+        data = {"when": time.strftime("%Y-%m-%d"), "repeats": args.repeats,
+                "seeds": args.seeds, "disturb_n": args.disturb,
+                "speed": [speed(t, args.repeats) for t in TASKS],
+                "disturb": [disturbances(t, args.seeds, args.disturb, args.replan_limit)
+                            for t in TASKS]}
+        out.with_suffix(".json").write_text(json.dumps(data, indent=1))
     section = report(data)
     out.write_text("# Simulator benchmarks\n\n" + section.replace(BEGIN + "\n", "")
                    .replace(END + "\n", ""))

@@ -116,11 +116,10 @@ class _Run:
         self.scene = scene
         self.spaces = [i.box() for i in scene.items if i.kind == "space"]
         self.world = World(solids_of(scene), self.spaces)
-        items = {i.name for i in scene.items}
         self.goal = solution.task.goal_atoms
-        words = {w.strip("()") for g in self.goal for w in g.split()}
-        self.pinned = tuple(b for b in scene.boxes if b.name not in items and b.name in words)
         self._regions(scene)
+        words = {w.strip("()") for g in self.goal for w in g.split()}
+        self.pinned = tuple(b for n, b in self.regions.items() if n in words)
         self.resolution, self.record, self.progress = resolution, record, progress
         self.samples = 0
         self.checks: Counter = Counter()
@@ -128,12 +127,13 @@ class _Run:
         self.snapshot = self._snapshot()
         self.facts: set[str] = set()        # cleaned / cooked
         self.held: tuple[str, Pose] | None = None   # object and its pose in the hand frame
-        self.grasp: tuple[str, str, str] | None = None
+        # the last grasp and the size it opened the fingers to (they stay so after release)
         self.opening: tuple[tuple[str, str, str] | None, np.ndarray] = (None, np.full(3, 0.08))
         self.plan_no = 0
         self.steps: list[str] = []
 
     def _regions(self, scene: Scene) -> None:
+        """The tabletop parts: regions of the tables, named supports but not solids."""
         items = {i.name for i in scene.items}
         self.regions = {b.name: b for b in scene.boxes if b.name not in items}
 
@@ -155,7 +155,8 @@ class _Run:
                              "the hand is"), hand
         w = self.world
         size = w.size[w.index[a.obj]] if a.obj in w.index else np.full(3, 0.08)
-        parts = hand_parts(self.grasp if self.held else a.grasp, size)
+        grasp = self.opening[0] if self.held else a.grasp
+        parts = hand_parts(grasp, size)
         offsets = [(p.offset, p.size, f"hand {p.name}") for p in parts]
         if self.held is not None:
             offsets.append((self.held[1], size, self.held[0]))
@@ -177,8 +178,8 @@ class _Run:
                 held = None
                 if self.held is not None:
                     held = (self.held[0], Pose(P[k, -1], R[k, -1]))
-                self.frames.append(Frame(self.plan_no, i, d.pose(k), self.grasp
-                                         if self.held else a.grasp, held, self.snapshot))
+                self.frames.append(Frame(self.plan_no, i, d.pose(k), grasp, held,
+                                         self.snapshot))
         if hit:
             who = offsets[hit.part][2]
             return self.fail(i, a, "collision", [who, hit.other], float(d.times[hit.sample]),
@@ -200,8 +201,8 @@ class _Run:
             return self.fail(i, a, "grasp", [a.obj], None, msg)
         above = w.resting_on(a.obj)
         w.set_active(a.obj, False)
-        self.held, self.grasp = (a.obj, hand.inverse() @ w.poses[a.obj]), a.grasp
-        self.opening = (a.grasp, size)   # the fingers stay so after the release
+        self.held = (a.obj, hand.inverse() @ w.poses[a.obj])
+        self.opening = (a.grasp, size)
         self.snapshot = self._snapshot()
         for o in above:
             self.checks["support"] += 1
@@ -230,7 +231,7 @@ class _Run:
         if not w.supports_under(name):
             return self.fail(i, a, "fall", [name], None, f"nothing holds {name} up where it "
                              "is released, and it falls")
-        self.held = self.grasp = None
+        self.held = None
         self.snapshot = self._snapshot()
         return None
 
