@@ -99,8 +99,13 @@ def test_simulate_cli_disturb_gif_glb(tmp_path, capsys):
 
     from utamp.cli import main
     gif, glb, png = tmp_path / "m.gif", tmp_path / "m.glb", tmp_path / "m.png"
+    js = tmp_path / "m.json"
     assert main(["simulate", "mixed", "--disturb", "1", "--seed", "0", "--gif", str(gif),
-                 "--glb", str(glb), "--png", str(png), "--quiet"]) == 0
+                 "--glb", str(glb), "--png", str(png), "--json", str(js), "--quiet"]) == 0
+    import json
+    rep = json.loads(js.read_text())
+    assert rep["ok"] and rep["goal_reached"] and len(rep["disturbances"]) == 1
+    assert len(rep["plans"]) == 2 and rep["disturbances"][0]["replan"]["status"] == "solved"
     out = capsys.readouterr().out
     assert "disturbance 1:" in out and "goal reached: yes" in out
     im = Image.open(gif)

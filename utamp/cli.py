@@ -158,7 +158,7 @@ def cmd_simulate(args) -> int:
     if args.disturb < 0:
         print("utamp simulate: --disturb must be at least 0", file=sys.stderr)
         return E.EXIT_USAGE
-    for opt in ("png", "gif", "glb"):
+    for opt in ("png", "gif", "glb", "json"):
         out = getattr(args, opt)
         if out and not Path(out).resolve().parent.is_dir():
             print(f"utamp simulate: --{opt} {out}: no such directory", file=sys.stderr)
@@ -180,6 +180,9 @@ def cmd_simulate(args) -> int:
     print(report.summary())
     if args.disturb:
         print(f"goal reached: {'yes' if report.goal_reached else 'no'}")
+    if args.json:
+        _write_atomic(args.json, json.dumps(report.to_json(), indent=1) + "\n")
+        print(f"wrote {args.json}")
     from .sim import render
     try:
         if args.png:
@@ -261,6 +264,8 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--png", metavar="FILE", help="top-down picture of start and end")
     si.add_argument("--gif", metavar="FILE", help="animation of the execution, top-down")
     si.add_argument("--glb", metavar="FILE", help="the final 3D scene (binary glTF)")
+    si.add_argument("--json", metavar="FILE", help="the report: verdict, checks, failure, "
+                    "disturbances and replans, every executed plan")
     si.add_argument("--disturb", type=int, default=0, metavar="N",
                     help="push an object N times between actions, then replan")
     si.add_argument("--seed", type=int, default=0, help="seed of the disturbances")

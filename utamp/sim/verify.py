@@ -91,6 +91,23 @@ class Report:
     def replans(self) -> list[Replan]:
         return [d.replan for d in self.disturbances if d.replan is not None]
 
+    def to_json(self) -> dict:
+        """The verdict, counts, failure and disturbances as plain data (no poses)."""
+        f = self.failure
+        return {"ok": self.ok, "goal_reached": self.goal_reached, "samples": self.samples,
+                "seconds": self.seconds, "checks": dict(self.checks),
+                "failure": None if f is None else {
+                    "plan": f.plan, "action": f.action, "step": f.step, "check": f.check,
+                    "objects": list(f.objects), "t": f.t, "detail": f.detail},
+                "disturbances": [{
+                    "number": d.number, "plan": d.plan, "after_action": d.after_action,
+                    "object": d.obj, "shift": list(d.shift), "yaw_deg": d.yaw,
+                    "at": list(d.at), "replan": None if d.replan is None else {
+                        "status": d.replan.status, "seconds": d.replan.seconds,
+                        "length": d.replan.length, "source": d.replan.source}}
+                    for d in self.disturbances],
+                "plans": [sol.plan for sol in self.solutions]}
+
     def summary(self) -> str:
         lines = [str(d) for d in self.disturbances]
         lines.append(f"{self.samples} samples checked in {self.seconds:.3f}s"
