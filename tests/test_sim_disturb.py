@@ -143,3 +143,20 @@ def test_same_scene_changed_after_planning_is_checked_against_the_new_one(dinner
         for i in scene.items]
     r = execute(dataclasses.replace(scene, items=tuple(moved)), sol)
     assert (r.failure.check, r.failure.objects) == ("fall", ("bglass3",))
+
+
+def test_nothing_to_push_is_reported_not_invented():
+    """A block on a table exactly its size: every push would leave the table, so none is
+    made and the world is unchanged."""
+    from utamp.geometry import Box, Pose
+    from utamp.sim.disturb import Disturbance, displace
+    from utamp.sim.world import World
+    table = Box("table", np.array([0.05, 0.05, 0.05]),
+                Pose(np.array([0.0, 0.0, -0.025]), np.eye(3)), "support")
+    block = Box("b0", np.array([0.05, 0.05, 0.05]),
+                Pose(np.array([0.0, 0.0, 0.025]), np.eye(3)), "object")
+    w = World([(table, "table"), (block, "object")])
+    assert displace(w, [], np.random.default_rng(0)) is None
+    assert w.poses["b0"].isclose(block.pose, atol=0.0)
+    assert str(Disturbance(1, 0, 3, "", (0.0, 0.0), 0.0)) == (
+        "disturbance 1: no object could be pushed after action 3 of plan 0")

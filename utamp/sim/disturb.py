@@ -37,13 +37,16 @@ class Disturbance:
     number: int                  # 1, 2, ...
     plan: int                    # the plan executing then: index into Report.solutions
     after_action: int            # index of the action after which it happened
-    obj: str
+    obj: str                     # "" when no object could be pushed anywhere
     shift: tuple[float, float]   # metres
     yaw: float                   # degrees
     replan: Replan | None = None
     at: tuple[float, float] = (0.0, 0.0)   # where the push left the object's centre (x, y)
 
     def __str__(self) -> str:
+        if not self.obj:
+            return (f"disturbance {self.number}: no object could be pushed after action "
+                    f"{self.after_action} of plan {self.plan}")
         s = (f"disturbance {self.number}: {self.obj} pushed by ({self.shift[0]:+.3f}, "
              f"{self.shift[1]:+.3f}) m, yaw {self.yaw:+.1f} deg after action "
              f"{self.after_action} of plan {self.plan}")

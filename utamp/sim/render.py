@@ -192,7 +192,7 @@ def draw_png(scene: Scene, report: Report, path: str) -> None:
     end.objects({i.name: i.pose for i in end_scene.of_kind("object")})
     end.path(_paths(report))
     for d in report.disturbances:
-        if d.obj == "-":
+        if not d.obj:
             continue
         x, y = d.at
         axes[0][1].annotate(f"push {d.number}", (x, y), xytext=(x - d.shift[0] * 3,

@@ -360,8 +360,7 @@ class _Run:
         hand_boxes = [(hand @ p.offset, p.size) for p in hand_parts(*self.opening)]
         got = displace(self.world, hand_boxes, rng)
         if got is None:
-            return Disturbance(number, self.plan_no, i, "-", (0.0, 0.0), 0.0,
-                               Replan("nothing could be pushed", 0.0, 0)), None
+            return Disturbance(number, self.plan_no, i, "", (0.0, 0.0), 0.0), None
         obj, shift, yaw = got
         self.snapshot = self._snapshot()
         t0 = time.perf_counter()
