@@ -311,12 +311,10 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".json").write_text(json.dumps(data, indent=1, default=float))
     old = out.read_text() if out.exists() else ""
-    text = report(data)
-    if "<!-- simulator:begin -->" in old:     # bench/run_sim.py's section stays
-        a = old.index("<!-- simulator:begin -->")
-        b = old.index("<!-- simulator:end -->") + len("<!-- simulator:end -->")
-        text = text.rstrip("\n") + "\n\n" + old[a:b] + "\n"
-    out.write_text(text)
+    out.write_text(report(data))
+    from run_sim import BEGIN, END, splice  # bench/run_sim.py's section stays
+    if BEGIN in old and END in old:
+        splice(out, old[old.index(BEGIN):old.index(END) + len(END)] + "\n")
     print(f"wrote {out}", file=sys.stderr)
     try:
         import plot
