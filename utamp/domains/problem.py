@@ -56,9 +56,12 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)
     init += [a for a in known if a not in init]
-    goal: list[str] = list(goal_atoms) if goal_atoms is not None else []
-    for g in scene.task.goal if goal_atoms is None else ():
-        goal += [a for a in _goal_atoms(g, percept) if a not in goal]
+    if goal_atoms is not None:
+        goal = list(goal_atoms)
+    else:
+        goal = []
+        for g in scene.task.goal:
+            goal += [a for a in _goal_atoms(g, percept) if a not in goal]
     parts = " ".join(PARTS)
     problem = (f"(define (problem {scene.name}) (:domain utamp)\n"
                f"  (:objects {' '.join(names)} - thing)\n"

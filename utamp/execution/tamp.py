@@ -94,7 +94,6 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
     height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
                  for b in boxes.values()) + SAFE_CLEARANCE
     height = max(height, float(hand.position[2]))
-    # retreat: the pre-pose of the last contact, to back off through
     held: tuple[str, tuple[str, str, str]] | None = None
     out: list[TampAction] = []
     for k, step in enumerate(plan):

@@ -15,6 +15,8 @@ The paper's Task 2 relies on this: ``table1..3`` at the glasses' initial places.
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
 from .errors import GeometryError
@@ -65,15 +67,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
     ps = check_size(part_size, "part_size")
     parts: list[Box] = list(fixed)
     used = {p.name for p in parts}
-    counter = [0]
-
-    def fresh() -> str:
-        while True:
-            counter[0] += 1
-            name = f"{prefix}{counter[0]}"
-            if name not in used:
-                used.add(name)
-                return name
+    names = (f"{prefix}{k}" for k in itertools.count(1) if f"{prefix}{k}" not in used)
 
     taken = [_footprint(o) for o in objects]
     for o in sorted(standing, key=lambda b: b.name):
@@ -85,7 +79,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
         up_axis = int(np.argmax(np.abs(o.pose.rotation.T @ np.array([0.0, 0.0, 1.0]))))
         height = o.size[up_axis]
         center = np.array([o.pose.position[0], o.pose.position[1], top - height / 2.0])
-        parts.append(Box(fresh(), o.size.copy(),
+        parts.append(Box(next(names), o.size.copy(),
                          Pose(center, o.pose.rotation), "support"))
     if free_room:
         taken += [_footprint(p) for p in parts]
@@ -98,7 +92,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
                 fp = np.array([cx - ps[0] / 2, cy - ps[1] / 2, cx + ps[0] / 2, cy + ps[1] / 2])
                 if any(_overlap(fp, t, margin - 1e-9) for t in taken):
                     continue
-                b = Box(fresh(), ps.copy(),
+                b = Box(next(names), ps.copy(),
                         Pose(np.array([cx, cy, top - ps[2] / 2.0]), np.eye(3)), "support")
                 parts.append(b)
                 taken.append(fp)

@@ -202,17 +202,16 @@ class World:
                 out.append(self.names[j])
         return out + [self.spaces[j].name for j in self.spaces_holding(com, bottom)]
 
-    def spaces_holding(self, point: np.ndarray, bottom: float | None = None) -> np.ndarray:
-        """Indices of the spaces whose footprint holds ``point`` (and, with ``bottom``,
-        whose floor is at that height)."""
+    def spaces_holding(self, point: np.ndarray, bottom: float) -> np.ndarray:
+        """Indices of the spaces whose footprint holds ``point`` and whose floor is at
+        height ``bottom``."""
         if not len(self.spaces):
             return np.zeros(0, dtype=int)
         d = point - self._space_c
         d[:, 2] = 0.0
         local = np.abs(np.einsum("sji,sj->si", self._space_r, d))
         ok = np.all(local[:, :2] <= self._space_h[:, :2] + 1e-9, axis=1)
-        if bottom is not None:
-            ok &= np.abs(self._space_floor - bottom) <= TOLERANCE
+        ok &= np.abs(self._space_floor - bottom) <= TOLERANCE
         return np.flatnonzero(ok)
 
     def resting_on(self, name: str) -> list[str]:
