@@ -175,7 +175,46 @@ def _reachable_ops(task_pre: tuple[np.ndarray, np.ndarray],
         reached = new
 
 
+@dataclass
+class Grounding:
+    """The relaxed-reachable ground actions, before any compilation or pruning.
+
+    Both encodings start here: :func:`strips_task` (complement facts) and
+    :func:`utamp.search.fdr.translate` (finite-domain variables). Matrices are ``-1``-padded
+    rows of positive fluent fact ids, one row per reachable ground action.
+    """
+
+    names: list[str]          # positive fluent atoms "(p a b)", grouped by predicate
+    fact_pred: np.ndarray     # int32 per fact: index into fluent_preds
+    fact_args: np.ndarray     # int32 (n_facts, max arity), -1 padded: object indices
+    fluent_preds: list[str]
+    pre: np.ndarray           # positive fluent preconditions
+    neg: np.ndarray           # negative fluent preconditions (-1: atom unreachable, true)
+    add: np.ndarray
+    dele: np.ndarray          # an atom both deleted and added is not deleted
+    op_schema: np.ndarray
+    op_args: np.ndarray
+    init: np.ndarray          # bool per fact
+    goal_pos: list[int]
+    goal_neg: list[int]       # facts that must be false (reachable ones only)
+    goal_false: bool          # a goal literal on a static or unreachable atom fails
+    bindings: list[np.ndarray]  # per schema: reachable parameter tuples (object indices)
+    schema_names: tuple[str, ...]
+    objects: tuple[str, ...]
+    stats: dict
+
+    @property
+    def n_facts(self) -> int:
+        return len(self.names)
+
+
 def ground(domain: Domain, problem: Problem) -> GroundTask:
+    """The STRIPS task with complement facts (``encoding="strips"``)."""
+    return strips_task(ground_actions(domain, problem))
+
+
+def ground_actions(domain: Domain, problem: Problem) -> Grounding:
+    """Relaxed reachability over the lifted actions: reachable atoms and ground actions."""
     t0 = time.perf_counter()
     objects = problem.object_order
     oid = {o: i for i, o in enumerate(objects)}
@@ -199,9 +238,14 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     fluent_preds = [p for p in domain.predicates if p in fluent]
     base: dict[str, int] = {}
     names: list[str] = []
-    for p in fluent_preds:
+    max_pa = max((domain.predicates[p] for p in fluent_preds), default=0)
+    fpred, fargs = [], []
+    for k, p in enumerate(fluent_preds):
         base[p] = len(names)
-        names.extend("(" + " ".join([p, *(objects[o] for o in row)]) + ")" for row in rel[p])
+        rows = rel[p]
+        names.extend("(" + " ".join([p, *(objects[o] for o in row)]) + ")" for row in rows)
+        fpred.append(np.full(rows.shape[0], k, dtype=np.int32))
+        fargs.append(np.pad(rows, ((0, 0), (0, max_pa - rows.shape[1])), constant_values=-1))
     n_pos = len(names)
 
     def ids(pred: str, rows: np.ndarray) -> np.ndarray:
@@ -239,7 +283,6 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     if D.size and A.size:  # delete-then-add: an atom both deleted and added stays true
         D = np.where((D[:, :, None] == A[:, None, :]).any(axis=2), -1, D)
 
-    # ---- goal and initial state over positive facts
     init_pos = np.zeros(n_pos, dtype=bool)
     for p in fluent_preds:
         if init_rel[p].shape[0]:
@@ -265,7 +308,27 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
                     goal_ids.append(f)
             elif f >= 0:
                 goal_neg.append(f)
+    stats = dict(reachable_actions=n_reached, fixpoint_rounds=rounds,
+                 ground_reach_s=t1 - t0, ground_build_s=time.perf_counter() - t1)
+    return Grounding(
+        names=names,
+        fact_pred=np.concatenate(fpred) if fpred else np.zeros(0, np.int32),
+        fact_args=(np.concatenate(fargs) if fargs else np.zeros((0, max_pa), np.int32)
+                   ).astype(np.int32),
+        fluent_preds=fluent_preds, pre=P, neg=NEG, add=A, dele=D, op_schema=op_schema,
+        op_args=op_args, init=init_pos, goal_pos=goal_ids, goal_neg=goal_neg,
+        goal_false=goal_false, bindings=all_binds,
+        schema_names=tuple(a.name for a in domain.actions), objects=tuple(objects),
+        stats=stats)
 
+
+def strips_task(g: Grounding) -> GroundTask:
+    """Complement facts for negative conditions, then pruning: plain STRIPS for the search."""
+    t2 = time.perf_counter()
+    names = list(g.names)
+    n_pos = len(names)
+    P, NEG, A, D = g.pre, g.neg, g.add, g.dele
+    goal_ids, goal_neg, init_pos = g.goal_pos, g.goal_neg, g.init
     # ---- complement facts for negative fluent conditions
     negs = NEG[NEG >= 0] if NEG.size else np.zeros(0, dtype=np.int64)
     comp_src = np.unique(np.concatenate([negs, np.array(goal_neg, dtype=np.int64)]))
@@ -287,15 +350,11 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     init_mask[:n_pos] = init_pos
     init_mask[n_pos:] = ~init_pos[comp_src]
     goal = np.unique(np.array(goal_ids + [int(comp_of[f]) for f in goal_neg], dtype=np.int64))
-    t2 = time.perf_counter()
-
-    task = _prune(names, init_mask, goal, pre, add, dele, op_schema, op_args, goal_false)
-    task.schema_names = tuple(a.name for a in domain.actions)
-    task.objects = tuple(objects)
+    task = _prune(names, init_mask, goal, pre, add, dele, g.op_schema, g.op_args, g.goal_false)
+    task.schema_names = g.schema_names
+    task.objects = g.objects
     _sort_ops_by_name(task)
-    task.stats.update(reachable_actions=n_reached, fixpoint_rounds=rounds,
-                      ground_reach_s=t1 - t0, ground_build_s=t2 - t1,
-                      ground_prune_s=time.perf_counter() - t2)
+    task.stats.update(g.stats, encoding="strips", ground_prune_s=time.perf_counter() - t2)
     return task
 
 

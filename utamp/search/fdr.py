@@ -1,0 +1,859 @@
+"""Finite-domain translation: the relaxed-reachable ground task as multi-valued variables.
+
+The stages and their order are those of Helmert 2009 (AIJ 173) as Fast Downward's
+translator runs them, so that the task utamp searches on PDDL input is the one FD searches:
+
+1. mutex groups from lifted invariants (:mod:`.invariants`, :mod:`.fact_groups`), variables
+   by the greedy cover, each with a last value "none of those" (for a lone atom: its
+   negation);
+2. operators: conditions as (variable, value) pairs; an operator violating a mutex group
+   is dropped; ``(not p)`` on a two-valued variable is its other value, on a larger one the
+   operator is multiplied out over the other values; a delete with no add on its variable
+   sets "none of those";
+3. simplification: values unreachable in their domain transition graph are removed,
+   variables left with one value vanish, operators needing a removed value go;
+4. variable order by the causal graph (strongly connected components in topological order,
+   inside each a greedy order by incoming weight), dropping variables the goal does not
+   depend on.
+
+The result is a :class:`FDRTask`; :meth:`FDRTask.ground_task` gives the search its flat
+arrays (each variable value a fact, as :func:`.sas.read_sas` does for FD's own output), and
+:meth:`FDRTask.sas_text` writes it as an ``output.sas`` file FD's search accepts.
+Everything per operator is numpy over the grounding's matrices; only operators that must
+be multiplied out are built one by one.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import fact_groups as fg
+from .ground import Grounding
+from .invariants import InvariantFinder
+from .pddl import Domain
+from .task import GroundTask, csr_rows
+
+NONE = "<none of those>"
+
+
+@dataclass
+class FDRTask:
+    """Variables, initial values, goal pairs and operators in Fast Downward's sense.
+
+    Operators are rows of two CSR tables: prevail conditions ``(var, val)`` and effects
+    ``(var, pre, post, cvar, cval)`` (``pre`` -1: any value; ``cvar`` -1: unconditional,
+    else the effect fires only when ``cvar`` has value ``cval``). ``op_row`` names each
+    operator's ground action in the grounding, for printing plans.
+    """
+
+    value_names: list[list[str]]
+    init: np.ndarray
+    goal: np.ndarray                 # (k, 2) var, val; sorted
+    prv_ptr: np.ndarray
+    prv: np.ndarray                  # (m, 2)
+    eff_ptr: np.ndarray
+    eff: np.ndarray                  # (m, 5)
+    op_row: np.ndarray
+    op_schema: np.ndarray
+    op_args: np.ndarray
+    schema_names: tuple[str, ...]
+    objects: tuple[str, ...]
+    mutexes: list[list[tuple[int, int]]] = field(default_factory=list)
+    unsolvable: str | None = None    # why, when the translation proved it
+    stats: dict = field(default_factory=dict)
+
+    @property
+    def n_vars(self) -> int:
+        return len(self.value_names)
+
+    @property
+    def n_ops(self) -> int:
+        return len(self.op_row)
+
+    @property
+    def ranges(self) -> list[int]:
+        return [len(v) for v in self.value_names]
+
+    @property
+    def conditional_effects(self) -> int:
+        return int((self.eff[:, 3] >= 0).sum()) if len(self.eff) else 0
+
+    def op_name(self, i: int) -> str:
+        args = [self.objects[a] for a in self.op_args[i] if a >= 0]
+        return "(" + " ".join([self.schema_names[self.op_schema[i]], *args]) + ")"
+
+    # ---------------------------------------------------------------- outputs
+
+    def ground_task(self) -> GroundTask:
+        """Each variable value a fact; an effect deletes the other values of its variable.
+        Successors are generated in FD's successor-generator order."""
+        if self.conditional_effects:
+            raise ValueError("conditional effects have no STRIPS form")
+        sizes = np.array(self.ranges, dtype=np.int64)
+        offset = np.zeros(self.n_vars + 1, dtype=np.int64)
+        np.cumsum(sizes, out=offset[1:])
+        names = [n for vals in self.value_names for n in vals]
+        n = self.n_ops
+        e, ep = self.eff, self.eff_ptr
+        erow = csr_rows(ep)
+        p, pp = self.prv, self.prv_ptr
+        prow = csr_rows(pp)
+        has_pre = e[:, 1] >= 0
+        # conditions: prevail plus the effects' preconditions
+        crow = np.concatenate([prow, erow[has_pre]])
+        cvar = np.concatenate([p[:, 0], e[has_pre, 0]])
+        cval = np.concatenate([p[:, 1], e[has_pre, 1]])
+        pre_ptr, pre_idx = _csr(crow, offset[cvar] + cval, n, dedupe=True)
+        add_ptr = ep.astype(np.int32)
+        add_idx = (offset[e[:, 0]] + e[:, 2]).astype(np.int32)
+        # deletes: the precondition value, or every value but the new one
+        span = np.where(has_pre, 1, sizes[e[:, 0]] - 1)
+        drow = np.repeat(erow, span)
+        start = np.repeat(offset[e[:, 0]], span)
+        k = np.arange(int(span.sum())) - np.repeat(np.cumsum(span) - span, span)
+        post = np.repeat(e[:, 2], span)
+        val = np.where(np.repeat(has_pre, span), np.repeat(e[:, 1], span),
+                       k + (k >= post))
+        dfacts = start + val
+        keep = ~_member_rows(drow, dfacts, erow, add_idx)
+        del_ptr, del_idx = _csr(drow[keep], dfacts[keep], n, dedupe=True)
+        # FD's successor generator: operators sorted by their condition (var, value) lists
+        width = int(np.diff(pre_ptr).max()) if n else 0
+        keymat = np.full((n, width), -1, dtype=np.int64)
+        rows = csr_rows(pre_ptr)
+        cols = np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1].astype(np.int64),
+                                                   np.diff(pre_ptr))
+        keymat[rows, cols] = pre_idx  # facts ascend as (var, value) pairs do
+        lens = np.diff(pre_ptr)
+        # list comparison: a prefix sorts first, so pad with -1 and compare column-wise
+        order = np.lexsort([np.arange(n)] + [keymat[:, j] for j in range(width - 1, -1, -1)])
+        rank = np.empty(n, dtype=np.int64)
+        rank[order] = np.arange(n)
+        del lens
+        init = (offset[:-1] + self.init).astype(np.int32)
+        goal = (offset[self.goal[:, 0]] + self.goal[:, 1]).astype(np.int32) \
+            if len(self.goal) else np.zeros(0, np.int32)
+        return GroundTask(
+            facts=names, init=init, goal=np.sort(goal), pre_ptr=pre_ptr, pre_idx=pre_idx,
+            add_ptr=add_ptr, add_idx=add_idx, del_ptr=del_ptr, del_idx=del_idx,
+            op_schema=self.op_schema.astype(np.int32), op_args=self.op_args.astype(np.int32),
+            schema_names=self.schema_names, objects=self.objects,
+            relaxed_unsolvable=self.unsolvable is not None, succ_rank=rank,
+            stats=dict(self.stats, encoding="fdr", variables=self.n_vars,
+                       fdr_facts=len(names)))
+
+    def sas_text(self) -> str:
+        """The task as a Fast Downward ``output.sas`` (version 3, unit costs)."""
+        out = ["begin_version", "3", "end_version", "begin_metric", "0", "end_metric",
+               str(self.n_vars)]
+        for v, vals in enumerate(self.value_names):
+            out += ["begin_variable", f"var{v}", "-1", str(len(vals)), *vals, "end_variable"]
+        out.append(str(len(self.mutexes)))
+        for m in self.mutexes:
+            out += ["begin_mutex_group", str(len(m)), *(f"{a} {b}" for a, b in m),
+                    "end_mutex_group"]
+        out += ["begin_state", *map(str, self.init.tolist()), "end_state", "begin_goal",
+                str(len(self.goal)), *(f"{a} {b}" for a, b in self.goal.tolist()),
+                "end_goal", str(self.n_ops)]
+        for i in range(self.n_ops):
+            prv = self.prv[self.prv_ptr[i]:self.prv_ptr[i + 1]].tolist()
+            eff = self.eff[self.eff_ptr[i]:self.eff_ptr[i + 1]].tolist()
+            out += ["begin_operator", self.op_name(i)[1:-1], str(len(prv)),
+                    *(f"{a} {b}" for a, b in prv), str(len(eff))]
+            for var, pre, post, cv, cval in eff:
+                cond = f"1 {cv} {cval}" if cv >= 0 else "0"
+                out.append(f"{cond} {var} {pre} {post}")
+            out += ["1", "end_operator"]
+        out.append("0")
+        return "\n".join(out) + "\n"
+
+
+# ------------------------------------------------------------------------- helpers
+
+
+def _csr(rows: np.ndarray, vals: np.ndarray, n: int, dedupe: bool = False
+         ) -> tuple[np.ndarray, np.ndarray]:
+    """CSR of (row, value) entries, values ascending within a row."""
+    rows = rows.astype(np.int64)
+    vals = vals.astype(np.int64)
+    order = np.lexsort([vals, rows])
+    rows, vals = rows[order], vals[order]
+    if dedupe and len(rows):
+        keep = np.ones(len(rows), dtype=bool)
+        keep[1:] = (rows[1:] != rows[:-1]) | (vals[1:] != vals[:-1])
+        rows, vals = rows[keep], vals[keep]
+    ptr = np.zeros(n + 1, dtype=np.int32)
+    np.cumsum(np.bincount(rows, minlength=n), out=ptr[1:])
+    return ptr, vals.astype(np.int32)
+
+
+def _member_rows(rows: np.ndarray, vals: np.ndarray, rows2: np.ndarray, vals2: np.ndarray
+                 ) -> np.ndarray:
+    """Whether each (row, val) is among the (rows2, vals2) pairs."""
+    if len(rows) == 0 or len(rows2) == 0:
+        return np.zeros(len(rows), dtype=bool)
+    big = int(max(vals.max(initial=0), vals2.max(initial=0))) + 1
+    a = rows.astype(np.int64) * big + vals
+    b = np.unique(rows2.astype(np.int64) * big + vals2)
+    pos = np.searchsorted(b, a)
+    pos[pos >= len(b)] = 0
+    return b[pos] == a
+
+
+def _lookup_cond(cv: np.ndarray, cval: np.ndarray, var: np.ndarray) -> np.ndarray:
+    """Per row, the condition value on each ``var`` entry (-1: none; var -1 gives -1)."""
+    if cv.shape[1] == 0 or var.shape[1] == 0:
+        return np.full(var.shape, -1, dtype=np.int64)
+    hit = (cv[:, None, :] == var[:, :, None]) & (var[:, :, None] >= 0)
+    any_ = hit.any(axis=2)
+    idx = hit.argmax(axis=2)
+    got = np.take_along_axis(cval, idx, axis=1)
+    return np.where(any_, got, -1)
+
+
+# ------------------------------------------------------------------------- translation
+
+
+def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
+              max_invariant_seconds: float = 300.0) -> FDRTask:
+    """The finite-domain task of a grounding (see the module docstring for the stages)."""
+    t0 = time.perf_counter()
+    n_facts = g.n_facts
+    finder = InvariantFinder(domain, fg.never_equal(g))
+    invariants, inv_stats = finder.find(max_candidates, max_invariant_seconds)
+    t1 = time.perf_counter()
+    rank = fg.fd_atom_order(g)
+    groups = fg.sort_groups(fg.instantiate(invariants, g), rank)
+    mgroups = fg.mutex_groups(groups, n_facts)
+    chosen = fg.choose(groups, n_facts, set(g.goal_neg), rank)
+    t2 = time.perf_counter()
+
+    var_of = np.full(n_facts, -1, dtype=np.int64)
+    val_of = np.full(n_facts, -1, dtype=np.int64)
+    for v, grp in enumerate(chosen):
+        var_of[grp] = v
+        val_of[grp] = np.arange(len(grp))
+    rng = np.array([len(grp) + 1 for grp in chosen], dtype=np.int64)
+    names = [_fd_names(grp, g) for grp in chosen]
+
+    init = rng - 1
+    ini = np.flatnonzero(g.init)
+    init[var_of[ini]] = val_of[ini]
+    goal_pairs = [(int(var_of[f]), int(val_of[f])) for f in g.goal_pos]
+    goal_pairs += [(int(var_of[f]), 1) for f in g.goal_neg]
+    stats = dict(inv_stats, invariant_s=t1 - t0, groups_s=t2 - t1, mutex_groups=len(groups))
+    base = dict(schema_names=g.schema_names, objects=g.objects)
+    if g.goal_false or len({v for v, _ in goal_pairs}) < len(set(goal_pairs)):
+        return _trivial(base, "the goal contradicts itself or the static facts", stats)
+
+    ops = _translate_ops(g, var_of, val_of, rng, mgroups)
+    t3 = time.perf_counter()
+    stats["operators_translated"] = int(len(ops[4]))
+    task = FDRTask(value_names=names, init=init, goal=np.array(sorted(set(goal_pairs)),
+                                                               dtype=np.int64).reshape(-1, 2),
+                   prv_ptr=ops[0], prv=ops[1], eff_ptr=ops[2], eff=ops[3], op_row=ops[4],
+                   op_schema=g.op_schema[ops[4]], op_args=g.op_args[ops[4]],
+                   mutexes=[sorted((int(var_of[f]), int(val_of[f])) for f in m)
+                            for m in mgroups if len(m) > 1],
+                   stats=stats, **base)
+    task = _simplify(task)
+    t4 = time.perf_counter()
+    if task.unsolvable is None:
+        task = _reorder(task)
+    t5 = time.perf_counter()
+    task.stats.update(translate_ops_s=t3 - t2, simplify_s=t4 - t3, order_s=t5 - t4,
+                      translate_s=t5 - t0)
+    return task
+
+
+def _fd_names(grp: list[int], g: Grounding) -> list[str]:
+    def atom(f: int) -> str:
+        args = ", ".join(g.objects[a] for a in g.fact_args[f] if a >= 0)
+        return f"{g.fluent_preds[g.fact_pred[f]]}({args})"
+    vals = [f"Atom {atom(f)}" for f in grp]
+    vals.append(f"NegatedAtom {atom(grp[0])}" if len(grp) == 1 else NONE)
+    return vals
+
+
+def _trivial(base: dict, why: str, stats: dict) -> FDRTask:
+    z = np.zeros(1, dtype=np.int32)
+    return FDRTask(value_names=[["Atom dummy(val1)", "Atom dummy(val2)"]],
+                   init=np.zeros(1, np.int64), goal=np.array([[0, 1]], np.int64),
+                   prv_ptr=z, prv=np.zeros((0, 2), np.int64), eff_ptr=z,
+                   eff=np.zeros((0, 5), np.int64), op_row=np.zeros(0, np.int64),
+                   op_schema=np.zeros(0, np.int32), op_args=np.zeros((0, 0), np.int32),
+                   unsolvable=why, stats=stats, **base)
+
+
+def _dedupe_cols(m: np.ndarray) -> np.ndarray:
+    """Each row's repeated entries replaced by -1."""
+    if m.shape[1] < 2:
+        return m
+    s = np.sort(m, axis=1)
+    dup = np.zeros_like(s, dtype=bool)
+    dup[:, 1:] = s[:, 1:] == s[:, :-1]
+    return np.where(dup | (s < 0), -1, s)
+
+
+def _translate_ops(g: Grounding, var_of, val_of, rng, mgroups):
+    """All operators: (prv_ptr, prv, eff_ptr, eff, op_row), ordered as FD orders them."""
+    n = g.op_schema.shape[0]
+    P = _dedupe_cols(g.pre.astype(np.int64))
+    NEG = g.neg.astype(np.int64) if g.neg.size else np.zeros((n, 0), np.int64)
+    A = g.add.astype(np.int64)
+    D = g.dele.astype(np.int64)
+    ok = np.ones(n, dtype=bool)
+
+    # -- mutex groups: two different precondition atoms of one group, or p and (not p)
+    m_rows, m_ids = [], []
+    for mid, grp in enumerate(mgroups):
+        if len(grp) > 1:
+            m_rows.extend(grp)
+            m_ids.extend([mid] * len(grp))
+    if m_rows and P.size:
+        f2m_ptr, f2m = _csr(np.array(m_rows), np.array(m_ids), len(var_of))
+        rows, cols = np.nonzero(P >= 0)
+        f = P[rows, cols]
+        cnt = np.diff(f2m_ptr)[f]
+        er = np.repeat(rows, cnt)
+        starts = np.repeat(f2m_ptr[f].astype(np.int64), cnt)
+        off = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        em = f2m[starts + off].astype(np.int64)
+        key = np.sort(er * (len(mgroups) + 1) + em)
+        dup = key[1:][key[1:] == key[:-1]] // (len(mgroups) + 1)
+        ok[dup] = False
+    if NEG.size and P.size:
+        both = ((NEG[:, :, None] == P[:, None, :]) & (NEG[:, :, None] >= 0)).any(axis=(1, 2))
+        ok &= ~both
+
+    pv = np.where(P >= 0, var_of[np.maximum(P, 0)], -1)
+    pval = np.where(P >= 0, val_of[np.maximum(P, 0)], -1)
+    # -- negative conditions
+    nvar = np.where(NEG >= 0, var_of[np.maximum(NEG, 0)], -1)
+    nval = np.where(NEG >= 0, val_of[np.maximum(NEG, 0)], -1)
+    if NEG.size and P.size:
+        satisfied = ((nvar[:, :, None] == pv[:, None, :]) & (nvar[:, :, None] >= 0)).any(2)
+    else:
+        satisfied = np.zeros(NEG.shape, dtype=bool)
+    open_neg = (nvar >= 0) & ~satisfied
+    binary = open_neg & (rng[np.maximum(nvar, 0)] == 2)
+    multi_rows = (open_neg & ~binary).any(axis=1) & ok
+    cv = np.concatenate([pv, np.where(binary, nvar, -1)], axis=1)
+    cval = np.concatenate([pval, np.where(binary, 1 - nval, -1)], axis=1)
+    cv = np.where(cv >= 0, cv, -1)
+
+    fast = ok & ~multi_rows
+    parts = [_ops_from_conditions(np.flatnonzero(fast), cv, cval, A, D, var_of, val_of, rng)]
+    for r in np.flatnonzero(multi_rows):
+        parts.append(_multiplied_out(int(r), pv, pval, nvar, nval, open_neg, A, D, var_of,
+                                     val_of, rng))
+    return _merge_in_fd_order(g, parts)
+
+
+def _ops_from_conditions(rows, cv, cval, A, D, var_of, val_of, rng, fixed=None):
+    """Effects and prevail conditions for operators ``rows`` whose conditions are the
+    (var, val) matrix pair ``cv``/``cval`` (``fixed``: these matrices are already per
+    operator rather than per grounding row)."""
+    sel = rows if fixed is None else np.arange(len(rows))
+    cv, cval = cv[sel], cval[sel]
+    A, D = A[rows], D[rows]
+    m = len(rows)
+    av = np.where(A >= 0, var_of[np.maximum(A, 0)], -1)
+    aval = np.where(A >= 0, val_of[np.maximum(A, 0)], -1)
+    dv = np.where(D >= 0, var_of[np.maximum(D, 0)], -1)
+    dval = np.where(D >= 0, val_of[np.maximum(D, 0)], -1)
+    if D.size and A.size:
+        add_on = ((dv[:, :, None] == av[:, None, :]) & (dv[:, :, None] >= 0)).any(axis=2)
+    else:
+        add_on = np.zeros(D.shape, dtype=bool)
+    a_pre = _lookup_cond(cv, cval, av)
+    d_pre = _lookup_cond(cv, cval, dv)
+    none = rng - 1
+    # add effects
+    a_keep = (av >= 0) & (a_pre != aval)
+    # deletes without an add on their variable set "none of those"
+    d_live = (dv >= 0) & ~add_on
+    d_ok = d_live & ((d_pre < 0) | (d_pre == dval))
+    d_post = np.where(dv >= 0, none[np.maximum(dv, 0)], -1)
+    d_bin = rng[np.maximum(dv, 0)] == 2
+    d_cond = d_ok & (d_pre < 0) & ~d_bin
+    r_a, c_a = np.nonzero(a_keep)
+    r_d, c_d = np.nonzero(d_ok)
+    ev = np.concatenate([av[r_a, c_a], dv[r_d, c_d]])
+    epre = np.concatenate([a_pre[r_a, c_a], d_pre[r_d, c_d]])
+    epost = np.concatenate([aval[r_a, c_a], d_post[r_d, c_d]])
+    ecv = np.concatenate([np.full(len(r_a), -1), np.where(d_cond[r_d, c_d], dv[r_d, c_d], -1)])
+    ecval = np.concatenate([np.full(len(r_a), -1),
+                            np.where(d_cond[r_d, c_d], dval[r_d, c_d], -1)])
+    erow = np.concatenate([r_a, r_d])
+    e = np.stack([ev, epre, epost, ecv, ecval], axis=1).astype(np.int64)
+    order = np.lexsort([e[:, 4], e[:, 3], e[:, 2], e[:, 1], e[:, 0], erow])
+    erow, e = erow[order], e[order]
+    if len(erow):
+        keep = np.ones(len(erow), dtype=bool)
+        keep[1:] = (erow[1:] != erow[:-1]) | (e[1:] != e[:-1]).any(axis=1)
+        erow, e = erow[keep], e[keep]
+    has_eff = np.bincount(erow, minlength=m) > 0
+    # prevail: conditions on variables without an effect
+    r_c, c_c = np.nonzero(cv >= 0)
+    pvar, pvl = cv[r_c, c_c], cval[r_c, c_c]
+    affected = _member_rows(r_c, pvar, erow, e[:, 0])
+    r_c, pvar, pvl = r_c[~affected], pvar[~affected], pvl[~affected]
+    order = np.lexsort([pvl, pvar, r_c])
+    r_c, pvar, pvl = r_c[order], pvar[order], pvl[order]
+    if len(r_c):
+        keep = np.ones(len(r_c), dtype=bool)
+        keep[1:] = (r_c[1:] != r_c[:-1]) | (pvar[1:] != pvar[:-1])
+        r_c, pvar, pvl = r_c[keep], pvar[keep], pvl[keep]
+    live = np.flatnonzero(has_eff)
+    new = np.full(m, -1, dtype=np.int64)
+    new[live] = np.arange(len(live))
+    ke = has_eff[erow]
+    kp = has_eff[r_c]
+    eptr = np.zeros(len(live) + 1, dtype=np.int32)
+    np.cumsum(np.bincount(new[erow[ke]], minlength=len(live)), out=eptr[1:])
+    pptr = np.zeros(len(live) + 1, dtype=np.int32)
+    np.cumsum(np.bincount(new[r_c[kp]], minlength=len(live)), out=pptr[1:])
+    prv = np.stack([pvar[kp], pvl[kp]], axis=1).astype(np.int64).reshape(-1, 2)
+    return pptr, prv, eptr, e[ke].reshape(-1, 5), np.asarray(rows)[live]
+
+
+def _multiplied_out(r, pv, pval, nvar, nval, open_neg, A, D, var_of, val_of, rng):
+    """An operator with ``(not p)`` on a variable of more than two values: one operator per
+    combination of the other values (smallest sets first, as FD multiplies out)."""
+    cond: dict[int, set[int]] = {}
+    for v, x in zip(pv[r].tolist(), pval[r].tolist(), strict=True):
+        if v >= 0:
+            cond[v] = {x}
+    for j in np.flatnonzero(nvar[r] >= 0):
+        v, x = int(nvar[r, j]), int(nval[r, j])
+        others = set(range(int(rng[v]))) - {x}
+        if v in cond:
+            cond[v] &= others
+        else:
+            cond[v] = others
+    if any(not s for s in cond.values()):
+        return _ops_from_conditions(np.zeros(0, np.int64), np.zeros((0, 0), np.int64),
+                                    np.zeros((0, 0), np.int64), A, D, var_of, val_of, rng,
+                                    fixed=True)
+    items = sorted(cond.items(), key=lambda kv: len(kv[1]))
+    combos = [dict()]
+    for v, vals in items:
+        combos = [dict(c, **{str(v): x}) for c in combos for x in sorted(vals)]
+    width = len(items)
+    cvm = np.full((len(combos), width), -1, dtype=np.int64)
+    cvalm = np.full((len(combos), width), -1, dtype=np.int64)
+    for i, c in enumerate(combos):
+        for j, (k, x) in enumerate(c.items()):
+            cvm[i, j], cvalm[i, j] = int(k), x
+    rows = np.full(len(combos), r, dtype=np.int64)
+    return _ops_from_conditions(rows, cvm, cvalm, A, D, var_of, val_of, rng, fixed=True)
+
+
+def _merge_in_fd_order(g: Grounding, parts):
+    """Concatenate operator blocks and sort them by (name, prevail, effects)."""
+    pptrs, prvs, eptrs, effs, rows = zip(*parts, strict=True)
+    op_row = np.concatenate(rows).astype(np.int64)
+    n = len(op_row)
+
+    def cat(ptrs, vals, width):
+        counts = np.concatenate([np.diff(p) for p in ptrs]).astype(np.int64)
+        ptr = np.zeros(n + 1, dtype=np.int32)
+        np.cumsum(counts, out=ptr[1:])
+        return ptr, np.concatenate(vals).reshape(-1, width)
+
+    pptr, prv = cat(pptrs, prvs, 2)
+    eptr, eff = cat(eptrs, effs, 5)
+    # name order: schema name, then argument names token by token
+    schema_rank = np.argsort(np.argsort(np.array(g.schema_names, dtype=object)))
+    obj_rank = np.argsort(np.argsort(np.array(g.objects, dtype=object))) if g.objects \
+        else np.zeros(0, np.int64)
+    args = g.op_args[op_row]
+    argk = np.where(args >= 0, obj_rank[np.maximum(args, 0)] if len(obj_rank) else 0, -1)
+    keys = [argk[:, j] for j in range(argk.shape[1] - 1, -1, -1)]
+    order = np.lexsort([np.arange(n), *keys, schema_rank[g.op_schema[op_row]]])
+    # operators of one name (multiplied out) by their prevail and effect lists
+    srt = op_row[order]
+    same = np.flatnonzero(srt[1:] == srt[:-1])
+    if len(same):
+        order = order.tolist()
+        i = 0
+        while i < n:
+            j = i
+            while j + 1 < n and op_row[order[j + 1]] == op_row[order[i]]:
+                j += 1
+            if j > i:
+                block = order[i:j + 1]
+                block.sort(key=lambda o: (prv[pptr[o]:pptr[o + 1]].tolist(),
+                                          eff[eptr[o]:eptr[o + 1]].tolist()))
+                order[i:j + 1] = block
+            i = j + 1
+        order = np.array(order, dtype=np.int64)
+    return _take_ops(pptr, prv, eptr, eff, op_row, order)
+
+
+def _take_ops(pptr, prv, eptr, eff, op_row, order):
+    def take(ptr, vals):
+        counts = (ptr[order + 1] - ptr[order]).astype(np.int64)
+        nptr = np.zeros(len(order) + 1, dtype=np.int32)
+        np.cumsum(counts, out=nptr[1:])
+        starts = np.repeat(ptr[order].astype(np.int64), counts)
+        offs = np.arange(int(counts.sum())) - np.repeat(nptr[:-1].astype(np.int64), counts)
+        return nptr, vals[starts + offs]
+    a, b = take(pptr, prv)
+    c, d = take(eptr, eff)
+    return a, b, c, d, op_row[order]
+
+
+# ------------------------------------------------------------------------- simplification
+
+
+def _conditions(t: FDRTask):
+    """Per operator (row ids, var, val) of prevail plus effect preconditions, deduplicated."""
+    prow = csr_rows(t.prv_ptr)
+    erow = csr_rows(t.eff_ptr)
+    hp = t.eff[:, 1] >= 0
+    rows = np.concatenate([prow, erow[hp]]).astype(np.int64)
+    var = np.concatenate([t.prv[:, 0], t.eff[hp, 0]])
+    val = np.concatenate([t.prv[:, 1], t.eff[hp, 1]])
+    return rows, var, val
+
+
+def _simplify(t: FDRTask) -> FDRTask:
+    """Drop values unreachable in their domain transition graph, then one-valued variables."""
+    ranges = np.array(t.ranges, dtype=np.int64)
+    e = t.eff
+    eff_pre = np.where(e[:, 1] >= 0, e[:, 1], np.where(e[:, 3] == e[:, 0], e[:, 4], -1))
+    reach = [np.zeros(r, dtype=bool) for r in ranges]
+    for v in range(t.n_vars):
+        reach[v][t.init[v]] = True
+    anyarc = eff_pre < 0
+    for v, post in zip(e[anyarc, 0].tolist(), e[anyarc, 2].tolist(), strict=True):
+        reach[v][post] = True
+    arcs: dict[int, dict[int, set[int]]] = {}
+    if (~anyarc).any():
+        trip = np.unique(np.stack([e[~anyarc, 0], eff_pre[~anyarc], e[~anyarc, 2]], 1), axis=0)
+        for v, a, b in trip.tolist():
+            arcs.setdefault(v, {}).setdefault(a, set()).add(b)
+    for v, adj in arcs.items():
+        stack = list(np.flatnonzero(reach[v]))
+        seen = reach[v]
+        while stack:
+            x = stack.pop()
+            for y in adj.get(int(x), ()):
+                if not seen[y]:
+                    seen[y] = True
+                    stack.append(y)
+    # renaming: new value per (var, val); -1 false; -2 true (variable removed)
+    new_var = np.full(t.n_vars, -1, dtype=np.int64)
+    new_val = []
+    names = []
+    k = 0
+    for v in range(t.n_vars):
+        r = reach[v]
+        if r.sum() <= 1:
+            m = np.full(len(r), -1, dtype=np.int64)
+            m[t.init[v]] = -2
+            new_val.append(m)
+            continue
+        m = np.where(r, np.cumsum(r) - 1, -1)
+        new_val.append(m)
+        new_var[v] = k
+        names.append([t.value_names[v][i] for i in np.flatnonzero(r)])
+        k += 1
+    offs = np.zeros(t.n_vars + 1, dtype=np.int64)
+    np.cumsum(ranges, out=offs[1:])
+    flat = np.concatenate(new_val) if new_val else np.zeros(0, np.int64)
+
+    def tr(var, val):
+        return flat[offs[var] + val]
+
+    removed = int((flat < 0).sum())
+    # goal
+    gv = tr(t.goal[:, 0], t.goal[:, 1]) if len(t.goal) else np.zeros(0, np.int64)
+    if (gv == -1).any():
+        return _trivial(dict(schema_names=t.schema_names, objects=t.objects),
+                        "a goal value is unreachable", t.stats)
+    keep_g = gv >= 0
+    goal = np.stack([new_var[t.goal[keep_g, 0]], gv[keep_g]], 1) if keep_g.any() \
+        else np.zeros((0, 2), np.int64)
+    # operators: conditions
+    n = t.n_ops
+    crow, cvar, cval = _conditions(t)
+    cnew = tr(cvar, cval) if len(cvar) else np.zeros(0, np.int64)
+    bad = np.zeros(n, dtype=bool)
+    bad[crow[cnew == -1]] = True
+    # effects
+    erow = csr_rows(t.eff_ptr).astype(np.int64)
+    post = tr(e[:, 0], e[:, 2]) if len(e) else np.zeros(0, np.int64)
+    pre = np.where(e[:, 1] >= 0, tr(e[:, 0], np.maximum(e[:, 1], 0)), -1) if len(e) \
+        else np.zeros(0, np.int64)
+    has_c = e[:, 3] >= 0
+    cnv = np.where(has_c, tr(np.maximum(e[:, 3], 0), np.maximum(e[:, 4], 0)), -2) if len(e) \
+        else np.zeros(0, np.int64)
+    ek = (post != -2) & (post != pre) & (cnv != -1)
+    # an effect condition contradicting the operator's own conditions never fires
+    if has_c.any():
+        c_hit = np.zeros(len(e), dtype=bool)
+        cond_key = {}
+        for r, v, x in zip(crow.tolist(), cvar.tolist(), cval.tolist(), strict=True):
+            cond_key[(r, v)] = x
+        for i in np.flatnonzero(has_c & ek):
+            x = cond_key.get((int(erow[i]), int(e[i, 3])))
+            if x is not None and x != e[i, 4]:
+                c_hit[i] = True
+        ek &= ~c_hit
+    ne = np.stack([new_var[e[:, 0]], pre, post,
+                   np.where(cnv >= 0, new_var[np.maximum(e[:, 3], 0)], -1),
+                   np.where(cnv >= 0, cnv, -1)], 1) if len(e) else np.zeros((0, 5), np.int64)
+    ek &= ~bad[erow]
+    has_eff = np.bincount(erow[ek], minlength=n) > 0
+    live = np.flatnonzero(has_eff & ~bad)
+    # prevail: surviving conditions on variables without a surviving effect
+    cok = (cnew >= 0) & has_eff[crow] & ~bad[crow]
+    affected = _member_rows(crow, cvar, erow[ek], e[ek, 0])
+    pk = cok & ~affected
+    prow = crow[pk]
+    pvar = new_var[cvar[pk]]
+    pval = cnew[pk]
+    order = np.lexsort([pval, pvar, prow])
+    prow, pvar, pval = prow[order], pvar[order], pval[order]
+    if len(prow):
+        keep = np.ones(len(prow), dtype=bool)
+        keep[1:] = (prow[1:] != prow[:-1]) | (pvar[1:] != pvar[:-1])
+        prow, pvar, pval = prow[keep], pvar[keep], pval[keep]
+    newop = np.full(n, -1, dtype=np.int64)
+    newop[live] = np.arange(len(live))
+    er, ee = erow[ek], ne[ek]
+    o = np.lexsort([ee[:, 4], ee[:, 3], ee[:, 2], ee[:, 1], ee[:, 0], newop[er]])
+    er, ee = er[o], ee[o]
+    eptr = np.zeros(len(live) + 1, dtype=np.int32)
+    np.cumsum(np.bincount(newop[er], minlength=len(live)), out=eptr[1:])
+    pptr = np.zeros(len(live) + 1, dtype=np.int32)
+    np.cumsum(np.bincount(newop[prow], minlength=len(live)), out=pptr[1:])
+    init = np.array([tr(v, t.init[v]) for v in range(t.n_vars) if new_var[v] >= 0],
+                    dtype=np.int64)
+    mutexes = []
+    for mg in t.mutexes:
+        facts = [(int(new_var[v]), int(tr(v, x))) for v, x in mg if tr(v, x) >= 0]
+        if len(facts) >= 2:
+            mutexes.append(facts)
+    stats = dict(t.stats, removed_values=removed, operators_removed=n - len(live))
+    out = FDRTask(value_names=names, init=init, goal=goal, prv_ptr=pptr,
+                  prv=np.stack([pvar, pval], 1).reshape(-1, 2), eff_ptr=eptr, eff=ee,
+                  op_row=t.op_row[live], op_schema=t.op_schema[live],
+                  op_args=t.op_args[live], schema_names=t.schema_names, objects=t.objects,
+                  mutexes=mutexes, stats=stats)
+    if len(goal) == 0:
+        out.stats["trivially_solvable"] = True
+    return out
+
+
+# ------------------------------------------------------------------------- variable order
+
+
+def _causal_graph(t: FDRTask) -> tuple[dict[int, dict[int, int]], list[set[int]]]:
+    """Weighted pre -> eff arcs (one per operator, effect and condition) and predecessors."""
+    n = t.n_vars
+    prow = csr_rows(t.prv_ptr).astype(np.int64)
+    erow = csr_rows(t.eff_ptr).astype(np.int64)
+    e = t.eff
+    hp = e[:, 1] >= 0
+    # sources per operator: prevail vars and preconditioned effect vars (with repeats)
+    srow = np.concatenate([prow, erow[hp]])
+    svar = np.concatenate([t.prv[:, 0], e[hp, 0]])
+    o = np.argsort(srow, kind="stable")
+    srow, svar = srow[o], svar[o]
+    s_ptr = np.zeros(t.n_ops + 1, dtype=np.int64)
+    np.cumsum(np.bincount(srow, minlength=t.n_ops), out=s_ptr[1:])
+    cnt = (s_ptr[erow + 1] - s_ptr[erow])
+    tgt = np.repeat(e[:, 0], cnt)
+    starts = np.repeat(s_ptr[erow], cnt)
+    offs = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    src = svar[starts + offs]
+    hc = e[:, 3] >= 0
+    src = np.concatenate([src, e[hc, 3]])
+    tgt = np.concatenate([tgt, e[hc, 0]])
+    m = src != tgt
+    key = src[m] * n + tgt[m]
+    uniq, w = np.unique(key, return_counts=True)
+    graph: dict[int, dict[int, int]] = {}
+    preds: list[set[int]] = [set() for _ in range(n)]
+    for k, c in zip(uniq.tolist(), w.tolist(), strict=True):
+        s, d = divmod(k, n)
+        graph.setdefault(s, {})[d] = c
+        preds[d].add(s)
+    return graph, preds
+
+
+def _sccs(n: int, adj: list[list[int]]) -> list[list[int]]:
+    """Tarjan's components, iteratively, in topological order (sources first)."""
+    index: dict[int, int] = {}
+    low: dict[int, int] = {}
+    on: dict[int, int] = {}
+    stack: list[int] = []
+    out: list[list[int]] = []
+    counter = 0
+    for root in range(n):
+        if root in index:
+            continue
+        work = [(root, 0)]
+        counter += 1
+        index[root] = low[root] = counter
+        on[root] = len(stack)
+        stack.append(root)
+        while work:
+            v, i = work[-1]
+            succ = adj[v]
+            if i < len(succ):
+                work[-1] = (v, i + 1)
+                w = succ[i]
+                if w not in index:
+                    counter += 1
+                    index[w] = low[w] = counter
+                    on[w] = len(stack)
+                    stack.append(w)
+                    work.append((w, 0))
+                elif w in on:
+                    low[v] = min(low[v], index[w])
+                continue
+            work.pop()
+            if work:
+                u = work[-1][0]
+                low[u] = min(low[u], low[v])
+            if low[v] == index[v]:
+                comp = stack[on[v]:]
+                del stack[on[v]:]
+                for x in comp:
+                    del on[x]
+                out.append(comp)
+    out.reverse()
+    return out
+
+
+def _max_dag(sub: dict[int, list[tuple[int, int]]], order: list[int]) -> list[int]:
+    """Inside a component: repeatedly take a variable of least incoming weight (goal arcs
+    weigh 100000 more), earliest in ``order`` among equals, and remove its out-arcs."""
+    incoming: dict[int, int] = {}
+    for arcs in sub.values():
+        for d, w in arcs:
+            incoming[d] = incoming.get(d, 0) + w
+    buckets: dict[int, deque] = {}
+    for v in order:
+        buckets.setdefault(incoming.get(v, 0), deque()).append(v)
+    heap = list(buckets)
+    heapq.heapify(heap)
+    done: set[int] = set()
+    result: list[int] = []
+    while heap:
+        key = heap[0]
+        pick = None
+        entries = buckets[key]
+        while entries and (pick is None or pick in done or key > incoming.get(pick, 0)):
+            pick = entries.popleft()
+        if not entries:
+            del buckets[key]
+            heapq.heappop(heap)
+        if pick is None or pick in done:
+            continue
+        done.add(pick)
+        result.append(pick)
+        for d, w in sub.get(pick, ()):
+            if d in done:
+                continue
+            w %= 100000
+            if w == 0:
+                continue
+            nw = incoming.get(d, 0) - w
+            incoming[d] = nw
+            if nw not in buckets:
+                heapq.heappush(heap, nw)
+                buckets[nw] = deque()
+            buckets[nw].append(d)
+    return result
+
+
+def _reorder(t: FDRTask) -> FDRTask:
+    graph, preds = _causal_graph(t)
+    n = t.n_vars
+    adj = [sorted(graph.get(v, {})) for v in range(n)]
+    goal_vars = set(t.goal[:, 0].tolist())
+    ordering: list[int] = []
+    for comp in _sccs(n, adj):
+        if len(comp) == 1:
+            ordering.append(comp[0])
+            continue
+        cset = set(comp)
+        sub: dict[int, list[tuple[int, int]]] = {}
+        for v in comp:
+            arcs = sub.setdefault(v, [])
+            for d, w in sorted(graph.get(v, {}).items()):
+                if d in cset:
+                    if d in goal_vars:
+                        arcs.append((d, 100000 + w))
+                    arcs.append((d, w))
+        ordering.extend(_max_dag(sub, comp))
+    needed = np.zeros(n, dtype=bool)
+    stack = list(goal_vars)
+    for v in stack:
+        needed[v] = True
+    while stack:
+        v = stack.pop()
+        for u in preds[v]:
+            if not needed[u]:
+                needed[u] = True
+                stack.append(u)
+    order = [v for v in ordering if needed[v]]
+    new = np.full(n, -1, dtype=np.int64)
+    new[order] = np.arange(len(order))
+    # effects on dropped variables go; effect conditions on them too; order kept
+    erow = csr_rows(t.eff_ptr).astype(np.int64)
+    e = t.eff
+    ek = new[e[:, 0]] >= 0
+    ne = e.copy()
+    ne[:, 0] = new[e[:, 0]]
+    cdrop = (e[:, 3] >= 0) & (new[np.maximum(e[:, 3], 0)] < 0)
+    ne[:, 3] = np.where(e[:, 3] >= 0, new[np.maximum(e[:, 3], 0)], -1)
+    ne[cdrop, 3] = -1
+    ne[cdrop, 4] = -1
+    has = np.bincount(erow[ek], minlength=t.n_ops) > 0
+    live = np.flatnonzero(has)
+    newop = np.full(t.n_ops, -1, dtype=np.int64)
+    newop[live] = np.arange(len(live))
+    er, ee = erow[ek], ne[ek]
+    eptr = np.zeros(len(live) + 1, dtype=np.int32)
+    np.cumsum(np.bincount(newop[er], minlength=len(live)), out=eptr[1:])
+    prow = csr_rows(t.prv_ptr).astype(np.int64)
+    pk = (new[t.prv[:, 0]] >= 0) & has[prow]
+    pptr = np.zeros(len(live) + 1, dtype=np.int32)
+    np.cumsum(np.bincount(newop[prow[pk]], minlength=len(live)), out=pptr[1:])
+    prv = t.prv[pk].copy()
+    prv[:, 0] = new[prv[:, 0]]
+    goal = t.goal.copy()
+    goal[:, 0] = new[goal[:, 0]]
+    goal = goal[np.lexsort([goal[:, 1], goal[:, 0]])]
+    mutexes = []
+    for mg in t.mutexes:
+        facts = [(int(new[v]), x) for v, x in mg if new[v] >= 0]
+        if facts and len({v for v, _ in facts}) > 1:
+            mutexes.append(facts)
+    return FDRTask(value_names=[t.value_names[v] for v in order], init=t.init[order],
+                   goal=goal, prv_ptr=pptr, prv=prv, eff_ptr=eptr, eff=ee,
+                   op_row=t.op_row[live], op_schema=t.op_schema[live],
+                   op_args=t.op_args[live], schema_names=t.schema_names, objects=t.objects,
+                   mutexes=mutexes,
+                   stats=dict(t.stats, variables_unneeded=n - len(order),
+                              operators_unneeded=t.n_ops - len(live)))
+
+
+def fdr_task(domain: Domain, g: Grounding, **kw) -> GroundTask:
+    """The search's flat task on the finite-domain encoding."""
+    return translate(domain, g, **kw).ground_task()
+
+
+__all__ = ["FDRTask", "translate", "fdr_task", "NONE"]
