@@ -62,10 +62,15 @@ def test_unsolvable_by_exhausted_search():
         :effect (and (in-a) (not (in-b))))
       (:action finish :parameters () :precondition (and (in-a) (in-b)) :effect (done)))"""
     prob = """(define (problem p) (:domain door) (:init (in-a) (open)) (:goal (done)))"""
-    res = solve(dom, prob)
+    res = solve(dom, prob, encoding="strips")
     assert res.status == "unsolvable"
     assert res.stats["expanded"] >= 1
     assert "exhausted" in res.stats["reason"]
+    # the finite-domain translation sees that in-a and in-b are mutex: finish can never
+    # apply, so the goal is unreachable before any search (as in FD's translator)
+    res = solve(dom, prob, encoding="fdr")
+    assert res.status == "unsolvable"
+    assert res.stats["expanded"] == 0
 
 
 def test_same_plan_every_run(tmp_path):

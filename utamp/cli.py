@@ -65,7 +65,8 @@ def cmd_plan(args) -> int:
         domain, problem, label = _inputs(args)
         res = solve(domain, problem, heuristic=args.heuristic,
                     preferred=not args.no_preferred, time_limit=args.time_limit,
-                    memory_limit_mb=args.memory_limit, progress=not args.quiet)
+                    memory_limit_mb=args.memory_limit, progress=not args.quiet,
+                    encoding=args.encoding)
     wall = time.perf_counter() - t0
     if res.solved and args.plan_file:
         _write_atomic(args.plan_file, res.plan_text())
@@ -235,6 +236,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                  "(output.sas) instead of PDDL")
     p.add_argument("--plan-file", metavar="F", help="also write the plan to F (IPC format)")
     p.add_argument("--heuristic", choices=["ff", "add", "blind"], default="ff")
+    p.add_argument("--encoding", choices=["fdr", "strips"], default="fdr",
+                   help="task the search runs on: finite-domain variables as Fast Downward's "
+                        "translator builds them (default), or STRIPS with complement facts")
     p.add_argument("--no-preferred", action="store_true", help="do not use preferred operators")
     p.add_argument("--time-limit", type=float, metavar="S", help="seconds (exit 23 when hit)")
     p.add_argument("--memory-limit", type=float, metavar="MB",

@@ -43,18 +43,29 @@ class Solution:
                 "stats": stats}
 
 
+# The scene pipeline plans on STRIPS by default although "fdr" searches far less (FD's
+# counts; docs/benchmarks.md): measured with 20 pushed runs each, the plans "fdr" finds for
+# dinner-for-two pick a cabbage next to the turnips' place, and a push of the turnips then
+# leaves them where perception (centroids in cells) cannot see them block a finger; the
+# "strips" plans reached the goal on 18 of 20 seeds, the "fdr" ones on none of 8 tried.
+# Until perception sees footprint overlaps, the closed loop keeps the plans that survive.
+SCENE_ENCODING = "strips"
+
+
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
                 progress: bool = False, goal_atoms: tuple[str, ...] | None = None,
                 hand: Pose | None = None, retreat: Pose | None = None,
-                known: tuple[str, ...] = ()) -> Solution:
+                known: tuple[str, ...] = (), encoding: str = SCENE_ENCODING) -> Solution:
     """Perceive, plan, and turn the plan into TAMP actions and trajectories (``samples``
     per motion). ``goal_atoms``, ``hand``, ``retreat`` and ``known`` continue from an
     executed state: the goal of the first plan, the hand where it is, the pre-pose to back
-    off through, and the facts perception cannot see (``utamp_task``)."""
+    off through, and the facts perception cannot see (``utamp_task``). ``encoding`` is the
+    planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default."""
     t0 = time.perf_counter()
     task = utamp_task(scene, goal_atoms, known)
     t1 = time.perf_counter()
-    res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress)
+    res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress,
+                encoding=encoding)
     t2 = time.perf_counter()
     out = plan_solution(scene, task, res.plan if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status)

@@ -163,7 +163,9 @@ class FDRTask:
         for i in range(self.n_ops):
             prv = self.prv[self.prv_ptr[i]:self.prv_ptr[i + 1]].tolist()
             eff = self.eff[self.eff_ptr[i]:self.eff_ptr[i + 1]].tolist()
-            out += ["begin_operator", self.op_name(i)[1:-1], str(len(prv)),
+            args = " ".join(self.objects[a] for a in self.op_args[i] if a >= 0)
+            out += ["begin_operator", f"{self.schema_names[self.op_schema[i]]} {args}",
+                    str(len(prv)),
                     *(f"{a} {b}" for a, b in prv), str(len(eff))]
             for var, pre, post, cv, cval in eff:
                 cond = f"1 {cv} {cval}" if cv >= 0 else "0"
@@ -199,7 +201,9 @@ def _member_rows(rows: np.ndarray, vals: np.ndarray, rows2: np.ndarray, vals2: n
         return np.zeros(len(rows), dtype=bool)
     big = int(max(vals.max(initial=0), vals2.max(initial=0))) + 1
     a = rows.astype(np.int64) * big + vals
-    b = np.unique(rows2.astype(np.int64) * big + vals2)
+    b = rows2.astype(np.int64) * big + vals2
+    if len(b) > 1 and not bool((b[1:] >= b[:-1]).all()):
+        b = np.sort(b)
     pos = np.searchsorted(b, a)
     pos[pos >= len(b)] = 0
     return b[pos] == a
@@ -681,7 +685,12 @@ def _causal_graph(t: FDRTask) -> tuple[dict[int, dict[int, int]], list[set[int]]
     tgt = np.concatenate([tgt, e[hc, 0]])
     m = src != tgt
     key = src[m] * n + tgt[m]
-    uniq, w = np.unique(key, return_counts=True)
+    if n * n <= 50_000_000:
+        w = np.bincount(key, minlength=n * n)
+        uniq = np.flatnonzero(w)
+        w = w[uniq]
+    else:
+        uniq, w = np.unique(key, return_counts=True)
     graph: dict[int, dict[int, int]] = {}
     preds: list[set[int]] = [set() for _ in range(n)]
     for k, c in zip(uniq.tolist(), w.tolist(), strict=True):

@@ -64,7 +64,8 @@ Node = Sym | Lst
 
 
 _BAD_CHAR = re.compile(r"[\x00-\x08\x0e-\x1f\x7f\ufffd]")
-_TOKEN = re.compile(r"\(|\)|;[^\n]*|[^\s();]+")
+# a "?" always starts a token, as in FD's tokenizer: "(aircraft?a)" is "aircraft ?a"
+_TOKEN = re.compile(r"\(|\)|;[^\n]*|\??[^\s();?]+|\?")
 
 
 def parse_sexpr(text: str, path: str = "<string>") -> Lst:

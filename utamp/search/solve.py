@@ -6,7 +6,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .ground import ground
+from .ground import ground_actions, strips_task
 from .lazy_search import lazy_gbfs, warm_up
 from .pddl import Domain, Problem, parse_domain, parse_problem
 from .task import GroundTask
@@ -31,24 +31,58 @@ class SearchResult:
         return "\n".join(lines) + "\n"
 
 
+ENCODINGS = ("fdr", "strips")
+
+
+def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr") -> GroundTask:
+    """The search's task: finite-domain variables (``"fdr"``, as Fast Downward's translator
+    builds them) or STRIPS facts with complement facts (``"strips"``)."""
+    if encoding not in ENCODINGS:
+        raise ValueError(f"unknown encoding {encoding!r}: choose one of {', '.join(ENCODINGS)}")
+    g = ground_actions(dom, prob)
+    if encoding == "strips":
+        return strips_task(g)
+    from .fdr import translate
+    t0 = time.perf_counter()
+    fdr = translate(dom, g)
+    if fdr.conditional_effects:
+        # a delete with no precondition on a many-valued variable: FD writes a conditional
+        # effect, which utamp's search does not run; the STRIPS encoding is exact there
+        task = strips_task(g)
+        task.stats["encoding_note"] = (f"fdr needs {fdr.conditional_effects} conditional "
+                                       "effects; searched the strips encoding")
+        return task
+    task = fdr.ground_task()
+    task.stats.update(g.stats, translate_s=time.perf_counter() - t0)
+    return task
+
+
 def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heuristic: str = "ff",
           preferred: bool = True, time_limit: float | None = None,
-          memory_limit_mb: float | None = None, progress: bool = False) -> SearchResult:
+          memory_limit_mb: float | None = None, progress: bool = False,
+          encoding: str = "fdr") -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
-    Raises :class:`~utamp.search.errors.PDDLError` / ``UnsupportedFeature`` on bad input;
-    every other outcome, unsolvable included, is a status of the result.
+    ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
+    finite-domain translation, built in-house) or ``"strips"`` (facts with complement
+    facts). Raises :class:`~utamp.search.errors.PDDLError` / ``UnsupportedFeature`` on bad
+    input; every other outcome, unsolvable included, is a status of the result.
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
     prob = problem if isinstance(problem, Problem) else parse_problem(problem, dom)
     t1 = time.perf_counter()
-    task = ground(dom, prob)
+    task = ground_task(dom, prob, encoding)
     t2 = time.perf_counter()
     res = solve_task(task, heuristic=heuristic, preferred=preferred,
                      time_limit=None if time_limit is None else time_limit - (t2 - t0),
                      memory_limit_mb=memory_limit_mb, progress=progress)
-    res.stats.update(parse_s=t1 - t0, ground_s=t2 - t1, total_s=time.perf_counter() - t0)
+    tr = float(task.stats.get("translate_s", 0.0))
+    res.stats.update(parse_s=t1 - t0, ground_s=t2 - t1 - tr, translate_s=tr,
+                     total_s=time.perf_counter() - t0)
+    for k in ("encoding", "encoding_note", "variables"):
+        if k in task.stats:
+            res.stats[k] = task.stats[k]
     return res
 
 
