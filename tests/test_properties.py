@@ -5,6 +5,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 
 from utamp.search import solve
@@ -19,11 +20,12 @@ SETTINGS = settings(max_examples=150, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
+@pytest.mark.parametrize("encoding", ["fdr", "strips"])
 @SETTINGS
-@given(strips_tasks())
-def test_plans_valid_and_unsolvable_agrees_with_bfs(task):
+@given(task=strips_tasks())
+def test_plans_valid_and_unsolvable_agrees_with_bfs(task, encoding):
     solvable, _ = bfs(task)
-    res = solve(task.domain, task.problem)
+    res = solve(task.domain, task.problem, encoding=encoding)
     assert res.status == ("solved" if solvable else "unsolvable")
     if res.solved:
         with tempfile.TemporaryDirectory() as tmp:
