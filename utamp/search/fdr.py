@@ -94,34 +94,15 @@ class FDRTask:
         Successors are generated in FD's successor-generator order."""
         if self.conditional_effects:
             raise ValueError("conditional effects have no STRIPS form")
+        from . import fdr_kernels as K
         sizes = np.array(self.ranges, dtype=np.int64)
         offset = np.zeros(self.n_vars + 1, dtype=np.int64)
         np.cumsum(sizes, out=offset[1:])
         names = [n for vals in self.value_names for n in vals]
         n = self.n_ops
-        e, ep = self.eff, self.eff_ptr
-        erow = csr_rows(ep)
-        p, pp = self.prv, self.prv_ptr
-        prow = csr_rows(pp)
-        has_pre = e[:, 1] >= 0
-        # conditions: prevail plus the effects' preconditions
-        crow = np.concatenate([prow, erow[has_pre]])
-        cvar = np.concatenate([p[:, 0], e[has_pre, 0]])
-        cval = np.concatenate([p[:, 1], e[has_pre, 1]])
-        pre_ptr, pre_idx = _csr(crow, offset[cvar] + cval, n, dedupe=True)
-        add_ptr = ep.astype(np.int32)
-        add_idx = (offset[e[:, 0]] + e[:, 2]).astype(np.int32)
-        # deletes: the precondition value, or every value but the new one
-        span = np.where(has_pre, 1, sizes[e[:, 0]] - 1)
-        drow = np.repeat(erow, span)
-        start = np.repeat(offset[e[:, 0]], span)
-        k = np.arange(int(span.sum())) - np.repeat(np.cumsum(span) - span, span)
-        post = np.repeat(e[:, 2], span)
-        val = np.where(np.repeat(has_pre, span), np.repeat(e[:, 1], span),
-                       k + (k >= post))
-        dfacts = start + val
-        keep = ~_member_rows(drow, dfacts, erow, add_idx)
-        del_ptr, del_idx = _csr(drow[keep], dfacts[keep], n, dedupe=True)
+        pre_ptr, pre_idx, add_ptr, add_idx, del_ptr, del_idx = K.strips_arrays(
+            self.prv_ptr.astype(np.int64), self.prv.astype(np.int64),
+            self.eff_ptr.astype(np.int64), self.eff.astype(np.int64), offset)
         # FD's successor generator: operators sorted by their condition (var, value) lists
         width = int(np.diff(pre_ptr).max()) if n else 0
         keymat = np.full((n, width), -1, dtype=np.int64)
@@ -129,12 +110,10 @@ class FDRTask:
         cols = np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1].astype(np.int64),
                                                    np.diff(pre_ptr))
         keymat[rows, cols] = pre_idx  # facts ascend as (var, value) pairs do
-        lens = np.diff(pre_ptr)
         # list comparison: a prefix sorts first, so pad with -1 and compare column-wise
         order = np.lexsort([np.arange(n)] + [keymat[:, j] for j in range(width - 1, -1, -1)])
         rank = np.empty(n, dtype=np.int64)
         rank[order] = np.arange(n)
-        del lens
         init = (offset[:-1] + self.init).astype(np.int32)
         goal = (offset[self.goal[:, 0]] + self.goal[:, 1]).astype(np.int32) \
             if len(self.goal) else np.zeros(0, np.int32)
@@ -255,7 +234,7 @@ def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
     if g.goal_false or len({v for v, _ in goal_pairs}) < len(set(goal_pairs)):
         return _trivial(base, "the goal contradicts itself or the static facts", stats)
 
-    ops = _translate_ops(g, var_of, val_of, rng, mgroups)
+    ops = _translate_ops_fast(g, var_of, val_of, rng, mgroups)
     t3 = time.perf_counter()
     stats["operators_translated"] = int(len(ops[4]))
     task = FDRTask(value_names=names, init=init, goal=np.array(sorted(set(goal_pairs)),
@@ -357,6 +336,50 @@ def _translate_ops(g: Grounding, var_of, val_of, rng, mgroups):
         parts.append(_multiplied_out(int(r), pv, pval, nvar, nval, open_neg, A, D, var_of,
                                      val_of, rng))
     return _merge_in_fd_order(g, parts)
+
+
+def _translate_ops_fast(g: Grounding, var_of, val_of, rng, mgroups):
+    """As :func:`_translate_ops`, one kernel pass per ground action; only actions to be
+    multiplied out take the numpy path."""
+    from . import fdr_kernels as K
+    n = g.op_schema.shape[0]
+    i64 = np.int64
+    P = g.pre.astype(i64)
+    NEG = g.neg.astype(i64) if g.neg.size else np.zeros((n, 0), i64)
+    A = g.add.astype(i64)
+    D = g.dele.astype(i64)
+    m_rows = [f for grp in mgroups if len(grp) > 1 for f in grp]
+    m_ids = [k for k, grp in enumerate(mgroups) if len(grp) > 1 for _ in grp]
+    f2m_ptr, f2m = _csr(np.array(m_rows, i64), np.array(m_ids, i64), len(var_of))
+    status, e_cnt, effs, p_cnt, prvs = K.translate_rows(
+        P, NEG, A, D, var_of.astype(i64), val_of.astype(i64), rng.astype(i64),
+        f2m_ptr.astype(i64), f2m.astype(i64), len(mgroups))
+    rows = np.flatnonzero(status == 0)
+    parts = [_compact(rows, e_cnt, effs, p_cnt, prvs)]
+    multi = np.flatnonzero(status == 2)
+    if len(multi):
+        Pd = _dedupe_cols(P)
+        pv = np.where(Pd >= 0, var_of[np.maximum(Pd, 0)], -1)
+        pval = np.where(Pd >= 0, val_of[np.maximum(Pd, 0)], -1)
+        nvar = np.where(NEG >= 0, var_of[np.maximum(NEG, 0)], -1)
+        nval = np.where(NEG >= 0, val_of[np.maximum(NEG, 0)], -1)
+        for r in multi:
+            parts.append(_multiplied_out(int(r), pv, pval, nvar, nval, None, A, D, var_of,
+                                         val_of, rng))
+    return _merge_in_fd_order(g, parts)
+
+
+def _compact(rows, e_cnt, effs, p_cnt, prvs):
+    """Kernel output (padded per row) -> (prv_ptr, prv, eff_ptr, eff, op_row) for ``rows``."""
+    from . import fdr_kernels as K
+    rows = np.asarray(rows, dtype=np.int64)
+    we, wp = effs.shape[1], prvs.shape[1]
+    n = effs.shape[0]
+    eptr, eff = K.gather_rows(np.arange(n + 1, dtype=np.int64) * we, effs.reshape(-1, 5),
+                              rows, e_cnt[rows].astype(np.int64))
+    pptr, prv = K.gather_rows(np.arange(n + 1, dtype=np.int64) * wp, prvs.reshape(-1, 2),
+                              rows, p_cnt[rows].astype(np.int64))
+    return pptr, prv, eptr, eff, rows
 
 
 def _ops_from_conditions(rows, cv, cval, A, D, var_of, val_of, rng, fixed=None):
@@ -502,15 +525,11 @@ def _merge_in_fd_order(g: Grounding, parts):
 
 
 def _take_ops(pptr, prv, eptr, eff, op_row, order):
-    def take(ptr, vals):
-        counts = (ptr[order + 1] - ptr[order]).astype(np.int64)
-        nptr = np.zeros(len(order) + 1, dtype=np.int32)
-        np.cumsum(counts, out=nptr[1:])
-        starts = np.repeat(ptr[order].astype(np.int64), counts)
-        offs = np.arange(int(counts.sum())) - np.repeat(nptr[:-1].astype(np.int64), counts)
-        return nptr, vals[starts + offs]
-    a, b = take(pptr, prv)
-    c, d = take(eptr, eff)
+    from . import fdr_kernels as K
+    order = np.asarray(order, dtype=np.int64)
+    whole = np.full(len(order), -1, dtype=np.int64)
+    a, b = K.gather_rows(pptr.astype(np.int64), prv.astype(np.int64), order, whole)
+    c, d = K.gather_rows(eptr.astype(np.int64), eff.astype(np.int64), order, whole)
     return a, b, c, d, op_row[order]
 
 
@@ -530,55 +549,33 @@ def _conditions(t: FDRTask):
 
 def _simplify(t: FDRTask) -> FDRTask:
     """Drop values unreachable in their domain transition graph, then one-valued variables."""
+    from . import fdr_kernels as K
     ranges = np.array(t.ranges, dtype=np.int64)
     e = t.eff
+    offs = np.zeros(t.n_vars + 1, dtype=np.int64)
+    np.cumsum(ranges, out=offs[1:])
     eff_pre = np.where(e[:, 1] >= 0, e[:, 1], np.where(e[:, 3] == e[:, 0], e[:, 4], -1))
-    reach = [np.zeros(r, dtype=bool) for r in ranges]
-    for v in range(t.n_vars):
-        reach[v][t.init[v]] = True
-    anyarc = eff_pre < 0
-    for v, post in zip(e[anyarc, 0].tolist(), e[anyarc, 2].tolist(), strict=True):
-        reach[v][post] = True
-    arcs: dict[int, dict[int, set[int]]] = {}
-    if (~anyarc).any():
-        trip = np.unique(np.stack([e[~anyarc, 0], eff_pre[~anyarc], e[~anyarc, 2]], 1), axis=0)
-        for v, a, b in trip.tolist():
-            arcs.setdefault(v, {}).setdefault(a, set()).add(b)
-    for v, adj in arcs.items():
-        stack = list(np.flatnonzero(reach[v]))
-        seen = reach[v]
-        while stack:
-            x = stack.pop()
-            for y in adj.get(int(x), ()):
-                if not seen[y]:
-                    seen[y] = True
-                    stack.append(y)
-    # renaming: new value per (var, val); -1 false; -2 true (variable removed)
+    reach = K.dtg_reachable(e.astype(np.int64), eff_pre.astype(np.int64),
+                            t.init.astype(np.int64), offs)
+    # renaming: new value per (var, val); -1 never true; -2 always true (variable removed)
     new_var = np.full(t.n_vars, -1, dtype=np.int64)
-    new_val = []
+    flat = np.full(int(offs[-1]), -1, dtype=np.int64)
     names = []
     k = 0
     for v in range(t.n_vars):
-        r = reach[v]
+        r = reach[offs[v]:offs[v + 1]]
         if r.sum() <= 1:
-            m = np.full(len(r), -1, dtype=np.int64)
-            m[t.init[v]] = -2
-            new_val.append(m)
+            flat[offs[v] + t.init[v]] = -2
             continue
-        m = np.where(r, np.cumsum(r) - 1, -1)
-        new_val.append(m)
+        flat[offs[v]:offs[v + 1]] = np.where(r, np.cumsum(r) - 1, -1)
         new_var[v] = k
         names.append([t.value_names[v][i] for i in np.flatnonzero(r)])
         k += 1
-    offs = np.zeros(t.n_vars + 1, dtype=np.int64)
-    np.cumsum(ranges, out=offs[1:])
-    flat = np.concatenate(new_val) if new_val else np.zeros(0, np.int64)
+    removed = int((flat < 0).sum())
 
     def tr(var, val):
         return flat[offs[var] + val]
 
-    removed = int((flat < 0).sum())
-    # goal
     gv = tr(t.goal[:, 0], t.goal[:, 1]) if len(t.goal) else np.zeros(0, np.int64)
     if (gv == -1).any():
         return _trivial(dict(schema_names=t.schema_names, objects=t.objects),
@@ -586,60 +583,11 @@ def _simplify(t: FDRTask) -> FDRTask:
     keep_g = gv >= 0
     goal = np.stack([new_var[t.goal[keep_g, 0]], gv[keep_g]], 1) if keep_g.any() \
         else np.zeros((0, 2), np.int64)
-    # operators: conditions
-    n = t.n_ops
-    crow, cvar, cval = _conditions(t)
-    cnew = tr(cvar, cval) if len(cvar) else np.zeros(0, np.int64)
-    bad = np.zeros(n, dtype=bool)
-    bad[crow[cnew == -1]] = True
-    # effects
-    erow = csr_rows(t.eff_ptr).astype(np.int64)
-    post = tr(e[:, 0], e[:, 2]) if len(e) else np.zeros(0, np.int64)
-    pre = np.where(e[:, 1] >= 0, tr(e[:, 0], np.maximum(e[:, 1], 0)), -1) if len(e) \
-        else np.zeros(0, np.int64)
-    has_c = e[:, 3] >= 0
-    cnv = np.where(has_c, tr(np.maximum(e[:, 3], 0), np.maximum(e[:, 4], 0)), -2) if len(e) \
-        else np.zeros(0, np.int64)
-    ek = (post != -2) & (post != pre) & (cnv != -1)
-    # an effect condition contradicting the operator's own conditions never fires
-    if has_c.any():
-        c_hit = np.zeros(len(e), dtype=bool)
-        cond_key = {}
-        for r, v, x in zip(crow.tolist(), cvar.tolist(), cval.tolist(), strict=True):
-            cond_key[(r, v)] = x
-        for i in np.flatnonzero(has_c & ek):
-            x = cond_key.get((int(erow[i]), int(e[i, 3])))
-            if x is not None and x != e[i, 4]:
-                c_hit[i] = True
-        ek &= ~c_hit
-    ne = np.stack([new_var[e[:, 0]], pre, post,
-                   np.where(cnv >= 0, new_var[np.maximum(e[:, 3], 0)], -1),
-                   np.where(cnv >= 0, cnv, -1)], 1) if len(e) else np.zeros((0, 5), np.int64)
-    ek &= ~bad[erow]
-    has_eff = np.bincount(erow[ek], minlength=n) > 0
-    live = np.flatnonzero(has_eff & ~bad)
-    # prevail: surviving conditions on variables without a surviving effect
-    cok = (cnew >= 0) & has_eff[crow] & ~bad[crow]
-    affected = _member_rows(crow, cvar, erow[ek], e[ek, 0])
-    pk = cok & ~affected
-    prow = crow[pk]
-    pvar = new_var[cvar[pk]]
-    pval = cnew[pk]
-    order = np.lexsort([pval, pvar, prow])
-    prow, pvar, pval = prow[order], pvar[order], pval[order]
-    if len(prow):
-        keep = np.ones(len(prow), dtype=bool)
-        keep[1:] = (prow[1:] != prow[:-1]) | (pvar[1:] != pvar[:-1])
-        prow, pvar, pval = prow[keep], pvar[keep], pval[keep]
-    newop = np.full(n, -1, dtype=np.int64)
-    newop[live] = np.arange(len(live))
-    er, ee = erow[ek], ne[ek]
-    o = np.lexsort([ee[:, 4], ee[:, 3], ee[:, 2], ee[:, 1], ee[:, 0], newop[er]])
-    er, ee = er[o], ee[o]
-    eptr = np.zeros(len(live) + 1, dtype=np.int32)
-    np.cumsum(np.bincount(newop[er], minlength=len(live)), out=eptr[1:])
-    pptr = np.zeros(len(live) + 1, dtype=np.int32)
-    np.cumsum(np.bincount(newop[prow], minlength=len(live)), out=pptr[1:])
+    keep, e_cnt, effs, p_cnt, prvs = K.rename_ops(
+        t.prv_ptr.astype(np.int64), t.prv.astype(np.int64), t.eff_ptr.astype(np.int64),
+        e.astype(np.int64), offs, flat, new_var)
+    live = np.flatnonzero(keep)
+    pptr, prv, eptr, eff, _ = _compact(live, e_cnt, effs, p_cnt, prvs)
     init = np.array([tr(v, t.init[v]) for v in range(t.n_vars) if new_var[v] >= 0],
                     dtype=np.int64)
     mutexes = []
@@ -647,10 +595,9 @@ def _simplify(t: FDRTask) -> FDRTask:
         facts = [(int(new_var[v]), int(tr(v, x))) for v, x in mg if tr(v, x) >= 0]
         if len(facts) >= 2:
             mutexes.append(facts)
-    stats = dict(t.stats, removed_values=removed, operators_removed=n - len(live))
-    out = FDRTask(value_names=names, init=init, goal=goal, prv_ptr=pptr,
-                  prv=np.stack([pvar, pval], 1).reshape(-1, 2), eff_ptr=eptr, eff=ee,
-                  op_row=t.op_row[live], op_schema=t.op_schema[live],
+    stats = dict(t.stats, removed_values=removed, operators_removed=t.n_ops - len(live))
+    out = FDRTask(value_names=names, init=init, goal=goal, prv_ptr=pptr, prv=prv,
+                  eff_ptr=eptr, eff=eff, op_row=t.op_row[live], op_schema=t.op_schema[live],
                   op_args=t.op_args[live], schema_names=t.schema_names, objects=t.objects,
                   mutexes=mutexes, stats=stats)
     if len(goal) == 0:
@@ -664,6 +611,17 @@ def _simplify(t: FDRTask) -> FDRTask:
 def _causal_graph(t: FDRTask) -> tuple[dict[int, dict[int, int]], list[set[int]]]:
     """Weighted pre -> eff arcs (one per operator, effect and condition) and predecessors."""
     n = t.n_vars
+    if n * n <= 16_000_000:
+        from . import fdr_kernels as K
+        w = K.causal_weights(t.prv_ptr.astype(np.int64), t.prv.astype(np.int64),
+                             t.eff_ptr.astype(np.int64), t.eff.astype(np.int64), n)
+        src, dst = np.nonzero(w)
+        graph: dict[int, dict[int, int]] = {}
+        preds: list[set[int]] = [set() for _ in range(n)]
+        for a, b, c in zip(src.tolist(), dst.tolist(), w[src, dst].tolist(), strict=True):
+            graph.setdefault(a, {})[b] = c
+            preds[b].add(a)
+        return graph, preds
     prow = csr_rows(t.prv_ptr).astype(np.int64)
     erow = csr_rows(t.eff_ptr).astype(np.int64)
     e = t.eff
@@ -821,28 +779,11 @@ def _reorder(t: FDRTask) -> FDRTask:
     new = np.full(n, -1, dtype=np.int64)
     new[order] = np.arange(len(order))
     # effects on dropped variables go; effect conditions on them too; order kept
-    erow = csr_rows(t.eff_ptr).astype(np.int64)
-    e = t.eff
-    ek = new[e[:, 0]] >= 0
-    ne = e.copy()
-    ne[:, 0] = new[e[:, 0]]
-    cdrop = (e[:, 3] >= 0) & (new[np.maximum(e[:, 3], 0)] < 0)
-    ne[:, 3] = np.where(e[:, 3] >= 0, new[np.maximum(e[:, 3], 0)], -1)
-    ne[cdrop, 3] = -1
-    ne[cdrop, 4] = -1
-    has = np.bincount(erow[ek], minlength=t.n_ops) > 0
+    from . import fdr_kernels as K
+    has, pptr, prv, eptr, ee = K.reorder_ops(
+        t.prv_ptr.astype(np.int64), t.prv.astype(np.int64), t.eff_ptr.astype(np.int64),
+        t.eff.astype(np.int64), new)
     live = np.flatnonzero(has)
-    newop = np.full(t.n_ops, -1, dtype=np.int64)
-    newop[live] = np.arange(len(live))
-    er, ee = erow[ek], ne[ek]
-    eptr = np.zeros(len(live) + 1, dtype=np.int32)
-    np.cumsum(np.bincount(newop[er], minlength=len(live)), out=eptr[1:])
-    prow = csr_rows(t.prv_ptr).astype(np.int64)
-    pk = (new[t.prv[:, 0]] >= 0) & has[prow]
-    pptr = np.zeros(len(live) + 1, dtype=np.int32)
-    np.cumsum(np.bincount(newop[prow[pk]], minlength=len(live)), out=pptr[1:])
-    prv = t.prv[pk].copy()
-    prv[:, 0] = new[prv[:, 0]]
     goal = t.goal.copy()
     goal[:, 0] = new[goal[:, 0]]
     goal = goal[np.lexsort([goal[:, 1], goal[:, 0]])]

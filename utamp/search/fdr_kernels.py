@@ -1,0 +1,450 @@
+"""numba kernels of the finite-domain translation: one pass per operator, flat arrays only.
+
+A U-TAMP task has 10^5 ground operators of 20-30 literals each; the translation's per
+operator work (conditions, effects, their renaming, the causal graph's arcs) is a handful
+of small loops per operator, which numpy could only express through large temporaries.
+Effects are rows ``(var, pre, post, cvar, cval)``; prevail conditions ``(var, val)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, inline="always")
+def _less(a, b):
+    for k in range(a.shape[0]):
+        if a[k] != b[k]:
+            return a[k] < b[k]
+    return False
+
+
+@njit(cache=True)
+def _sort_unique(rows, n):
+    """Sort the first ``n`` rows lexicographically, drop repeats; the new count."""
+    for i in range(1, n):
+        j = i
+        while j > 0 and _less(rows[j], rows[j - 1]):
+            for k in range(rows.shape[1]):
+                tmp = rows[j, k]
+                rows[j, k] = rows[j - 1, k]
+                rows[j - 1, k] = tmp
+            j -= 1
+    m = 0
+    for i in range(n):
+        if m > 0:
+            same = True
+            for k in range(rows.shape[1]):
+                if rows[i, k] != rows[m - 1, k]:
+                    same = False
+                    break
+            if same:
+                continue
+        rows[m] = rows[i]
+        m += 1
+    return m
+
+
+@njit(cache=True)
+def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
+    """Per ground action: status (0 an operator, 1 dropped: violates a mutex group or has
+    no effect, 2 must be multiplied out), its effects and its prevail conditions."""
+    n = P.shape[0]
+    nv = rng.shape[0]
+    we = A.shape[1] + D.shape[1]
+    wc = P.shape[1] + NEG.shape[1]
+    status = np.zeros(n, np.int64)
+    e_cnt = np.zeros(n, np.int64)
+    p_cnt = np.zeros(n, np.int64)
+    effs = np.empty((n, max(we, 1), 5), np.int32)
+    prvs = np.empty((n, max(wc, 1), 2), np.int32)
+    mstamp = np.full(max(n_mutex, 1), -1, np.int64)
+    mfact = np.full(max(n_mutex, 1), -1, np.int64)
+    cstamp = np.full(nv, -1, np.int64)
+    cval = np.zeros(nv, np.int64)
+    astamp = np.full(nv, -1, np.int64)
+    estamp = np.full(nv, -1, np.int64)
+    cvars = np.empty(max(wc, 1), np.int64)
+    for r in range(n):
+        bad = False
+        nc = 0
+        for j in range(P.shape[1]):
+            f = P[r, j]
+            if f < 0:
+                continue
+            for k in range(f2m_ptr[f], f2m_ptr[f + 1]):
+                m = f2m[k]
+                if mstamp[m] == r and mfact[m] != f:
+                    bad = True
+                mstamp[m] = r
+                mfact[m] = f
+            v = var_of[f]
+            if cstamp[v] != r:
+                cstamp[v] = r
+                cval[v] = val_of[f]
+                cvars[nc] = v
+                nc += 1
+        if not bad:
+            for j in range(NEG.shape[1]):
+                f = NEG[r, j]
+                if f < 0:
+                    continue
+                for i in range(P.shape[1]):
+                    if P[r, i] == f:
+                        bad = True
+        if bad:
+            status[r] = 1
+            continue
+        multi = False
+        for j in range(NEG.shape[1]):
+            f = NEG[r, j]
+            if f < 0:
+                continue
+            v = var_of[f]
+            if cstamp[v] == r:
+                continue  # already constrained to another value
+            if rng[v] == 2:
+                cstamp[v] = r
+                cval[v] = 1 - val_of[f]
+                cvars[nc] = v
+                nc += 1
+            else:
+                multi = True
+        if multi:
+            status[r] = 2
+            continue
+        ne = 0
+        for j in range(A.shape[1]):
+            f = A[r, j]
+            if f < 0:
+                continue
+            v = var_of[f]
+            astamp[v] = r
+            pre = cval[v] if cstamp[v] == r else -1
+            if pre != val_of[f]:
+                effs[r, ne, 0] = v
+                effs[r, ne, 1] = pre
+                effs[r, ne, 2] = val_of[f]
+                effs[r, ne, 3] = -1
+                effs[r, ne, 4] = -1
+                ne += 1
+        for j in range(D.shape[1]):
+            f = D[r, j]
+            if f < 0:
+                continue
+            v = var_of[f]
+            if astamp[v] == r:
+                continue  # an add on the variable overrides the delete
+            d = val_of[f]
+            none = rng[v] - 1
+            if cstamp[v] == r:
+                if cval[v] == d:
+                    effs[r, ne, 0] = v
+                    effs[r, ne, 1] = d
+                    effs[r, ne, 2] = none
+                    effs[r, ne, 3] = -1
+                    effs[r, ne, 4] = -1
+                    ne += 1
+            elif rng[v] == 2:
+                effs[r, ne, 0] = v
+                effs[r, ne, 1] = -1
+                effs[r, ne, 2] = none
+                effs[r, ne, 3] = -1
+                effs[r, ne, 4] = -1
+                ne += 1
+            else:  # "if v = d then v := none of those"
+                effs[r, ne, 0] = v
+                effs[r, ne, 1] = -1
+                effs[r, ne, 2] = none
+                effs[r, ne, 3] = v
+                effs[r, ne, 4] = d
+                ne += 1
+        if ne == 0:
+            status[r] = 1
+            continue
+        ne = _sort_unique(effs[r], ne)
+        e_cnt[r] = ne
+        for i in range(ne):
+            estamp[effs[r, i, 0]] = r
+        npv = 0
+        for i in range(nc):
+            v = cvars[i]
+            if estamp[v] != r:
+                prvs[r, npv, 0] = v
+                prvs[r, npv, 1] = cval[v]
+                npv += 1
+        p_cnt[r] = _sort_unique(prvs[r], npv)
+    return status, e_cnt, effs, p_cnt, prvs
+
+
+@njit(cache=True)
+def dtg_reachable(eff, eff_pre, init, offs):
+    """Values reachable in each variable's domain transition graph, as a flat bool array:
+    repeat over the arcs (pre -> post; pre -1: from any value) until nothing changes."""
+    reach = np.zeros(offs[-1], np.bool_)
+    for v in range(init.shape[0]):
+        reach[offs[v] + init[v]] = True
+    changed = True
+    while changed:
+        changed = False
+        for i in range(eff.shape[0]):
+            v = eff[i, 0]
+            to = offs[v] + eff[i, 2]
+            if reach[to]:
+                continue
+            p = eff_pre[i]
+            if p < 0 or reach[offs[v] + p]:
+                reach[to] = True
+                changed = True
+    return reach
+
+
+@njit(cache=True)
+def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
+    """Operators after simplification: ``flat`` maps each (var, val) to its new value
+    (-1 never true, -2 always true: its variable is gone). Returns (keep, e_cnt, effs,
+    p_cnt, prvs) with effects and prevail conditions per operator, sorted."""
+    n = prv_ptr.shape[0] - 1
+    nv = new_var.shape[0]
+    we = 1
+    wc = 1
+    for o in range(n):
+        we = max(we, eff_ptr[o + 1] - eff_ptr[o])
+        wc = max(wc, prv_ptr[o + 1] - prv_ptr[o] + eff_ptr[o + 1] - eff_ptr[o])
+    keep = np.zeros(n, np.bool_)
+    e_cnt = np.zeros(n, np.int64)
+    p_cnt = np.zeros(n, np.int64)
+    effs = np.empty((n, we, 5), np.int32)
+    prvs = np.empty((n, wc, 2), np.int32)
+    cstamp = np.full(nv, -1, np.int64)
+    cval = np.zeros(nv, np.int64)
+    estamp = np.full(nv, -1, np.int64)
+    cvars = np.empty(wc, np.int64)
+    for o in range(n):
+        bad = False
+        nc = 0
+        for i in range(prv_ptr[o], prv_ptr[o + 1]):
+            v = prv[i, 0]
+            if cstamp[v] != o:
+                cstamp[v] = o
+                cval[v] = prv[i, 1]
+                cvars[nc] = v
+                nc += 1
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            v = eff[i, 0]
+            if eff[i, 1] >= 0 and cstamp[v] != o:
+                cstamp[v] = o
+                cval[v] = eff[i, 1]
+                cvars[nc] = v
+                nc += 1
+        for k in range(nc):
+            v = cvars[k]
+            if flat[offs[v] + cval[v]] == -1:
+                bad = True
+        if bad:
+            continue
+        ne = 0
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            v = eff[i, 0]
+            post = flat[offs[v] + eff[i, 2]]
+            if post == -2:
+                continue
+            pre = -1 if eff[i, 1] < 0 else flat[offs[v] + eff[i, 1]]
+            if pre == post:
+                continue
+            cv, cx = -1, -1
+            if eff[i, 3] >= 0:
+                c = eff[i, 3]
+                if cstamp[c] == o and cval[c] != eff[i, 4]:
+                    continue  # contradicts the operator's own conditions
+                x = flat[offs[c] + eff[i, 4]]
+                if x == -1:
+                    continue
+                if x >= 0:
+                    cv, cx = new_var[c], x
+            effs[o, ne, 0] = new_var[v]
+            effs[o, ne, 1] = pre
+            effs[o, ne, 2] = post
+            effs[o, ne, 3] = cv
+            effs[o, ne, 4] = cx
+            ne += 1
+        if ne == 0:
+            continue
+        ne = _sort_unique(effs[o], ne)
+        keep[o] = True
+        e_cnt[o] = ne
+        for i in range(ne):
+            estamp[effs[o, i, 0]] = o
+        npv = 0
+        for k in range(nc):
+            v = cvars[k]
+            x = flat[offs[v] + cval[v]]
+            if x >= 0 and estamp[new_var[v]] != o:
+                prvs[o, npv, 0] = new_var[v]
+                prvs[o, npv, 1] = x
+                npv += 1
+        p_cnt[o] = _sort_unique(prvs[o], npv)
+    return keep, e_cnt, effs, p_cnt, prvs
+
+
+@njit(cache=True)
+def causal_weights(prv_ptr, prv, eff_ptr, eff, n_vars):
+    """Dense weights of the causal graph: one per operator, effect and source (prevail
+    variables and preconditioned effect variables, with repeats; plus the effect's own
+    condition variable), source != target."""
+    w = np.zeros((n_vars, n_vars), np.int64)
+    for o in range(prv_ptr.shape[0] - 1):
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            t = eff[i, 0]
+            for k in range(prv_ptr[o], prv_ptr[o + 1]):
+                s = prv[k, 0]
+                if s != t:
+                    w[s, t] += 1
+            for k in range(eff_ptr[o], eff_ptr[o + 1]):
+                if eff[k, 1] >= 0:
+                    s = eff[k, 0]
+                    if s != t:
+                        w[s, t] += 1
+            c = eff[i, 3]
+            if c >= 0 and c != t:
+                w[c, t] += 1
+    return w
+
+
+@njit(cache=True)
+def gather_rows(ptr, vals, rows, counts):
+    """CSR rows ``rows`` of (ptr, vals) in that order, each cut to its first ``counts[i]``
+    entries (``counts`` < 0: whole rows); ``vals`` is 2D. Padded kernel outputs use
+    ``ptr[r] = r * width``."""
+    m = rows.shape[0]
+    nptr = np.zeros(m + 1, np.int32)
+    for i in range(m):
+        c = counts[i] if counts[i] >= 0 else ptr[rows[i] + 1] - ptr[rows[i]]
+        nptr[i + 1] = nptr[i] + c
+    out = np.empty((nptr[m], vals.shape[1]), np.int64)
+    for i in range(m):
+        s = ptr[rows[i]]
+        for k in range(nptr[i + 1] - nptr[i]):
+            for j in range(vals.shape[1]):
+                out[nptr[i] + k, j] = vals[s + k, j]
+    return nptr, out
+
+
+@njit(cache=True)
+def reorder_ops(prv_ptr, prv, eff_ptr, eff, new):
+    """Variables renumbered by ``new`` (-1: dropped): effects and prevail conditions on
+    dropped variables go, effect conditions on them too; order within an operator kept.
+    Returns (keep, prv_ptr, prv, eff_ptr, eff) of the operators left with an effect."""
+    n = prv_ptr.shape[0] - 1
+    keep = np.zeros(n, np.bool_)
+    ep = np.zeros(n + 1, np.int64)
+    pp = np.zeros(n + 1, np.int64)
+    ne = np.empty((eff.shape[0], 5), np.int64)
+    npv = np.empty((prv.shape[0], 2), np.int64)
+    a = 0
+    b = 0
+    k = 0
+    for o in range(n):
+        a0 = a
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            v = new[eff[i, 0]]
+            if v < 0:
+                continue
+            ne[a, 0] = v
+            ne[a, 1] = eff[i, 1]
+            ne[a, 2] = eff[i, 2]
+            c = eff[i, 3]
+            if c >= 0 and new[c] >= 0:
+                ne[a, 3] = new[c]
+                ne[a, 4] = eff[i, 4]
+            else:
+                ne[a, 3] = -1
+                ne[a, 4] = -1
+            a += 1
+        if a == a0:
+            continue
+        for i in range(prv_ptr[o], prv_ptr[o + 1]):
+            v = new[prv[i, 0]]
+            if v >= 0:
+                npv[b, 0] = v
+                npv[b, 1] = prv[i, 1]
+                b += 1
+        keep[o] = True
+        k += 1
+        ep[k] = a
+        pp[k] = b
+    return keep, pp[:k + 1].copy(), npv[:b].copy(), ep[:k + 1].copy(), ne[:a].copy()
+
+
+@njit(cache=True)
+def strips_arrays(prv_ptr, prv, eff_ptr, eff, offset):
+    """The search's CSR arrays of a finite-domain task (no conditional effects): each
+    value a fact; preconditions = prevail + effect preconditions (sorted); adds = the new
+    values in effect order; deletes = the precondition value, or every other value of the
+    variable, never an added fact (sorted)."""
+    n = prv_ptr.shape[0] - 1
+    cap_pre = prv.shape[0] + eff.shape[0]
+    cap_del = 0
+    for i in range(eff.shape[0]):
+        v = eff[i, 0]
+        cap_del += 1 if eff[i, 1] >= 0 else offset[v + 1] - offset[v] - 1
+    pre_ptr = np.zeros(n + 1, np.int32)
+    add_ptr = np.zeros(n + 1, np.int32)
+    del_ptr = np.zeros(n + 1, np.int32)
+    pre = np.empty(cap_pre, np.int32)
+    add = np.empty(eff.shape[0], np.int32)
+    dele = np.empty(cap_del, np.int32)
+    a = 0
+    p = 0
+    d = 0
+    for o in range(n):
+        p0 = p
+        for i in range(prv_ptr[o], prv_ptr[o + 1]):
+            pre[p] = offset[prv[i, 0]] + prv[i, 1]
+            p += 1
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            if eff[i, 1] >= 0:
+                pre[p] = offset[eff[i, 0]] + eff[i, 1]
+                p += 1
+        p = p0 + _sort_unique_1d(pre[p0:p], p - p0)
+        pre_ptr[o + 1] = p
+        a0 = a
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            add[a] = offset[eff[i, 0]] + eff[i, 2]
+            a += 1
+        add_ptr[o + 1] = a
+        d0 = d
+        for i in range(eff_ptr[o], eff_ptr[o + 1]):
+            v = eff[i, 0]
+            if eff[i, 1] >= 0:
+                cands_lo = offset[v] + eff[i, 1]
+                cands_hi = cands_lo + 1
+            else:
+                cands_lo = offset[v]
+                cands_hi = offset[v + 1]
+            for f in range(cands_lo, cands_hi):
+                if eff[i, 1] < 0 and f == offset[v] + eff[i, 2]:
+                    continue
+                added = False
+                for j in range(a0, a):
+                    if add[j] == f:
+                        added = True
+                        break
+                if not added:
+                    dele[d] = f
+                    d += 1
+        d = d0 + _sort_unique_1d(dele[d0:d], d - d0)
+        del_ptr[o + 1] = d
+    return pre_ptr, pre[:p].copy(), add_ptr, add, del_ptr, dele[:d].copy()
+
+
+@njit(cache=True)
+def _sort_unique_1d(x, n):
+    x[:n] = np.sort(x[:n])
+    m = 0
+    for i in range(n):
+        if m == 0 or x[i] != x[m - 1]:
+            x[m] = x[i]
+            m += 1
+    return m
