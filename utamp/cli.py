@@ -46,7 +46,24 @@ def _inputs(args) -> tuple[str, str, str]:
     return Path(args.domain), Path(args.problem), f"{args.problem}"
 
 
+class _NoScipy:
+    """An import hook that makes ``import scipy`` fail, for ``utamp plan`` only.
+
+    numba's first compile or cache load probes for BLAS by importing scipy.linalg, which
+    costs about 0.3 s of a 0.9 s ``utamp plan``; utamp's kernels use no BLAS, so the plan
+    command tells numba there is none. Library users are not affected: the hook is
+    installed by this command alone, in its own process.
+    """
+
+    def find_spec(self, name, path=None, target=None):
+        if name == "scipy" or name.startswith("scipy."):
+            raise ImportError("scipy is not needed by utamp plan")
+        return None
+
+
 def cmd_plan(args) -> int:
+    if "scipy" not in sys.modules:
+        sys.meta_path.insert(0, _NoScipy())
     from .search import solve
     from .search.solve import solve_task
     t0 = time.perf_counter()

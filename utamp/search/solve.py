@@ -7,7 +7,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .ground import ground_actions, strips_task
-from .lazy_search import lazy_gbfs, warm_up
 from .pddl import Domain, Problem, parse_domain, parse_problem
 from .task import GroundTask
 
@@ -97,6 +96,7 @@ def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = Tru
         stats.update(search_s=0.0, expanded=0, evaluated=0, generated=0,
                      reason="the goal is unreachable even ignoring delete effects")
         return SearchResult("unsolvable", [], stats, task)
+    from .lazy_search import lazy_gbfs, warm_up  # numba: loaded when first searching
     stats["jit_s"] = warm_up()  # numba load/compile, once a process; not search time
     remaining = None if time_limit is None else max(0.0, time_limit)
     out = lazy_gbfs(task, heuristic=heuristic, preferred=preferred, time_limit=remaining,
