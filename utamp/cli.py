@@ -99,8 +99,12 @@ def cmd_plan(args) -> int:
             lines = [f"task: {label}",
                      f"status: {res.status}" + (f" ({s['reason']})" if "reason" in s else ""),
                      f"ground: {s['facts']} facts, {s['ground_actions']} actions "
-                     f"({s['reachable_actions']} reachable before pruning)",
+                     f"({s['reachable_actions']} reachable), encoding "
+                     f"{s.get('encoding', 'sas')}"
+                     + (f" ({s['variables']} variables)" if "variables" in s else "")
+                     + (f"; {s['encoding_note']}" if "encoding_note" in s else ""),
                      f"time: parse {s['parse_s']:.3f}s, ground {s['ground_s']:.3f}s, "
+                     f"translate {s.get('translate_s', 0.0):.3f}s, "
                      f"search {s.get('search_s', 0.0):.3f}s, numba load "
                      f"{s.get('jit_s', 0.0):.3f}s, total {wall:.3f}s"]
             if "expanded" in s:

@@ -807,3 +807,27 @@ def fdr_task(domain: Domain, g: Grounding, **kw) -> GroundTask:
 
 
 __all__ = ["FDRTask", "translate", "fdr_task", "NONE"]
+
+
+_WARM = {"done": False}
+_TINY_DOMAIN = """(define (domain warm) (:requirements :strips :negative-preconditions)
+  (:predicates (at ?x ?y) (free ?y) (p))
+  (:action go :parameters (?x ?y ?z)
+    :precondition (and (at ?x ?y) (free ?z) (not (p)))
+    :effect (and (at ?x ?z) (not (at ?x ?y)) (free ?y) (not (free ?z)))))"""
+_TINY_PROBLEM = """(define (problem w) (:domain warm) (:objects a b c)
+  (:init (at a b) (free c)) (:goal (at a c)))"""
+
+
+def warm_up() -> float:
+    """Load (or compile) the translation's numba kernels on a tiny task; seconds spent,
+    once a process (reported as ``jit_s``, like the search's)."""
+    if _WARM["done"]:
+        return 0.0
+    from .ground import ground_actions
+    from .pddl import parse_domain, parse_problem
+    t0 = time.perf_counter()
+    dom = parse_domain(_TINY_DOMAIN)
+    translate(dom, ground_actions(dom, parse_problem(_TINY_PROBLEM, dom))).ground_task()
+    _WARM["done"] = True
+    return time.perf_counter() - t0

@@ -41,7 +41,8 @@ def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr") -> GroundTask
     g = ground_actions(dom, prob)
     if encoding == "strips":
         return strips_task(g)
-    from .fdr import translate
+    from .fdr import translate, warm_up
+    jit = warm_up()  # numba load/compile of the translation, once a process
     t0 = time.perf_counter()
     fdr = translate(dom, g)
     if fdr.conditional_effects:
@@ -52,7 +53,7 @@ def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr") -> GroundTask
                                        "effects; searched the strips encoding")
         return task
     task = fdr.ground_task()
-    task.stats.update(g.stats, translate_s=time.perf_counter() - t0)
+    task.stats.update(g.stats, translate_s=time.perf_counter() - t0, translate_jit_s=jit)
     return task
 
 
@@ -77,7 +78,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
                      time_limit=None if time_limit is None else time_limit - (t2 - t0),
                      memory_limit_mb=memory_limit_mb, progress=progress)
     tr = float(task.stats.get("translate_s", 0.0))
-    res.stats.update(parse_s=t1 - t0, ground_s=t2 - t1 - tr, translate_s=tr,
+    jit = float(task.stats.get("translate_jit_s", 0.0))
+    res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
+    res.stats.update(parse_s=t1 - t0, ground_s=t2 - t1 - tr - jit, translate_s=tr,
                      total_s=time.perf_counter() - t0)
     for k in ("encoding", "encoding_note", "variables"):
         if k in task.stats:
