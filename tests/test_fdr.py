@@ -26,15 +26,19 @@ from .conftest import assert_plan_valid
 from .strategies import _render, bfs, strips_tasks
 
 DATA = Path(__file__).parent / "data" / "fdr"
+REFERENCE = Path(__file__).parent / "data" / "reference"
 MIDSTATE = Path(__file__).parents[1] / "bench" / "tasks" / "dinner-midstate"
+# tasks whose PDDL lives elsewhere in the repository; the others sit beside their output.sas
+ELSEWHERE = {"dinner-midstate": (MIDSTATE / "domain.pddl", MIDSTATE / "problem.pddl"),
+             **{t: (REFERENCE / "reference-domain.pddl", REFERENCE / f"{t}.pddl")
+                for t in ("container_nonmono", "hybrid_dinner_mini")}}
 TASKS = sorted(d.name for d in DATA.iterdir() if (d / "output.sas.gz").exists())
 SETTINGS = settings(max_examples=150, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
 def _files(name: str) -> tuple[Path, Path]:
-    d = MIDSTATE if name == "dinner-midstate" else DATA / name
-    return d / "domain.pddl", d / "problem.pddl"
+    return ELSEWHERE.get(name, (DATA / name / "domain.pddl", DATA / name / "problem.pddl"))
 
 
 def _norm(text: str) -> str:
@@ -45,14 +49,18 @@ def _norm(text: str) -> str:
 def test_output_sas_is_fast_downwards(name):
     """The whole file FD 26.6's translator wrote for the task (tests/data/fdr/), byte for
     byte but for the variables' names: variables, values, mutex groups, initial state, goal
-    and every operator in FD's order."""
+    and every operator in FD's order. The tasks cover type hierarchies, constants, a
+    variable glued to a predicate name, negative preconditions multiplied out over a
+    variable's values, a negative goal, a delete FD writes as a conditional effect (rooms),
+    and the U-TAMP domains."""
     dom, prob = load(*_files(name))
     ours = translate(dom, ground_actions(dom, prob)).sas_text()
     fds = gzip.decompress((DATA / name / "output.sas.gz").read_bytes()).decode()
     assert _norm(ours) == _norm(fds)
 
 
-@pytest.mark.parametrize("name", ["zenotravel", "depot", "freecell", "dinner-midstate"])
+@pytest.mark.parametrize("name", ["ferry", "logistics-12", "visitall-7", "dinner-midstate",
+                                  "hybrid_dinner_mini"])
 def test_search_on_our_translation_equals_search_on_fds(name, tmp_path):
     """Same task, same search: the expansion count and plan match utamp's search on FD's
     own file (which tests/test_fd_exact.py ties to FD's search)."""
@@ -65,6 +73,17 @@ def test_search_on_our_translation_equals_search_on_fds(name, tmp_path):
     assert ours.stats["evaluated"] == theirs.stats["evaluated"]
     assert [p.strip("()") for p in ours.plan] == [p.strip("()") for p in theirs.plan]
     assert_plan_valid(tmp_path, *_files(name), ours.plan)
+
+
+def test_conditional_effects_fall_back_to_strips(tmp_path):
+    """rooms' "forget" deletes an atom it does not require, on a many-valued variable: FD
+    writes a conditional effect, which utamp's search does not run; solve says so and
+    searches the STRIPS encoding, whose plans are just as valid."""
+    res = solve(*_files("rooms"))
+    assert res.solved
+    assert res.stats["encoding"] == "strips"
+    assert "conditional effects" in res.stats["encoding_note"]
+    assert_plan_valid(tmp_path, *_files("rooms"), res.plan)
 
 
 def test_dinner_midstate_needs_no_more_expansions_than_fd():

@@ -66,6 +66,7 @@ class FDRTask:
     mutexes: list[list[tuple[int, int]]] = field(default_factory=list)
     unsolvable: str | None = None    # why, when the translation proved it
     stats: dict = field(default_factory=dict)
+    metric: bool = False             # FD writes 1 for the trivial task it proves unsolvable
 
     @property
     def n_vars(self) -> int:
@@ -128,7 +129,8 @@ class FDRTask:
 
     def sas_text(self) -> str:
         """The task as a Fast Downward ``output.sas`` (version 3, unit costs)."""
-        out = ["begin_version", "3", "end_version", "begin_metric", "0", "end_metric",
+        out = ["begin_version", "3", "end_version", "begin_metric", str(int(self.metric)),
+               "end_metric",
                str(self.n_vars)]
         for v, vals in enumerate(self.value_names):
             out += ["begin_variable", f"var{v}", "-1", str(len(vals)), *vals, "end_variable"]
@@ -270,7 +272,7 @@ def _trivial(base: dict, why: str, stats: dict) -> FDRTask:
                    prv_ptr=z, prv=np.zeros((0, 2), np.int64), eff_ptr=z,
                    eff=np.zeros((0, 5), np.int64), op_row=np.zeros(0, np.int64),
                    op_schema=np.zeros(0, np.int32), op_args=np.zeros((0, 0), np.int32),
-                   unsolvable=why, stats=stats, **base)
+                   unsolvable=why, stats=stats, metric=True, **base)
 
 
 def _dedupe_cols(m: np.ndarray) -> np.ndarray:

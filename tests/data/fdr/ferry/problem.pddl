@@ -1,0 +1,6 @@
+(define (problem ferry-4)
+  (:domain ferry)
+  (:objects north south east - port west - place c1 c2 c3 c4 - car)
+  (:init (at-ferry north) (empty-ferry) (at c1 north) (at c2 south) (at c3 east)
+         (at c4 dock))
+  (:goal (and (at c1 south) (at c2 east) (at c3 west) (at c4 north) (not (closed dock)))))

@@ -1,0 +1,6 @@
+(define (problem rooms-3)
+  (:domain rooms)
+  (:objects r1 r2 r3 - room b1 b2 - box)
+  (:init (robot-at r1) (handfree) (box-at b1 r1) (box-at b2 r2) (known b1) (known b2)
+         (door r1 r2) (door r2 r1) (door r2 r3) (door r3 r2))
+  (:goal (and (box-at b1 r3) (box-at b2 r1))))
