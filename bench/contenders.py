@@ -11,6 +11,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -18,6 +19,21 @@ import time
 from pathlib import Path
 
 FD_SEARCH = "let(h, ff(), lazy_greedy([h], preferred=[h]))"
+
+
+def run_group(cmd: list[str], timeout: float, **kw) -> subprocess.CompletedProcess:
+    """``subprocess.run`` in a process group of its own, killed whole on timeout: FD's
+    driver starts the translator and the search as children, which a plain timeout leaves
+    running (they held 8 GB once)."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True, **kw)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        raise
+    return subprocess.CompletedProcess(cmd, proc.returncode, out, err)
 
 
 def fd_driver() -> str | None:
@@ -52,23 +68,33 @@ def _read_plan(path: Path) -> list[str]:
             if ln.strip().startswith("(")]
 
 
-def run_utamp_inprocess(domain: str, problem: str, time_limit: float) -> dict:
+def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
+                        encoding: str = "fdr") -> dict:
     from utamp.search import solve
     t0 = time.perf_counter()
-    res = solve(Path(domain), Path(problem), time_limit=time_limit)
+    res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
     wall = time.perf_counter() - t0
     s = res.stats
-    return dict(status=res.status, wall_s=wall, plan=res.plan, expanded=s.get("expanded"),
-                evaluated=s.get("evaluated"), evaluations=s.get("evaluations"),
-                ground_actions=s.get("ground_actions"),
-                reachable_actions=s.get("reachable_actions"), parse_s=s.get("parse_s"),
-                ground_s=s.get("ground_s"), search_s=s.get("search_s"),
-                evals_per_s=s.get("evals_per_s"))
+    keys = ("expanded", "evaluated", "evaluations", "generated", "registered",
+            "ground_actions", "reachable_actions", "parse_s", "ground_s", "translate_s",
+            "search_s", "evals_per_s", "search_bytes", "variables", "facts", "encoding",
+            "encoding_note", "entries")
+    return dict(status=res.status, wall_s=wall, plan=res.plan,
+                **{k: s.get(k) for k in keys})
+
+
+def run_utamp_strips(domain: str, problem: str, time_limit: float) -> dict:
+    return run_utamp_inprocess(domain, problem, time_limit, encoding="strips")
 
 
 def utamp_command() -> list[str]:
-    exe = shutil.which("utamp")
-    return [exe] if exe else [sys.executable, "-m", "utamp.cli"]
+    """The console script installed beside this Python (as FD runs with this Python); not
+    a shim found on PATH, which pyenv makes a bash script costing 0.08 s a call."""
+    exe = Path(sys.executable).parent / "utamp"
+    if exe.exists():
+        return [str(exe)]
+    found = shutil.which("utamp")
+    return [found] if found else [sys.executable, "-m", "utamp.cli"]
 
 
 def run_utamp_cli(domain: str, problem: str, time_limit: float,
@@ -105,8 +131,7 @@ def run_fd(domain: str, problem: str, time_limit: float) -> dict:
                os.path.abspath(domain), os.path.abspath(problem), "--search", FD_SEARCH]
         t0 = time.perf_counter()
         try:
-            out = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp,
-                                 timeout=time_limit)
+            out = run_group(cmd, time_limit, cwd=tmp)
         except subprocess.TimeoutExpired:
             return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
         wall = time.perf_counter() - t0
@@ -132,9 +157,8 @@ def run_pyperplan(domain: str, problem: str, time_limit: float) -> dict:
         shutil.copy(problem, prob)
         t0 = time.perf_counter()
         try:
-            out = subprocess.run([exe, "-s", "gbf", "-H", "hff", os.path.abspath(domain),
-                                  str(prob)], capture_output=True, text=True, cwd=tmp,
-                                 timeout=time_limit)
+            out = run_group([exe, "-s", "gbf", "-H", "hff", os.path.abspath(domain),
+                             str(prob)], time_limit, cwd=tmp)
         except subprocess.TimeoutExpired:
             return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
         wall = time.perf_counter() - t0

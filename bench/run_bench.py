@@ -1,6 +1,9 @@
 """utamp against Fast Downward and pyperplan, interleaved task by task; writes the report.
 
-    python3 bench/run_bench.py [--repeats 3] [--quick] [--only SUBSTRING]
+    python3 bench/run_bench.py [--repeats 3] [--quick] [--only SUBSTRING] [--ipc DIR]
+
+``--ipc DIR`` adds the IPC tasks listed in bench/ipc-tasks.txt (chosen by
+bench/ipc_select.py), read from a checkout of aibasel/downward-benchmarks at DIR.
 
 Every plan of every contender is checked with VAL before it counts. Figures are medians of
 ``--repeats`` runs (one run where a contender needs more than 20 s). Writes
@@ -34,9 +37,48 @@ REFERENCE = ROOT / "tests" / "data" / "reference"
 TASK_DIR = HERE / "out" / "tasks"
 
 
-def build_tasks(quick: bool) -> list[dict]:
+IPC_LIST = HERE / "ipc-tasks.txt"
+
+
+def paper_tasks() -> list[dict]:
+    """The paper's two tasks as utamp exports them (utamp export-pddl), and dinner-midstate."""
+    from utamp.domains.problem import utamp_task
+    from utamp.scene import load_scene, scene_path
+    out = []
+    for name in ("green-blocks", "dinner-for-two"):
+        task = utamp_task(load_scene(scene_path(name)))
+        d = TASK_DIR / name
+        d.mkdir(parents=True, exist_ok=True)
+        (d / "domain.pddl").write_text(task.domain)
+        (d / "problem.pddl").write_text(task.problem)
+        out.append(dict(name=f"paper/{name}", family="paper", domain=str(d / "domain.pddl"),
+                        problem=str(d / "problem.pddl")))
+    mid = HERE / "tasks" / "dinner-midstate"
+    out.append(dict(name="paper/dinner-midstate", family="paper",
+                    domain=str(mid / "domain.pddl"), problem=str(mid / "problem.pddl")))
+    return out
+
+
+def ipc_tasks(root: Path) -> list[dict]:
+    from ipc_select import domain_file
+    out = []
+    for line in IPC_LIST.read_text().splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        rel = line.split()[0]
+        prob = root / rel
+        if not prob.exists():
+            raise SystemExit(f"run_bench: {prob} not found: is {root} a checkout of "
+                             "aibasel/downward-benchmarks?")
+        out.append(dict(name=f"ipc/{rel.removesuffix('.pddl')}",
+                        family="ipc:" + rel.split("/")[0], domain=str(domain_file(prob)),
+                        problem=str(prob)))
+    return out
+
+
+def build_tasks(quick: bool, ipc: str | None = None) -> list[dict]:
     TASK_DIR.mkdir(parents=True, exist_ok=True)
-    tasks = []
+    tasks = paper_tasks()
     for name in ["support_1grasp", "container_nonmono", "hybrid_dinner_mini", "support",
                  "container_blocked"]:
         tasks.append(dict(name=f"utamp-ref/{name}", family="utamp",
@@ -60,6 +102,8 @@ def build_tasks(quick: bool) -> list[dict]:
             prob.write_text(gens[fam](*args))
             tasks.append(dict(name=f"{fam}-{size}", family=fam, domain=str(dom),
                               problem=str(prob)))
+    if ipc:
+        tasks += ipc_tasks(Path(ipc))
     return tasks
 
 
@@ -139,15 +183,21 @@ def run(args) -> dict:
     from utamp.search.lazy_search import warm_up
     warm_up()
     solve(classic.domain_text("gripper"), classic.gripper(3))  # the in-process warm-up task
-    tasks = [t for t in build_tasks(args.quick) if args.only in t["name"]]
+    tasks = [t for t in build_tasks(args.quick, args.ipc) if args.only in t["name"]]
     results = []
     for t in tasks:
         row = dict(task=t["name"], family=t["family"])
-        for key, fn, limit in (("utamp", C.run_utamp_inprocess, args.limit),
-                               ("utamp_cli", C.run_utamp_cli, args.limit),
-                               ("fd", C.run_fd, args.limit),
-                               ("pyperplan", C.run_pyperplan, args.pyperplan_limit)):
-            r = _median_run(fn, t, args.repeats, limit)
+        for key, fn, limit, reps in (
+                ("utamp", C.run_utamp_inprocess, args.limit, args.repeats),
+                ("utamp_cli", C.run_utamp_cli, args.limit, args.repeats),
+                ("fd", C.run_fd, args.limit, args.repeats),
+                ("strips", C.run_utamp_strips, args.strips_limit, 1),
+                ("pyperplan", C.run_pyperplan, args.pyperplan_limit,
+                 1 if t["family"].startswith("ipc") else args.repeats)):
+            if key == "pyperplan" and t["family"].startswith("ipc") and not args.ipc_pyperplan:
+                row[key] = dict(status="not run", wall_s=None)
+                continue
+            r = _median_run(fn, t, reps, limit)
             if r["status"] == "solved":
                 r["valid"] = C.val_check(t["domain"], t["problem"], r["plan"])
                 if not r["valid"]:
@@ -157,13 +207,15 @@ def run(args) -> dict:
             row[key] = r
         results.append(row)
         u, f, p = row["utamp"], row["fd"], row["pyperplan"]
-        print(f"{t['name']:28s} utamp {u['status']:10s} {u['wall_s']:.3f}s | "
-              f"cli {row['utamp_cli']['wall_s']:.3f}s | FD {f['status']:10s} "
-              f"{(f['wall_s'] or 0):.3f}s | pyperplan {p['status']} "
-              f"{(p['wall_s'] or 0):.2f}s", file=sys.stderr, flush=True)
+        print(f"{t['name']:34s} utamp {u['status']:8s} {u['wall_s']:.3f}s "
+              f"exp {u.get('expanded')} | cli {row['utamp_cli']['wall_s']:.3f}s | "
+              f"FD {f['status']:8s} {(f['wall_s'] or 0):.3f}s exp {f.get('expanded')} | "
+              f"strips {row['strips']['status']} exp {row['strips'].get('expanded')} | "
+              f"pyperplan {p['status']} {(p['wall_s'] or 0):.2f}s", file=sys.stderr,
+              flush=True)
     return dict(machine=machine(), startup=measure_startup(), geometry=measure_geometry(),
-                results=results,
-                repeats=args.repeats, limit_s=args.limit, pyperplan_limit_s=args.pyperplan_limit)
+                results=results, repeats=args.repeats, limit_s=args.limit,
+                pyperplan_limit_s=args.pyperplan_limit, strips_limit_s=args.strips_limit)
 
 
 # ---- report ---------------------------------------------------------------------------------
@@ -297,6 +349,12 @@ def main() -> None:
     ap.add_argument("--only", default="", help="only tasks whose name contains this")
     ap.add_argument("--limit", type=float, default=300.0, help="seconds per run (utamp, FD)")
     ap.add_argument("--pyperplan-limit", type=float, default=120.0)
+    ap.add_argument("--strips-limit", type=float, default=60.0,
+                    help="seconds for the one run on the strips encoding")
+    ap.add_argument("--ipc", metavar="DIR", help="a checkout of aibasel/downward-benchmarks: "
+                    "add the tasks of bench/ipc-tasks.txt")
+    ap.add_argument("--ipc-pyperplan", action="store_true",
+                    help="run pyperplan on the IPC tasks too (one run each)")
     ap.add_argument("--out", default=str(ROOT / "docs" / "benchmarks.md"))
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report and plot from the JSON of the last run")

@@ -9,6 +9,7 @@ import tempfile
 from itertools import product
 from pathlib import Path
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -181,3 +182,19 @@ def test_transition_tasks_do_find_invariants():
     dom = parse_domain(task.domain)
     t = translate(dom, ground_actions(dom, parse_problem(task.problem, dom)))
     assert max(t.ranges) == 3  # at(o0, ·): o0, o1, o2 (no "none of those": never empty)
+
+
+@pytest.mark.parametrize("name", TASKS)
+def test_dense_and_sparse_variable_orders_agree(name):
+    """The kernel's order (dense causal graph) and the one kept for tasks with too many
+    variables for a dense matrix (dictionaries) are the same order."""
+    from utamp.search import fdr
+    from utamp.search import fdr_kernels as K
+    dom, prob = load(*_files(name))
+    g = ground_actions(dom, prob)
+    t = fdr.translate(dom, g, reorder=False)  # the task just before ordering
+    goal_vars = set(t.goal[:, 0].tolist())
+    w = K.causal_weights(t.prv_ptr, t.prv, t.eff_ptr, t.eff, t.n_vars)
+    is_goal = np.zeros(t.n_vars, dtype=np.bool_)
+    is_goal[list(goal_vars)] = True
+    assert K.variable_order(w, is_goal).tolist() == fdr._order_by_causal_graph(t, goal_vars)

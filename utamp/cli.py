@@ -115,8 +115,20 @@ def cmd_plan(args) -> int:
                 lines.append(f"plan length: {len(res.plan)}")
             print("\n".join(lines), file=sys.stderr)
         elif not res.solved:
-            print(f"utamp: {res.status}", file=sys.stderr)
+            print(f"utamp: {_outcome(res, args)}", file=sys.stderr)
     return STATUS_EXIT[res.status]
+
+
+def _outcome(res, args) -> str:
+    """One line on why no plan came back."""
+    s = res.stats
+    done = f"after {s.get('expanded', 0):,} expansions"
+    if res.status == "memory":
+        return (f"out of memory: the search would pass --memory-limit "
+                f"{args.memory_limit:g} MB {done}")
+    if res.status == "timeout":
+        return f"out of time: --time-limit {args.time_limit:g} s reached {done}"
+    return f"{res.status}" + (f": {s['reason']}" if "reason" in s else "")
 
 
 def cmd_validate(args) -> int:

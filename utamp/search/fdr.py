@@ -205,8 +205,9 @@ def _lookup_cond(cv: np.ndarray, cval: np.ndarray, var: np.ndarray) -> np.ndarra
 
 
 def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
-              max_invariant_seconds: float = 300.0) -> FDRTask:
-    """The finite-domain task of a grounding (see the module docstring for the stages)."""
+              max_invariant_seconds: float = 300.0, reorder: bool = True) -> FDRTask:
+    """The finite-domain task of a grounding (see the module docstring for the stages;
+    ``reorder=False`` stops before the last, the variable order)."""
     t0 = time.perf_counter()
     n_facts = g.n_facts
     finder = InvariantFinder(domain, fg.never_equal(g))
@@ -248,7 +249,7 @@ def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
                    stats=stats, **base)
     task = _simplify(task)
     t4 = time.perf_counter()
-    if task.unsolvable is None:
+    if task.unsolvable is None and reorder:
         task = _reorder(task)
     t5 = time.perf_counter()
     task.stats.update(translate_ops_s=t3 - t2, simplify_s=t4 - t3, order_s=t5 - t4,
@@ -613,17 +614,6 @@ def _simplify(t: FDRTask) -> FDRTask:
 def _causal_graph(t: FDRTask) -> tuple[dict[int, dict[int, int]], list[set[int]]]:
     """Weighted pre -> eff arcs (one per operator, effect and condition) and predecessors."""
     n = t.n_vars
-    if n * n <= 16_000_000:
-        from . import fdr_kernels as K
-        w = K.causal_weights(t.prv_ptr.astype(np.int64), t.prv.astype(np.int64),
-                             t.eff_ptr.astype(np.int64), t.eff.astype(np.int64), n)
-        src, dst = np.nonzero(w)
-        graph: dict[int, dict[int, int]] = {}
-        preds: list[set[int]] = [set() for _ in range(n)]
-        for a, b, c in zip(src.tolist(), dst.tolist(), w[src, dst].tolist(), strict=True):
-            graph.setdefault(a, {})[b] = c
-            preds[b].add(a)
-        return graph, preds
     prow = csr_rows(t.prv_ptr).astype(np.int64)
     erow = csr_rows(t.eff_ptr).astype(np.int64)
     e = t.eff
@@ -705,6 +695,39 @@ def _sccs(n: int, adj: list[list[int]]) -> list[list[int]]:
     return out
 
 
+def _order_by_causal_graph(t: FDRTask, goal_vars: set[int]) -> list[int]:
+    """:func:`.fdr_kernels.variable_order` for tasks too large for a dense weight matrix."""
+    graph, preds = _causal_graph(t)
+    n = t.n_vars
+    adj = [sorted(graph.get(v, {})) for v in range(n)]
+    ordering: list[int] = []
+    for comp in _sccs(n, adj):
+        if len(comp) == 1:
+            ordering.append(comp[0])
+            continue
+        cset = set(comp)
+        sub: dict[int, list[tuple[int, int]]] = {}
+        for v in comp:
+            arcs = sub.setdefault(v, [])
+            for d, w in sorted(graph.get(v, {}).items()):
+                if d in cset:
+                    if d in goal_vars:
+                        arcs.append((d, 100000 + w))
+                    arcs.append((d, w))
+        ordering.extend(_max_dag(sub, comp))
+    needed = np.zeros(n, dtype=bool)
+    stack = list(goal_vars)
+    for v in stack:
+        needed[v] = True
+    while stack:
+        v = stack.pop()
+        for u in preds[v]:
+            if not needed[u]:
+                needed[u] = True
+                stack.append(u)
+    return [v for v in ordering if needed[v]]
+
+
 def _max_dag(sub: dict[int, list[tuple[int, int]]], order: list[int]) -> list[int]:
     """Inside a component: repeatedly take a variable of least incoming weight (goal arcs
     weigh 100000 more), earliest in ``order`` among equals, and remove its out-arcs."""
@@ -748,36 +771,17 @@ def _max_dag(sub: dict[int, list[tuple[int, int]]], order: list[int]) -> list[in
 
 
 def _reorder(t: FDRTask) -> FDRTask:
-    graph, preds = _causal_graph(t)
     n = t.n_vars
-    adj = [sorted(graph.get(v, {})) for v in range(n)]
     goal_vars = set(t.goal[:, 0].tolist())
-    ordering: list[int] = []
-    for comp in _sccs(n, adj):
-        if len(comp) == 1:
-            ordering.append(comp[0])
-            continue
-        cset = set(comp)
-        sub: dict[int, list[tuple[int, int]]] = {}
-        for v in comp:
-            arcs = sub.setdefault(v, [])
-            for d, w in sorted(graph.get(v, {}).items()):
-                if d in cset:
-                    if d in goal_vars:
-                        arcs.append((d, 100000 + w))
-                    arcs.append((d, w))
-        ordering.extend(_max_dag(sub, comp))
-    needed = np.zeros(n, dtype=bool)
-    stack = list(goal_vars)
-    for v in stack:
-        needed[v] = True
-    while stack:
-        v = stack.pop()
-        for u in preds[v]:
-            if not needed[u]:
-                needed[u] = True
-                stack.append(u)
-    order = [v for v in ordering if needed[v]]
+    if n * n <= 16_000_000:
+        from . import fdr_kernels as K
+        w = K.causal_weights(t.prv_ptr.astype(np.int64), t.prv.astype(np.int64),
+                             t.eff_ptr.astype(np.int64), t.eff.astype(np.int64), n)
+        is_goal = np.zeros(n, dtype=np.bool_)
+        is_goal[list(goal_vars)] = True
+        order = K.variable_order(w, is_goal).tolist()
+    else:
+        order = _order_by_causal_graph(t, goal_vars)
     new = np.full(n, -1, dtype=np.int64)
     new[order] = np.arange(len(order))
     # effects on dropped variables go; effect conditions on them too; order kept

@@ -448,3 +448,147 @@ def _sort_unique_1d(x, n):
             x[m] = x[i]
             m += 1
     return m
+
+
+@njit(cache=True)
+def variable_order(w, is_goal):
+    """Fast Downward's variable order on the dense causal-graph weights ``w``: strongly
+    connected components (Tarjan, successors ascending) in topological order; inside a
+    component, repeatedly the variable of least incoming weight from unplaced component
+    members (arcs into goal variables weigh 100000 more, a second arc), ties to the one
+    that reached that weight first (the input order at the start); then only variables
+    the goal depends on. Returns the order."""
+    n = w.shape[0]
+    # --- Tarjan, iterative
+    index = np.full(n, -1, np.int64)
+    low = np.zeros(n, np.int64)
+    onstack = np.zeros(n, np.bool_)
+    stack = np.empty(n, np.int64)
+    sp = 0
+    work_v = np.empty(n, np.int64)
+    work_i = np.empty(n, np.int64)
+    comp_of = np.full(n, -1, np.int64)
+    comps = np.empty(n, np.int64)       # members, component after component
+    comp_start = np.zeros(n + 1, np.int64)
+    ncomp = 0
+    filled = 0
+    counter = 0
+    for root in range(n):
+        if index[root] >= 0:
+            continue
+        wp = 0
+        work_v[0] = root
+        work_i[0] = 0
+        counter += 1
+        index[root] = counter
+        low[root] = counter
+        stack[sp] = root
+        sp += 1
+        onstack[root] = True
+        wp = 1
+        while wp > 0:
+            v = work_v[wp - 1]
+            i = work_i[wp - 1]
+            while i < n and w[v, i] == 0:
+                i += 1
+            if i < n:
+                work_i[wp - 1] = i + 1
+                if index[i] < 0:
+                    counter += 1
+                    index[i] = counter
+                    low[i] = counter
+                    stack[sp] = i
+                    sp += 1
+                    onstack[i] = True
+                    work_v[wp] = i
+                    work_i[wp] = 0
+                    wp += 1
+                elif onstack[i]:
+                    low[v] = min(low[v], index[i])
+                continue
+            wp -= 1
+            if wp > 0:
+                u = work_v[wp - 1]
+                low[u] = min(low[u], low[v])
+            if low[v] == index[v]:
+                k = sp - 1
+                while stack[k] != v:
+                    k -= 1
+                for j in range(k, sp):
+                    x = stack[j]
+                    onstack[x] = False
+                    comp_of[x] = ncomp
+                    comps[filled] = x
+                    filled += 1
+                sp = k
+                ncomp += 1
+                comp_start[ncomp] = filled
+    # components were found sinks first: walk them backwards
+    order = np.empty(n, np.int64)
+    no = 0
+    weight = np.zeros(n, np.int64)
+    stamp = np.zeros(n, np.int64)
+    done = np.zeros(n, np.bool_)
+    for c in range(ncomp - 1, -1, -1):
+        a, b = comp_start[c], comp_start[c + 1]
+        if b - a == 1:
+            order[no] = comps[a]
+            no += 1
+            continue
+        for j in range(a, b):
+            v = comps[j]
+            for u in range(a, b):
+                s = comps[u]
+                if w[s, v] > 0:
+                    weight[v] += w[s, v] + (100000 + w[s, v] if is_goal[v] else 0)
+            stamp[v] = j - a
+        clock = b - a
+        for _ in range(b - a):
+            best = -1
+            for j in range(a, b):
+                v = comps[j]
+                if done[v]:
+                    continue
+                if best < 0 or weight[v] < weight[best] or (
+                        weight[v] == weight[best] and stamp[v] < stamp[best]):
+                    best = v
+            done[best] = True
+            order[no] = best
+            no += 1
+            for t in range(n):
+                if w[best, t] == 0 or comp_of[t] != c or done[t]:
+                    continue
+                reps = 2 if is_goal[t] else 1
+                for r in range(reps):
+                    d = (100000 + w[best, t]) % 100000 if (is_goal[t] and r == 0) \
+                        else w[best, t] % 100000
+                    if d == 0:
+                        continue
+                    weight[t] -= d
+                    stamp[t] = clock
+                    clock += 1
+    # only what the goal depends on
+    need = np.zeros(n, np.bool_)
+    queue = np.empty(n, np.int64)
+    qn = 0
+    for v in range(n):
+        if is_goal[v]:
+            need[v] = True
+            queue[qn] = v
+            qn += 1
+    qi = 0
+    while qi < qn:
+        v = queue[qi]
+        qi += 1
+        for s in range(n):
+            if w[s, v] > 0 and s != v and not need[s]:
+                need[s] = True
+                queue[qn] = s
+                qn += 1
+    out = np.empty(n, np.int64)
+    m = 0
+    for k in range(no):
+        if need[order[k]]:
+            out[m] = order[k]
+            m += 1
+    return out[:m].copy()

@@ -13,6 +13,12 @@ The search runs inside one numba kernel over preallocated arrays. It returns to 
 an array is full (Python grows it and checks the memory limit), when its step budget is
 spent (time limit, progress output), or when the search is over. Nothing per state is a
 Python object.
+
+Memory: an open-list entry is 8 bytes (state, operator) in a block of ``BLOCK`` entries;
+each (list, key) bucket is a first-in first-out chain of blocks drawn from one pool that
+both lists share, and a block emptied by popping goes back to the pool. A registered state
+is its packed words, its parent (4 bytes) and its slot in a hash table kept at most 3/4
+full; the operator that made a state is found again for the states of the plan alone.
 """
 
 from __future__ import annotations
@@ -32,9 +38,11 @@ RUNNING, SOLVED, EXHAUSTED, NEED_STATES, NEED_TABLE, NEED_ENTRIES, NEED_KEYS, BU
 # scalar slots
 (SC_STATUS, SC_NSTATES, SC_EXPANDED, SC_EVALUATED, SC_GENERATED, SC_DEAD, SC_BEST_H,
  SC_PRIO0, SC_PRIO1, SC_PENDING, SC_GOAL_STATE, SC_NEVENTS, SC_STARTED, SC_STAMP,
- SC_SIZE0, SC_SIZE1, SC_MIN0, SC_MIN1, SC_FREE0, SC_FREE1, SC_HW0, SC_HW1,
- SC_PENDING_H, SC_PENDING_NPREF, SC_NFREE0, SC_NFREE1) = range(26)
-N_SCALARS = 26
+ SC_SIZE0, SC_SIZE1, SC_MIN0, SC_MIN1, SC_FREEBLK, SC_NFREEBLK, SC_BLKHW,
+ SC_PENDING_H, SC_PENDING_NPREF) = range(23)
+N_SCALARS = 23
+BLOCK = 64       # open-list entries per block
+GROWTH = 1.5     # the block pool and the state arrays grow by half
 BOOST = 1000
 EMPTY = -1
 
@@ -86,25 +94,36 @@ def rehash(states, n, table):
 
 
 @njit(cache=True)
-def _pop(L, sc, head, tail, e_state, e_op, e_next):
+def _pop(L, sc, head_blk, head_pos, tail_blk, tail_pos, blk, blk_next):
     key = sc[SC_MIN0 + L]
-    while head[L, key] == EMPTY:
+    while head_blk[L, key] == EMPTY:
         key += 1
     sc[SC_MIN0 + L] = key
-    e = head[L, key]
-    head[L, key] = e_next[L, e]
-    if head[L, key] == EMPTY:
-        tail[L, key] = EMPTY
+    b = head_blk[L, key]
+    p = head_pos[L, key]
+    state, op = blk[b, p, 0], blk[b, p, 1]
+    p += 1
+    done = b == tail_blk[L, key] and p == tail_pos[L, key]
+    if done or p == BLOCK:
+        if done:
+            head_blk[L, key] = EMPTY
+            tail_blk[L, key] = EMPTY
+        else:
+            head_blk[L, key] = blk_next[b]
+            head_pos[L, key] = 0
+        blk_next[b] = sc[SC_FREEBLK]
+        sc[SC_FREEBLK] = b
+        sc[SC_NFREEBLK] += 1
+    else:
+        head_pos[L, key] = p
     sc[SC_SIZE0 + L] -= 1
-    e_next[L, e] = sc[SC_FREE0 + L]
-    sc[SC_FREE0 + L] = e
-    sc[SC_NFREE0 + L] += 1
-    return e_state[L, e], e_op[L, e]
+    return state, op
 
 
 @njit(cache=True)
-def _successor(states, parent, op, out, T):
-    out[:] = states[parent]
+def _successor(parent, op, out, T):
+    """``out`` = the packed state ``op`` makes of the packed state ``parent``."""
+    out[:] = parent
     del_ptr, del_idx = T[H.T_DEL_PTR], T[H.T_DEL_IDX]
     add_ptr, add_idx = T[H.T_ADD_PTR], T[H.T_ADD_IDX]
     for j in range(del_ptr[op], del_ptr[op + 1]):
@@ -128,9 +147,10 @@ def _record_event(sc, events, h):
 
 @njit(cache=True)
 def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st_parent,
-                  st_op, st_h, head, tail, e_state, e_op, e_next, sc, events, budget, cand):
+                  head_blk, head_pos, tail_blk, tail_pos, blk, blk_next, sc, events,
+                  budget, cand):
     """Run the lazy search until done, out of room, or ``budget`` expansions; return status."""
-    hcap = head.shape[1]
+    hcap = head_blk.shape[1]
     sc[SC_NEVENTS] = 0
     steps = 0
     if sc[SC_STARTED] == 0:
@@ -140,10 +160,8 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
         s, _ = _find_or_insert(states, 0, table, init_words)
         sc[SC_NSTATES] = 1
         st_parent[s] = -1
-        st_op[s] = -1
         h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
         sc[SC_EVALUATED] += 1
-        st_h[s] = h
         sc[SC_STARTED] = 1
         if h == H.DEAD_END:
             sc[SC_DEAD] += 1
@@ -162,23 +180,21 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
             n = sc[SC_NSTATES]
             if n >= states.shape[0]:
                 return NEED_STATES
-            if 2 * (n + 1) > table.shape[0]:
+            if 4 * (n + 1) > 3 * table.shape[0]:
                 return NEED_TABLE
             L = 0
             if sc[SC_SIZE0] == 0 or (sc[SC_SIZE1] > 0 and sc[SC_PRIO1] < sc[SC_PRIO0]):
                 L = 1
             sc[SC_PRIO0 + L] += 1
-            parent, op = _pop(L, sc, head, tail, e_state, e_op, e_next)
-            _successor(states, parent, op, cand, T)
+            parent, op = _pop(L, sc, head_blk, head_pos, tail_blk, tail_pos, blk, blk_next)
+            _successor(states[parent], op, cand, T)
             s, is_new = _find_or_insert(states, n, table, cand)
             if not is_new:
                 continue
             sc[SC_NSTATES] = n + 1
             st_parent[s] = parent
-            st_op[s] = op
             h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
             sc[SC_EVALUATED] += 1
-            st_h[s] = h
             if h == H.DEAD_END:
                 sc[SC_DEAD] += 1
                 continue
@@ -194,8 +210,8 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
             return SOLVED
         sc[SC_STAMP] += 1
         napp = H.applicable_ops(states[s], T, S, sc[SC_STAMP])
-        cap = e_state.shape[1]
-        if cap - sc[SC_HW0] + sc[SC_NFREE0] < napp or cap - sc[SC_HW1] + sc[SC_NFREE1] < napp:
+        # worst case: both lists open a new tail block and fill napp entries
+        if blk.shape[0] - sc[SC_BLKHW] + sc[SC_NFREEBLK] < 2 * (napp // BLOCK + 2):
             return NEED_ENTRIES
         if sc[SC_BEST_H] < 0 or h < sc[SC_BEST_H]:
             # progress: a new best h boosts the preferred list; the initial state's h is
@@ -214,21 +230,28 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
             for L in range(2):
                 if L == 1 and not pref_flag[o]:
                     break
-                e = sc[SC_FREE0 + L]
-                if e != EMPTY:
-                    sc[SC_FREE0 + L] = e_next[L, e]
-                    sc[SC_NFREE0 + L] -= 1
-                else:
-                    e = sc[SC_HW0 + L]
-                    sc[SC_HW0 + L] = e + 1
-                e_state[L, e] = s
-                e_op[L, e] = o
-                e_next[L, e] = EMPTY
-                if tail[L, h] == EMPTY:
-                    head[L, h] = e
-                else:
-                    e_next[L, tail[L, h]] = e
-                tail[L, h] = e
+                b = tail_blk[L, h]
+                if b == EMPTY or tail_pos[L, h] == BLOCK:
+                    nb = sc[SC_FREEBLK]
+                    if nb != EMPTY:
+                        sc[SC_FREEBLK] = blk_next[nb]
+                        sc[SC_NFREEBLK] -= 1
+                    else:
+                        nb = sc[SC_BLKHW]
+                        sc[SC_BLKHW] = nb + 1
+                    blk_next[nb] = EMPTY
+                    if b == EMPTY:
+                        head_blk[L, h] = nb
+                        head_pos[L, h] = 0
+                    else:
+                        blk_next[b] = nb
+                    tail_blk[L, h] = nb
+                    tail_pos[L, h] = 0
+                    b = nb
+                q = tail_pos[L, h]
+                blk[b, q, 0] = s
+                blk[b, q, 1] = o
+                tail_pos[L, h] = q + 1
                 sc[SC_SIZE0 + L] += 1
                 if h < sc[SC_MIN0 + L]:
                     sc[SC_MIN0 + L] = h
@@ -260,54 +283,62 @@ class _Arrays:
         self.states = np.zeros((cap, nw), dtype=np.uint64)
         self.table = np.full(2 * cap, EMPTY, dtype=np.int32)
         self.st_parent = np.zeros(cap, dtype=np.int32)
-        self.st_op = np.zeros(cap, dtype=np.int32)
-        self.st_h = np.zeros(cap, dtype=np.int32)
         hcap = n_ops + 2
-        self.head = np.full((2, hcap), EMPTY, dtype=np.int32)
-        self.tail = np.full((2, hcap), EMPTY, dtype=np.int32)
-        ecap = max(4096, 2 * n_ops + 2)
-        self.e_state = np.zeros((2, ecap), dtype=np.int32)
-        self.e_op = np.zeros((2, ecap), dtype=np.int32)
-        self.e_next = np.zeros((2, ecap), dtype=np.int32)
+        self.head_blk = np.full((2, hcap), EMPTY, dtype=np.int32)
+        self.head_pos = np.zeros((2, hcap), dtype=np.int32)
+        self.tail_blk = np.full((2, hcap), EMPTY, dtype=np.int32)
+        self.tail_pos = np.zeros((2, hcap), dtype=np.int32)
+        nblk = max(64, 2 * ((n_ops + 2) // BLOCK + 2))
+        self.blk = np.zeros((nblk, BLOCK, 2), dtype=np.int32)
+        self.blk_next = np.zeros(nblk, dtype=np.int32)
         self.cand = np.zeros(nw, dtype=np.uint64)
 
     def nbytes(self) -> int:
         return sum(a.nbytes for a in vars(self).values() if isinstance(a, np.ndarray))
 
+    def open_bytes(self) -> int:
+        return self.blk.nbytes + self.blk_next.nbytes + sum(
+            getattr(self, n).nbytes for n in ("head_blk", "head_pos", "tail_blk", "tail_pos"))
+
+    def registry_bytes(self) -> int:
+        """Bytes of the state registry beyond the packed states themselves."""
+        return self.table.nbytes + self.st_parent.nbytes
+
     def growth_bytes(self, status: int) -> int:
         """Extra bytes the growth answering ``status`` allocates (checked before it does)."""
         if status == NEED_STATES:
-            return sum(getattr(self, n).nbytes for n in ("states", "st_parent", "st_op", "st_h"))
+            return int((GROWTH - 1) * (self.states.nbytes + self.st_parent.nbytes)) + 1
         if status == NEED_TABLE:
             return 2 * self.table.nbytes
         if status == NEED_ENTRIES:
-            return self.e_state.nbytes + self.e_op.nbytes + self.e_next.nbytes
+            return int((GROWTH - 1) * (self.blk.nbytes + self.blk_next.nbytes)) + 1
         if status == NEED_KEYS:
-            return self.head.nbytes + self.tail.nbytes
+            return self.open_bytes() - self.blk.nbytes - self.blk_next.nbytes
         return 0
 
     def grow_states(self) -> None:
-        cap = self.states.shape[0]
-        self.states = np.concatenate([self.states, np.zeros_like(self.states)])
-        for name in ("st_parent", "st_op", "st_h"):
-            a = getattr(self, name)
-            setattr(self, name, np.concatenate([a, np.zeros(cap, dtype=a.dtype)]))
+        extra = max(1, int(self.states.shape[0] * (GROWTH - 1)))
+        self.states = np.concatenate(
+            [self.states, np.zeros((extra, self.states.shape[1]), dtype=self.states.dtype)])
+        self.st_parent = np.concatenate([self.st_parent, np.zeros(extra, dtype=np.int32)])
 
     def grow_table(self, n: int) -> None:
         self.table = np.full(2 * self.table.shape[0], EMPTY, dtype=np.int32)
         rehash(self.states, n, self.table)
 
     def grow_entries(self) -> None:
-        for name in ("e_state", "e_op", "e_next"):
-            a = getattr(self, name)
-            setattr(self, name, np.concatenate([a, np.zeros_like(a)], axis=1))
+        n = self.blk.shape[0]
+        extra = max(1, int(n * (GROWTH - 1)))
+        self.blk = np.concatenate([self.blk, np.zeros((extra, BLOCK, 2), dtype=np.int32)])
+        self.blk_next = np.concatenate([self.blk_next, np.zeros(extra, dtype=np.int32)])
 
     def grow_keys(self, needed: int) -> None:
-        cap = self.head.shape[1]
+        cap = self.head_blk.shape[1]
         new = max(2 * cap, needed + 1)
-        for name in ("head", "tail"):
+        for name, fill in (("head_blk", EMPTY), ("head_pos", 0), ("tail_blk", EMPTY),
+                           ("tail_pos", 0)):
             a = getattr(self, name)
-            b = np.full((2, new), EMPTY, dtype=np.int32)
+            b = np.full((2, new), fill, dtype=np.int32)
             b[:, :cap] = a
             setattr(self, name, b)
 
@@ -319,7 +350,9 @@ def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays, setup_s: float = 0.
                 registered=int(sc[SC_NSTATES]), evaluations=int(sc[SC_EVALUATED]),
                 search_s=search_s,
                 evals_per_s=(sc[SC_EVALUATED] / search_s) if search_s > 0 else 0.0,
-                search_bytes=arrays.nbytes())
+                search_bytes=arrays.nbytes(), open_entries=int(sc[SC_SIZE0] + sc[SC_SIZE1]),
+                open_bytes=arrays.open_bytes(), registry_bytes=arrays.registry_bytes(),
+                state_bytes=arrays.states.nbytes)
 
 
 def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
@@ -338,9 +371,9 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     sc[SC_BEST_H] = -1
     sc[SC_PENDING] = EMPTY
     sc[SC_GOAL_STATE] = -1
+    sc[SC_FREEBLK] = EMPTY
     for L in (0, 1):
-        sc[SC_FREE0 + L] = EMPTY
-        sc[SC_MIN0 + L] = A.head.shape[1]
+        sc[SC_MIN0 + L] = A.head_blk.shape[1]
     events = np.zeros((256, 4), dtype=np.int64)
     init_words = H.pack_state(task.init, task.n_facts)
     limit_bytes = None if memory_limit_mb is None else memory_limit_mb * 2**20
@@ -350,8 +383,8 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     while True:
         c0 = time.perf_counter()
         status = search_kernel(T, S, heap, kind, use_pref, init_words, A.states, A.table,
-                               A.st_parent, A.st_op, A.st_h, A.head, A.tail, A.e_state,
-                               A.e_op, A.e_next, sc, events, budget, A.cand)
+                               A.st_parent, A.head_blk, A.head_pos, A.tail_blk,
+                               A.tail_pos, A.blk, A.blk_next, sc, events, budget, A.cand)
         now = time.perf_counter()
         if progress:
             for k in range(int(sc[SC_NEVENTS])):
@@ -371,8 +404,8 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
             A.grow_entries()
         elif status == NEED_KEYS:
             A.grow_keys(int(sc[SC_PENDING_H]))
-            sc[SC_MIN0] = min(sc[SC_MIN0], A.head.shape[1])
-            sc[SC_MIN1] = min(sc[SC_MIN1], A.head.shape[1])
+            sc[SC_MIN0] = min(sc[SC_MIN0], A.head_blk.shape[1])
+            sc[SC_MIN1] = min(sc[SC_MIN1], A.head_blk.shape[1])
         elif status in (SOLVED, EXHAUSTED):
             break
         if time_limit is not None and now - t_setup > time_limit:
@@ -386,13 +419,29 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     stats = _stats(sc, elapsed, A, setup_s)
     if status == EXHAUSTED:
         return SearchOutcome("unsolvable", [], stats)
-    plan: list[int] = []
-    s = int(sc[SC_GOAL_STATE])
-    while A.st_parent[s] >= 0:
-        plan.append(int(A.st_op[s]))
-        s = int(A.st_parent[s])
-    plan.reverse()
+    path = [int(sc[SC_GOAL_STATE])]
+    while A.st_parent[path[-1]] >= 0:
+        path.append(int(A.st_parent[path[-1]]))
+    path.reverse()
+    plan = [_creating_op(task, T, A.states[a], A.states[b])
+            for a, b in zip(path[:-1], path[1:], strict=True)]
     return SearchOutcome("solved", plan, stats)
+
+
+def _creating_op(task: GroundTask, T: tuple, parent: np.ndarray, child: np.ndarray) -> int:
+    """The first operator, in successor order, that leads from ``parent`` to ``child``
+    (the search keeps no operator per state; this runs for the plan's states only)."""
+    facts = np.unpackbits(parent.view(np.uint8), bitorder="little")[:task.n_facts]
+    pre_rows = np.repeat(np.arange(task.n_ops), np.diff(task.pre_ptr))
+    sat = np.bincount(pre_rows, weights=facts[task.pre_idx], minlength=task.n_ops)
+    app = np.flatnonzero(sat >= np.diff(task.pre_ptr))
+    rank = np.asarray(T[H.T_SUCC_RANK])
+    out = np.empty_like(parent)
+    for o in app[np.argsort(rank[app], kind="stable")]:
+        _successor(parent, int(o), out, T)
+        if np.array_equal(out, child):
+            return int(o)
+    raise AssertionError("no operator leads from a plan state to the next")
 
 
 _WARM = {"done": False, "seconds": 0.0}
