@@ -100,3 +100,36 @@ def test_example_runs_as_a_process(tmp_path):
     assert "(drop " in out.stdout
     assert_plan_valid(tmp_path, domain_text("gripper"), gripper(4, 0),
                       out.stdout.strip().splitlines()[:-1])
+
+
+def test_translate_writes_output_sas_the_search_reads(tmp_path, capsys):
+    """utamp translate: FD's output.sas format; utamp plan --sas plans on it, and the plan
+    is a plan of the PDDL task."""
+    d, p = _files(tmp_path, n=6)
+    sas = tmp_path / "output.sas"
+    assert main(["translate", str(d), str(p), "-o", str(sas)]) == 0
+    assert "variables" in capsys.readouterr().err
+    assert sas.read_text().startswith("begin_version\n3\nend_version\n")
+    assert main(["plan", "--sas", str(sas), "--quiet"]) == 0
+    plan = capsys.readouterr().out.strip().splitlines()[:-1]
+    assert_plan_valid(tmp_path, d, p, plan)
+
+
+def test_encoding_option_picks_the_task_searched(tmp_path, capsys):
+    d, p = _files(tmp_path)
+    for enc in ("fdr", "strips"):
+        assert main(["plan", str(d), str(p), "--encoding", enc, "--json", "--quiet"]) == 0
+        obj = json.loads(capsys.readouterr().out)
+        assert obj["stats"]["encoding"] == enc
+        assert_plan_valid(tmp_path, d, p, obj["plan"])
+
+
+def test_in_process_main_leaves_scipy_importable():
+    """The scipy import hook is for the command's own process only (run())."""
+    assert main(["plan", "--example", "gripper:2", "--quiet"]) == 0
+    import importlib
+    import sys as _sys
+
+    from utamp import cli
+    assert not any(isinstance(f, cli._NoScipy) for f in _sys.meta_path)
+    importlib.import_module("scipy.linalg")

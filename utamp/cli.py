@@ -51,8 +51,8 @@ class _NoScipy:
 
     numba's first compile or cache load probes for BLAS by importing scipy.linalg, which
     costs about 0.3 s of a 0.9 s ``utamp plan``; utamp's kernels use no BLAS, so the plan
-    command tells numba there is none. Library users are not affected: the hook is
-    installed by this command alone, in its own process.
+    and translate commands tell numba there is none. Library users are not affected: the
+    hook is installed by these commands alone, in their own process.
     """
 
     def find_spec(self, name, path=None, target=None):
@@ -61,9 +61,18 @@ class _NoScipy:
         return None
 
 
-def cmd_plan(args) -> int:
-    if "scipy" not in sys.modules:
+_OWN_PROCESS = {"yes": False}  # set by run(): the process is the command's own
+
+
+def _skip_scipy() -> None:
+    if not _OWN_PROCESS["yes"] or "scipy" in sys.modules:
+        return
+    if not any(isinstance(f, _NoScipy) for f in sys.meta_path):
         sys.meta_path.insert(0, _NoScipy())
+
+
+def cmd_plan(args) -> int:
+    _skip_scipy()
     from .search import solve
     from .search.solve import solve_task
     t0 = time.perf_counter()
@@ -129,6 +138,25 @@ def _outcome(res, args) -> str:
     if res.status == "timeout":
         return f"out of time: --time-limit {args.time_limit:g} s reached {done}"
     return f"{res.status}" + (f": {s['reason']}" if "reason" in s else "")
+
+
+def cmd_translate(args) -> int:
+    """Write the finite-domain task as Fast Downward's translator would (output.sas)."""
+    _skip_scipy()
+    from .search.fdr import translate
+    from .search.ground import ground_actions
+    from .search.pddl import load
+    t0 = time.perf_counter()
+    dom, prob = load(Path(args.domain), Path(args.problem))
+    task = translate(dom, ground_actions(dom, prob))
+    _write_atomic(args.output, task.sas_text())
+    st = task.stats
+    print(f"wrote {args.output}: {task.n_vars} variables, {sum(task.ranges)} values, "
+          f"{task.n_ops} operators, {len(task.mutexes)} mutex groups"
+          + (f"; {task.unsolvable}" if task.unsolvable else "")
+          + f" ({st.get('invariants', 0)} invariants; {time.perf_counter() - t0:.3f}s)",
+          file=sys.stderr)
+    return 0
 
 
 def cmd_validate(args) -> int:
@@ -280,6 +308,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print status, plan and statistics "
                                                        "as one JSON object")
     p.set_defaults(func=cmd_plan)
+    tr = sub.add_parser("translate", help="write the finite-domain task as Fast Downward's "
+                        "translator does (output.sas)")
+    tr.add_argument("domain")
+    tr.add_argument("problem")
+    tr.add_argument("-o", "--output", default="output.sas", metavar="FILE")
+    tr.set_defaults(func=cmd_translate)
     v = sub.add_parser("validate", help="check a plan by replaying it on the lifted actions")
     v.add_argument("domain")
     v.add_argument("problem")
@@ -335,5 +369,11 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
-if __name__ == "__main__":
+def run() -> None:
+    """The console script: ``main`` in a process of its own."""
+    _OWN_PROCESS["yes"] = True
     sys.exit(main())
+
+
+if __name__ == "__main__":
+    run()
