@@ -78,7 +78,7 @@ def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
     keys = ("expanded", "evaluated", "evaluations", "generated", "registered",
             "ground_actions", "reachable_actions", "parse_s", "ground_s", "translate_s",
             "search_s", "evals_per_s", "search_bytes", "variables", "facts", "encoding",
-            "encoding_note", "entries")
+            "encoding_note", "open_entries", "open_bytes", "registry_bytes", "state_bytes")
     return dict(status=res.status, wall_s=wall, plan=res.plan,
                 **{k: s.get(k) for k in keys})
 

@@ -290,6 +290,24 @@ def report(data: dict) -> str:
                "{:.1f}×"),
             f"{_f(u.get('evals_per_s'), '{:,.0f}')} / {_f(fd_eps, '{:,.0f}')}",
         ]) + " |")
+    L += ["", "## Per task: the search and the translation", "",
+          "Expansions of utamp on its default encoding (the finite-domain translation), of "
+          "FD, and of utamp on the STRIPS encoding (one run, limit "
+          f"{data.get('strips_limit_s', 60):.0f} s); utamp's time split (in-process, "
+          "seconds) and the translation's share of it.", "",
+          "| task | expanded utamp / FD / strips | variables | parse | ground | translate | "
+          "search | translate share |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        u, f, x = r["utamp"], r["fd"], r.get("strips", {})
+        tot = u.get("wall_s") or 0
+        share = (u.get("translate_s") or 0) / tot if tot else None
+        xs = _f(x.get("expanded"), "{:,}") + ("" if x.get("status") in ("solved", "unsolvable")
+                                              else f" ({x.get('status', '—')})")
+        L.append("| " + " | ".join([
+            r["task"], f"{_f(u.get('expanded'), '{:,}')} / {_f(f.get('expanded'), '{:,}')} / "
+                       f"{xs}",
+            _f(u.get("variables"), "{:,}"), _f(u.get("parse_s")), _f(u.get("ground_s")),
+            _f(u.get("translate_s")), _f(u.get("search_s")), _f(share, "{:.0%}")]) + " |")
     if "geometry" in data:
         g = data["geometry"]
         L += ["", "## Geometry", "",
@@ -331,14 +349,63 @@ def report(data: dict) -> str:
     pp20 = [r for r in slow_pp if r["pyperplan"]["wall_s"] / r["utamp"]["wall_s"] >= 20]
     L.append(f"- ≥ 20× faster than pyperplan where it needs more than 1 s: {len(pp20)} of "
              f"{len(slow_pp)} tasks.")
-    L.append(f"- CLI fixed start-up with a warm numba cache: {_f(st['cli_trivial_wall_s'])} s "
-             "(target < 1 s).")
     diffs = [(r["task"], r["utamp"]["expanded"], r["fd"]["expanded"]) for r in both
              if r["utamp"].get("expanded") is not None and r["fd"].get("expanded")]
-    big = [(t, a, b) for t, a, b in diffs if abs(a - b) > 0.1 * b]
-    L.append(f"- Expansions within 10% of FD's on {len(diffs) - len(big)} of {len(diffs)} "
-             "tasks; the others are discussed in docs/search.md" +
-             (": " + ", ".join(f"{t} ({a:,} vs {b:,})" for t, a, b in big) if big else "") + ".")
+    close = [d for d in diffs if d[1] <= 1.1 * d[2]]
+    worst = max(diffs, key=lambda d: d[1] / d[2], default=None)
+    L.append(f"- Expansions within 10% of FD's or fewer on {len(close)} of {len(diffs)} tasks "
+             f"({100 * len(close) / max(1, len(diffs)):.0f}%; target ≥ 90%)"
+             + ("" if len(close) == len(diffs) else ": not on " + ", ".join(
+                 f"{t} ({a:,} vs {b:,})" for t, a, b in diffs if a > 1.1 * b))
+             + (f". Most above FD's: {worst[0]} at {worst[1] / worst[2]:.2f}× (target ≤ 3×)."
+                if worst else "."))
+    paper = [r for r in both if r["family"] == "paper"]
+    L.append("- The paper's tasks and dinner-midstate, expansions utamp / FD (target ≤ FD's): "
+             + ", ".join(f"{r['task'].split('/')[-1]} {r['utamp']['expanded']:,} / "
+                         f"{r['fd']['expanded']:,}" for r in paper) + ".")
+    L.append("- Planning them in-process against FD's whole process (target ≥ 20×): "
+             + ", ".join(f"{r['task'].split('/')[-1]} "
+                         f"{_ratio(r['fd']['wall_s'], r['utamp']['wall_s']):.1f}×"
+                         for r in paper) + ".")
+    fd_solved = [r for r in rows if r["fd"]["status"] == "solved"
+                 and (r["fd"]["wall_s"] or 0) <= 60]
+    lost = [r["task"] for r in fd_solved if r["utamp"]["status"] != "solved"]
+    L.append(f"- Coverage: of {len(fd_solved)} tasks FD solves within 60 s, utamp solves "
+             f"{len(fd_solved) - len(lost)} (VAL-valid)" + (": not " + ", ".join(lost)
+                                                            if lost else "") + ".")
+    slower = [r["task"] for r in both if r["utamp"]["wall_s"] >= r["fd"]["wall_s"]]
+    L.append(f"- In-process faster than FD's whole process on {len(both) - len(slower)} of "
+             f"{len(both)} (target: all)" + (": not " + ", ".join(slower) if slower else "")
+             + f"; geometric mean {_f(g_in, '{:.1f}×')} (target ≥ 5×).")
+    ipc = [r for r in both if r["family"].startswith("ipc")]
+    if ipc:
+        g_ipc = _gmean([_ratio(r["fd"]["wall_s"], r["utamp"]["wall_s"]) for r in ipc])
+        g_ipc_cli = _gmean([_ratio(r["fd"]["wall_s"], r["utamp_cli"]["wall_s"]) for r in ipc])
+        L.append(f"- On the {len(ipc)} IPC tasks ({len({r['family'] for r in ipc})} domains) "
+                 f"alone: geometric mean FD ÷ utamp {_f(g_ipc, '{:.1f}×')}, FD ÷ CLI "
+                 f"{_f(g_ipc_cli, '{:.1f}×')}.")
+    tamp = [r for r in both
+            if r["family"] in ("utamp", "paper") and r["utamp"].get("wall_s")]
+    L.append("- Translation's share of utamp's time on the U-TAMP tasks (target ≤ 25%): "
+             + ", ".join(f"{r['task'].split('/')[-1]} "
+                         f"{(r['utamp'].get('translate_s') or 0) / r['utamp']['wall_s']:.0%}"
+                         for r in tamp) + ".")
+    sup = next((r for r in rows if r["task"].endswith("/support")), None)
+    if sup:
+        L.append(f"- support.pddl whole in-process: {_f(sup['utamp']['wall_s'])} s "
+                 "(target ≤ 1 s).")
+    L.append(f"- `utamp plan` on a trivial task, whole process, warm cache: "
+             f"{_f(st['cli_trivial_wall_s'])} s (target ≤ 0.5 s).")
+    big = max((r for r in rows if r.get("strips", {}).get("open_entries")),
+              key=lambda r: r["strips"]["open_entries"], default=None)
+    if big:
+        x = big["strips"]
+        L.append(f"- Memory on the largest search ({big['task']}, STRIPS, "
+                 f"{x['open_entries']:,} open entries, {x['registered']:,} states): "
+                 f"{x['open_bytes'] / x['open_entries']:.1f} B per open-list entry, "
+                 f"{x['registry_bytes'] / x['registered']:.1f} B per state beyond its packed "
+                 f"words (target ≤ 12 each), {x['search_bytes'] / x['generated']:.1f} B per "
+                 "generated entry in all.")
     return "\n".join(L) + "\n"
 
 

@@ -73,8 +73,9 @@ def instantiate(invariants: list[Invariant], g: Grounding) -> list[list[int]]:
 
 
 def sort_groups(groups: list[list[int]], rank: np.ndarray) -> list[list[int]]:
-    srt = [sorted(grp, key=rank.__getitem__) for grp in groups]
-    return sorted(srt, key=lambda grp: [rank[f] for f in grp])
+    r = rank.tolist()
+    srt = [grp if len(grp) == 1 else sorted(grp, key=r.__getitem__) for grp in groups]
+    return sorted(srt, key=lambda grp: [r[f] for f in grp])
 
 
 def choose(groups: list[list[int]], n_facts: int, negative_in_goal: set[int],

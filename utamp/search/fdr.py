@@ -225,7 +225,10 @@ def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
         var_of[grp] = v
         val_of[grp] = np.arange(len(grp))
     rng = np.array([len(grp) + 1 for grp in chosen], dtype=np.int64)
-    names = [_fd_names(grp, g) for grp in chosen]
+    atoms = _fd_atoms(g)
+    names = [[f"Atom {atoms[f]}" for f in grp] + [f"NegatedAtom {atoms[grp[0]]}"
+                                                  if len(grp) == 1 else NONE]
+             for grp in chosen]
 
     init = rng - 1
     ini = np.flatnonzero(g.init)
@@ -257,13 +260,11 @@ def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
     return task
 
 
-def _fd_names(grp: list[int], g: Grounding) -> list[str]:
-    def atom(f: int) -> str:
-        args = ", ".join(g.objects[a] for a in g.fact_args[f] if a >= 0)
-        return f"{g.fluent_preds[g.fact_pred[f]]}({args})"
-    vals = [f"Atom {atom(f)}" for f in grp]
-    vals.append(f"NegatedAtom {atom(grp[0])}" if len(grp) == 1 else NONE)
-    return vals
+def _fd_atoms(g: Grounding) -> list[str]:
+    """Every fact as FD prints an atom: ``pred(a, b)``."""
+    objs, preds = g.objects, g.fluent_preds
+    return [f"{preds[p]}({', '.join(objs[a] for a in row if a >= 0)})"
+            for p, row in zip(g.fact_pred.tolist(), g.fact_args.tolist(), strict=True)]
 
 
 def _trivial(base: dict, why: str, stats: dict) -> FDRTask:

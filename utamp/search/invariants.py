@@ -247,7 +247,9 @@ class InvariantFinder:
         for lit in (*act.pre, _Lit(add.pred, add.args, True)):
             produced.setdefault(lit.pred, []).append(lit)
         add_cover = part.cover(add.args)
-        rep = _classes(add_cover) or {}
+        # each invariant parameter meets one argument: its class is that argument's
+        rep: dict[Term, Term] = {a: a for _, a in add_cover}
+        rep.update(add_cover)
         # the balance must hold for every binding: no parameter may be fixed to an object,
         # and no two be made equal, beyond what covering the add effect already implies
         params = _System()
