@@ -49,55 +49,110 @@ def relaxation_adds(task: GroundTask) -> tuple[np.ndarray, np.ndarray]:
     unit costs this is the simplification Fast Downward applies before computing h_add and
     h_FF; it never changes h_add, only which supporter wins a tie.
     """
-    from .relations import joint_keys, lookup
-    nf = task.n_facts
-    pre_ptr, pre_idx = task.pre_ptr, task.pre_idx
-    npre = np.diff(pre_ptr)
-    width = int(npre.max()) if len(npre) else 0
-    pre_rows = np.full((task.n_ops, width), -1, dtype=np.int64)
-    if width:
-        rows = np.repeat(np.arange(task.n_ops), npre)
-        pre_rows[rows, np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1], npre)] = pre_idx
-    radix = nf + 1
-    (pre_key,) = joint_keys([pre_rows + 1], radix)  # equal precondition sets, equal keys
-    _, preset = np.unique(pre_key, return_inverse=True)
+    keep = _undominated(task.pre_ptr.astype(np.int64), task.pre_idx.astype(np.int64),
+                        task.add_ptr.astype(np.int64), task.add_idx.astype(np.int64),
+                        MAX_SUBSET_PRECONDITIONS)
     u_op = np.repeat(np.arange(task.n_ops), np.diff(task.add_ptr))
-    u_eff = task.add_idx.astype(np.int64)
-    u_key = preset[u_op].astype(np.int64) * radix + u_eff
-    keep = np.zeros(len(u_op), dtype=bool)
-    keep[np.unique(u_key, return_index=True)[1]] = True  # the first of each exact key
-    # strict subsets of small precondition sets
-    small = np.flatnonzero(npre <= MAX_SUBSET_PRECONDITIONS)
-    if len(small):
-        k = MAX_SUBSET_PRECONDITIONS
-        table = pre_rows[small][:, :k] if width >= k else np.pad(
-            pre_rows[small], ((0, 0), (0, k - width)), constant_values=-1)
-        table_ids = preset[small]
-        order = np.lexsort(table.T[::-1])
-        table, table_ids = table[order], table_ids[order]
-        first = np.ones(len(table), dtype=bool)
-        first[1:] = (table[1:] != table[:-1]).any(axis=1)
-        table, table_ids = table[first], table_ids[first]
-        known = np.unique(u_key)
-        cand = np.flatnonzero(keep & (npre[u_op] <= k))
-        dominated = np.zeros(len(u_op), dtype=bool)
-        for m in range(2 ** k - 1):  # every strict subset, as a bit mask over positions
-            bits = [i for i in range(k) if m >> i & 1]
-            c = cand[npre[u_op[cand]] > (max(bits) if bits else -1)]
-            c = c[(1 << npre[u_op[c]]) - 1 != m]  # the full set is not a strict subset
-            if not len(c):
-                continue
-            sub = np.full((len(c), k), -1, dtype=np.int64)
-            sub[:, : len(bits)] = pre_rows[u_op[c]][:, bits]
-            pos = lookup(sub + 1, table + 1, radix)
-            hit = pos >= 0
-            keys = table_ids[pos[hit]].astype(np.int64) * radix + u_eff[c[hit]]
-            dominated[c[hit][np.isin(keys, known)]] = True
-        keep &= ~dominated
     counts = np.bincount(u_op[keep], minlength=task.n_ops)
     ptr = np.zeros(task.n_ops + 1, dtype=np.int32)
     np.cumsum(counts, out=ptr[1:])
     return ptr, task.add_idx[keep]
+
+
+@njit(cache=True)
+def _key_hash(pre_idx, lo, hi, mask_bits, eff):
+    """Hash of (the preconditions pre_idx[lo:hi] selected by ``mask_bits``, eff)."""
+    h = np.uint64(0xCBF29CE484222325)
+    for i in range(hi - lo):
+        if mask_bits >> i & 1:
+            h ^= np.uint64(pre_idx[lo + i] + 1)
+            h *= np.uint64(0x100000001B3)
+    h ^= np.uint64(eff + 7)
+    h *= np.uint64(0x100000001B3)
+    h ^= h >> np.uint64(31)
+    return h
+
+
+@njit(cache=True)
+def _undominated(pre_ptr, pre_idx, add_ptr, add_idx, kmax):
+    """Per unary operator (an add effect with its operator's preconditions): False when an
+    earlier one has the same effect and preconditions, or when any one has the same effect
+    and a strict subset of them (looked for when there are at most ``kmax``)."""
+    n_ops = pre_ptr.shape[0] - 1
+    nu = add_idx.shape[0]
+    u_op = np.empty(nu, np.int64)
+    for o in range(n_ops):
+        for j in range(add_ptr[o], add_ptr[o + 1]):
+            u_op[j] = o
+    size = 1
+    while size < 2 * nu + 2:
+        size *= 2
+    table = np.full(size, -1, np.int64)
+    mask = np.uint64(size - 1)
+    keep = np.ones(nu, np.bool_)
+    full = np.int64(-1)
+    # exact keys: the first unary operator of each (preconditions, effect) stays
+    for u in range(nu):
+        o = u_op[u]
+        lo, hi = pre_ptr[o], pre_ptr[o + 1]
+        slot = np.int64(_key_hash(pre_idx, lo, hi, full, add_idx[u]) & mask)
+        while True:
+            v = table[slot]
+            if v < 0:
+                table[slot] = u
+                break
+            if add_idx[v] == add_idx[u] and _same_pre(pre_ptr, pre_idx, u_op[v], o):
+                keep[u] = False
+                break
+            slot = (slot + 1) & np.int64(mask)
+    # strict subsets of small precondition sets
+    for u in range(nu):
+        if not keep[u]:
+            continue
+        o = u_op[u]
+        lo, hi = pre_ptr[o], pre_ptr[o + 1]
+        k = hi - lo
+        if k > kmax or k == 0:
+            continue
+        for m in range((1 << k) - 1):
+            slot = np.int64(_key_hash(pre_idx, lo, hi, m, add_idx[u]) & mask)
+            found = False
+            while True:
+                v = table[slot]
+                if v < 0:
+                    break
+                if add_idx[v] == add_idx[u] and _is_subset_pick(pre_ptr, pre_idx, u_op[v],
+                                                                 lo, hi, m):
+                    found = True
+                    break
+                slot = (slot + 1) & np.int64(mask)
+            if found:
+                keep[u] = False
+                break
+    return keep
+
+
+@njit(cache=True, inline="always")
+def _same_pre(pre_ptr, pre_idx, a, b):
+    if pre_ptr[a + 1] - pre_ptr[a] != pre_ptr[b + 1] - pre_ptr[b]:
+        return False
+    for i in range(pre_ptr[a + 1] - pre_ptr[a]):
+        if pre_idx[pre_ptr[a] + i] != pre_idx[pre_ptr[b] + i]:
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _is_subset_pick(pre_ptr, pre_idx, a, lo, hi, m):
+    """Are operator ``a``'s preconditions exactly pre_idx[lo:hi] picked by the bits ``m``?"""
+    j = pre_ptr[a]
+    end = pre_ptr[a + 1]
+    for i in range(hi - lo):
+        if m >> i & 1:
+            if j >= end or pre_idx[j] != pre_idx[lo + i]:
+                return False
+            j += 1
+    return j == end
 
 
 def make_kernel_task(task: GroundTask) -> tuple:

@@ -126,6 +126,8 @@ class _Action:
     pre: tuple[_Lit, ...]        # with "=" literals and the inequalities bindings imply
     adds: tuple[_Lit, ...]
     dels: tuple[_Lit, ...]
+    pre_system: _System          # what the preconditions alone require (shared, read only)
+    pos_args: dict               # predicate -> argument tuples of positive preconditions
 
 
 def _conjunction_sat(system: _System, lits) -> None:
@@ -164,9 +166,15 @@ class InvariantFinder:
             pre = [_Lit(lit.atom.pred, lit.atom.args, lit.negated) for lit in act.pre]
             pre += [_Lit("=", (act.params[i], act.params[j]), True)
                     for i, j in never_equal.get(k, ())]
+            base = _System()
+            _conjunction_sat(base, pre)
+            pos_args: dict[str, set] = {}
+            for lit in pre:
+                if not lit.negated and lit.pred != "=":
+                    pos_args.setdefault(lit.pred, set()).add(lit.args)
             a = _Action(act.params, tuple(pre),
                         tuple(_Lit(x.pred, x.args, False) for x in act.add),
-                        tuple(_Lit(x.pred, x.args, True) for x in act.delete))
+                        tuple(_Lit(x.pred, x.args, True) for x in act.delete), base, pos_args)
             self.actions.append(a)
             for lit in a.adds:
                 lst = self.threats.setdefault(lit.pred, [])
@@ -221,12 +229,17 @@ class InvariantFinder:
     def _too_heavy(self, inv: Invariant, act: _Action) -> bool:
         adds = [(e, p) for e in act.adds if (p := _part_of(inv, e.pred)) is not None]
         for (e1, p1), (e2, p2) in itertools.combinations(adds, 2):
+            # the preconditions, and both atoms false before (each differs from every
+            # positive precondition of its predicate): _conjunction_sat of all of them
             s = _System()
+            s.extend(act.pre_system)
             _differ(s, e1, e2)
             s.dnfs.append([p1.cover(e1.args)])
             s.dnfs.append([p2.cover(e2.args)])
-            _conjunction_sat(s, [*act.pre, _Lit(e1.pred, e1.args, True),
-                                 _Lit(e2.pred, e2.args, True)])
+            for e in {e1.args: e1, e2.args: e2}.values() if e1.pred == e2.pred else (e1, e2):
+                for pa in act.pos_args.get(e.pred, ()):
+                    if pa:
+                        s.ineqs.append(list(zip(e.args, pa, strict=True)))
             if s.solvable():
                 return True
         return False
@@ -260,14 +273,23 @@ class InvariantFinder:
         for a, b in itertools.combinations(act.params, 2):
             if rep.get(a, a) != rep.get(b, b):
                 params.ineqs.append([(a, b)])
+        param_set = set(act.params)
+        add_arg = dict(add_cover)
         for d in dels:
+            del_cover = _part_of(inv, d.pred).cover(d.args)
+            # both covers make parameter k equal to their argument: two different action
+            # parameters (kept apart by ``params``) or two objects cannot both be it
+            if any(a != b and ((a in param_set and b in param_set)
+                               or (_is_const(a) and _is_const(b)))
+                   for k, b in del_cover for a in (add_arg[k],)):
+                continue
             options = [list(zip(d.args, m.args, strict=True))
                        for m in produced.get(d.pred, ()) if not m.negated]
             if not options:
                 continue  # the deleted atom is not known to hold: no guaranteed balance
             s = _System()
             s.dnfs.append([add_cover])
-            s.dnfs.append([_part_of(inv, d.pred).cover(d.args)])
+            s.dnfs.append([del_cover])
             s.dnfs.append(options)
             _differ(s, add, d)
             s.extend(params)
