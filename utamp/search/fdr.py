@@ -287,64 +287,9 @@ def _dedupe_cols(m: np.ndarray) -> np.ndarray:
     return np.where(dup | (s < 0), -1, s)
 
 
-def _translate_ops(g: Grounding, var_of, val_of, rng, mgroups):
-    """All operators: (prv_ptr, prv, eff_ptr, eff, op_row), ordered as FD orders them."""
-    n = g.op_schema.shape[0]
-    P = _dedupe_cols(g.pre.astype(np.int64))
-    NEG = g.neg.astype(np.int64) if g.neg.size else np.zeros((n, 0), np.int64)
-    A = g.add.astype(np.int64)
-    D = g.dele.astype(np.int64)
-    ok = np.ones(n, dtype=bool)
-
-    # -- mutex groups: two different precondition atoms of one group, or p and (not p)
-    m_rows, m_ids = [], []
-    for mid, grp in enumerate(mgroups):
-        if len(grp) > 1:
-            m_rows.extend(grp)
-            m_ids.extend([mid] * len(grp))
-    if m_rows and P.size:
-        f2m_ptr, f2m = _csr(np.array(m_rows), np.array(m_ids), len(var_of))
-        rows, cols = np.nonzero(P >= 0)
-        f = P[rows, cols]
-        cnt = np.diff(f2m_ptr)[f]
-        er = np.repeat(rows, cnt)
-        starts = np.repeat(f2m_ptr[f].astype(np.int64), cnt)
-        off = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
-        em = f2m[starts + off].astype(np.int64)
-        key = np.sort(er * (len(mgroups) + 1) + em)
-        dup = key[1:][key[1:] == key[:-1]] // (len(mgroups) + 1)
-        ok[dup] = False
-    if NEG.size and P.size:
-        both = ((NEG[:, :, None] == P[:, None, :]) & (NEG[:, :, None] >= 0)).any(axis=(1, 2))
-        ok &= ~both
-
-    pv = np.where(P >= 0, var_of[np.maximum(P, 0)], -1)
-    pval = np.where(P >= 0, val_of[np.maximum(P, 0)], -1)
-    # -- negative conditions
-    nvar = np.where(NEG >= 0, var_of[np.maximum(NEG, 0)], -1)
-    nval = np.where(NEG >= 0, val_of[np.maximum(NEG, 0)], -1)
-    if NEG.size and P.size:
-        satisfied = ((nvar[:, :, None] == pv[:, None, :]) & (nvar[:, :, None] >= 0)).any(2)
-    else:
-        satisfied = np.zeros(NEG.shape, dtype=bool)
-    open_neg = (nvar >= 0) & ~satisfied
-    binary = open_neg & (rng[np.maximum(nvar, 0)] == 2)
-    multi_rows = (open_neg & ~binary).any(axis=1) & ok
-    cv = np.concatenate([pv, np.where(binary, nvar, -1)], axis=1)
-    cval = np.concatenate([pval, np.where(binary, 1 - nval, -1)], axis=1)
-    cv = np.where(cv >= 0, cv, -1)
-
-    fast = ok & ~multi_rows
-    parts = [_ops_from_conditions(np.flatnonzero(fast), cv, cval, A, D, var_of, val_of, rng)]
-    for r in np.flatnonzero(multi_rows):
-        parts.append(_multiplied_out(int(r), pv, pval, nvar, nval, open_neg, A, D, var_of,
-                                     val_of, rng))
-    return _merge_in_fd_order(g, parts)
-
-
 def _translate_ops_fast(g: Grounding, var_of, val_of, rng, mgroups):
-    """As :func:`_translate_ops`, one kernel pass per ground action; only actions to be
-    multiplied out take the numpy path."""
+    """All operators, ordered as FD orders them: (prv_ptr, prv, eff_ptr, eff, op_row). One
+    kernel pass per ground action; only actions to be multiplied out take the numpy path."""
     from . import fdr_kernels as K
     n = g.op_schema.shape[0]
     i64 = np.int64
@@ -538,17 +483,6 @@ def _take_ops(pptr, prv, eptr, eff, op_row, order):
 
 
 # ------------------------------------------------------------------------- simplification
-
-
-def _conditions(t: FDRTask):
-    """Per operator (row ids, var, val) of prevail plus effect preconditions, deduplicated."""
-    prow = csr_rows(t.prv_ptr)
-    erow = csr_rows(t.eff_ptr)
-    hp = t.eff[:, 1] >= 0
-    rows = np.concatenate([prow, erow[hp]]).astype(np.int64)
-    var = np.concatenate([t.prv[:, 0], t.eff[hp, 0]])
-    val = np.concatenate([t.prv[:, 1], t.eff[hp, 1]])
-    return rows, var, val
 
 
 def _simplify(t: FDRTask) -> FDRTask:
@@ -808,14 +742,6 @@ def _reorder(t: FDRTask) -> FDRTask:
                               operators_unneeded=t.n_ops - len(live)))
 
 
-def fdr_task(domain: Domain, g: Grounding, **kw) -> GroundTask:
-    """The search's flat task on the finite-domain encoding."""
-    return translate(domain, g, **kw).ground_task()
-
-
-__all__ = ["FDRTask", "translate", "fdr_task", "NONE"]
-
-
 _WARM = {"done": False}
 _TINY_DOMAIN = """(define (domain warm) (:requirements :strips :negative-preconditions)
   (:predicates (at ?x ?y) (free ?y) (p))
@@ -838,3 +764,6 @@ def warm_up() -> float:
     translate(dom, ground_actions(dom, parse_problem(_TINY_PROBLEM, dom))).ground_task()
     _WARM["done"] = True
     return time.perf_counter() - t0
+
+
+__all__ = ["FDRTask", "translate", "warm_up", "NONE"]
