@@ -130,15 +130,90 @@ class _ActionGrounder:
         return binds
 
 
+class _Propositional:
+    """The actions without parameters, all at once: each names fixed atoms, so a round is a
+    count of reached preconditions per action (some domains have 10^4 such actions, which
+    one join each per round made slow). Atoms get ids in ``atoms`` (predicate, row)."""
+
+    def __init__(self, grounders: list[_ActionGrounder]):
+        self.grounders = grounders
+        self.index: dict[tuple, int] = {}
+        self.atoms: list[tuple[str, tuple[int, ...]]] = []
+
+        def ids(lits) -> list[int]:
+            out = []
+            for pred, args in lits:
+                key = (pred, tuple(a.const for a in args))
+                if key not in self.index:
+                    self.index[key] = len(self.atoms)
+                    self.atoms.append(key)
+                out.append(self.index[key])
+            return out
+
+        self.pos = [ids(g.pos) for g in grounders]
+        self.neg_static = [ids(g.neg_static) for g in grounders]
+        self.neg_fluent = [ids(g.neg_fluent) for g in grounders]
+        self.add = [ids(g.add) for g in grounders]
+        self.delete = [ids(g.delete) for g in grounders]
+        self.eq_ok = np.array([all((a.const == b.const) != neg for (a, b), neg in g.eq)
+                               for g in grounders], dtype=bool)
+        self.by_pred: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        for pred in dict.fromkeys(p for p, _ in self.atoms):
+            sel = [i for i, (q, _) in enumerate(self.atoms) if q == pred]
+            rows = np.array([self.atoms[i][1] for i in sel], dtype=np.int32)
+            self.by_pred[pred] = (np.array(sel, dtype=np.int64),
+                                  rows.reshape(len(sel), -1))
+        n = len(grounders)
+        self.pre_rows = np.repeat(np.arange(n), [len(x) for x in self.pos])
+        self.pre_idx = np.array([i for x in self.pos for i in x], dtype=np.int64)
+        self.npre = np.array([len(x) for x in self.pos], dtype=np.int64)
+        self.static_rows = np.repeat(np.arange(n), [len(x) for x in self.neg_static])
+        self.static_idx = np.array([i for x in self.neg_static for i in x], dtype=np.int64)
+        self.applicable = np.zeros(n, dtype=bool)
+
+    def reached(self, rel: dict[str, np.ndarray], radix: int) -> np.ndarray:
+        out = np.zeros(len(self.atoms), dtype=bool)
+        for pred, (sel, rows) in self.by_pred.items():
+            out[sel] = member(rows, rel[pred], radix)
+        return out
+
+    def step(self, rel: dict[str, np.ndarray], radix: int) -> bool:
+        """Apply every applicable action's adds to ``rel``; whether an atom was new."""
+        r = self.reached(rel, radix)
+        n = len(self.grounders)
+        sat = np.bincount(self.pre_rows, weights=r[self.pre_idx], minlength=n)
+        blocked = np.bincount(self.static_rows, weights=r[self.static_idx], minlength=n) > 0
+        self.applicable = (sat >= self.npre) & ~blocked & self.eq_ok
+        new = np.zeros(len(self.atoms), dtype=bool)
+        for k in np.flatnonzero(self.applicable):
+            new[self.add[k]] = True
+        new &= ~r
+        changed = False
+        for pred, (sel, rows) in self.by_pred.items():
+            m = new[sel]
+            if m.any():
+                rel[pred] = unique_rows(np.concatenate([rel[pred], rows[m]]), radix)
+                changed = True
+        return changed
+
+
 def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarray],
-                      radix: int) -> tuple[list[np.ndarray], int]:
+                      radix: int) -> tuple[list[np.ndarray], int, _Propositional | None]:
     """Grow the reachable atoms until no action adds a new one; return the last bindings."""
+    flat = [g for g in grounders if not g.action.params]
+    prop = _Propositional(flat) if len(flat) > 1 else None
     rounds = 0
     while True:
         rounds += 1
-        changed = False
+        changed = prop.step(rel, radix) if prop is not None else False
         all_binds = []
+        k = 0
         for g in grounders:
+            if prop is not None and not g.action.params:
+                binds = np.zeros((int(prop.applicable[k]), 0), dtype=np.int32)
+                k += 1
+                all_binds.append(binds)
+                continue
             binds = g.bindings(rel, radix)
             all_binds.append(binds)
             for pred, args in g.add:
@@ -150,8 +225,8 @@ def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarra
                 if merged.shape[0] != old.shape[0]:
                     rel[pred] = merged
                     changed = True
-        if not changed:
-            return all_binds, rounds
+        if not changed:  # nothing new since prop.step: its applicable actions are final
+            return all_binds, rounds, prop
 
 
 def _reachable_ops(task_pre: tuple[np.ndarray, np.ndarray],
@@ -230,7 +305,7 @@ def ground_actions(domain: Domain, problem: Problem) -> Grounding:
         rel[pred] = unique_rows(np.array(rows, dtype=np.int32).reshape(len(rows), arity), radix)
     init_rel = {p: r.copy() for p, r in rel.items()}
     grounders = [_ActionGrounder(a, oid, obj_types, fluent) for a in domain.actions]
-    all_binds, rounds = _relaxed_fixpoint(grounders, rel, radix)
+    all_binds, rounds, prop = _relaxed_fixpoint(grounders, rel, radix)
     n_reached = int(sum(b.shape[0] for b in all_binds))
     t1 = time.perf_counter()
 
@@ -254,9 +329,24 @@ def ground_actions(domain: Domain, problem: Problem) -> Grounding:
 
     pre_m, neg_m, add_m, del_m, schema, args = [], [], [], [], [], []
     max_ar = max((len(a.params) for a in domain.actions), default=0)
+    if prop is not None:  # fact ids of the propositional actions' atoms, all at once
+        fid = np.full(len(prop.atoms), -1, dtype=np.int64)
+        for pred, (sel, rows) in prop.by_pred.items():
+            if pred in base:
+                fid[sel] = ids(pred, rows)
+        k_of = {id(g): k for k, g in enumerate(prop.grounders)}
     for si, (g, binds) in enumerate(zip(grounders, all_binds, strict=True)):
         r = binds.shape[0]
         if r == 0:
+            continue
+        if prop is not None and id(g) in k_of:
+            k = k_of[id(g)]
+            pos = [i for (pd, _), i in zip(g.pos, prop.pos[k], strict=True) if pd in fluent]
+            for out, lst in ((pre_m, pos), (neg_m, prop.neg_fluent[k]), (add_m, prop.add[k]),
+                             (del_m, prop.delete[k])):
+                out.append(fid[np.array(lst, dtype=np.int64)][None, :])
+            schema.append(np.full(1, si, dtype=np.int32))
+            args.append(np.full((1, max_ar), -1, dtype=np.int32))
             continue
 
         def mat(lits, r=r, binds=binds):

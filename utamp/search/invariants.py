@@ -49,11 +49,16 @@ class Part:
 Invariant = frozenset  # of Part, at most one per predicate
 
 
+_PARTS: dict[Invariant, dict[str, Part]] = {}
+
+
 def _part_of(inv: Invariant, pred: str) -> Part | None:
-    for part in inv:
-        if part.pred == pred:
-            return part
-    return None
+    by_pred = _PARTS.get(inv)
+    if by_pred is None:
+        if len(_PARTS) > 4096:
+            _PARTS.clear()
+        by_pred = _PARTS[inv] = {part.pred: part for part in inv}
+    return by_pred.get(pred)
 
 
 def _is_const(t: Term) -> bool:
@@ -120,14 +125,36 @@ class _Lit:
     negated: bool
 
 
-@dataclass(frozen=True)
 class _Action:
-    params: tuple[str, ...]
-    pre: tuple[_Lit, ...]        # with "=" literals and the inequalities bindings imply
-    adds: tuple[_Lit, ...]
-    dels: tuple[_Lit, ...]
-    pre_system: _System          # what the preconditions alone require (shared, read only)
-    pos_args: dict               # predicate -> argument tuples of positive preconditions
+    """A lifted action as the checks read it; what its preconditions alone require is
+    worked out on first use (few actions ever need it)."""
+
+    __slots__ = ("params", "pre", "adds", "dels", "_pre_system", "_pos_args")
+
+    def __init__(self, params, pre, adds, dels):
+        self.params: tuple[str, ...] = params
+        self.pre: tuple[_Lit, ...] = pre   # with "=" and the inequalities bindings imply
+        self.adds: tuple[_Lit, ...] = adds
+        self.dels: tuple[_Lit, ...] = dels
+        self._pre_system: _System | None = None
+        self._pos_args: dict | None = None
+
+    @property
+    def pre_system(self) -> _System:
+        if self._pre_system is None:
+            self._pre_system = _System()
+            _conjunction_sat(self._pre_system, self.pre)
+        return self._pre_system
+
+    @property
+    def pos_args(self) -> dict:
+        """Predicate -> argument tuples of the positive preconditions."""
+        if self._pos_args is None:
+            self._pos_args = {}
+            for lit in self.pre:
+                if not lit.negated and lit.pred != "=":
+                    self._pos_args.setdefault(lit.pred, set()).add(lit.args)
+        return self._pos_args
 
 
 def _conjunction_sat(system: _System, lits) -> None:
@@ -166,15 +193,9 @@ class InvariantFinder:
             pre = [_Lit(lit.atom.pred, lit.atom.args, lit.negated) for lit in act.pre]
             pre += [_Lit("=", (act.params[i], act.params[j]), True)
                     for i, j in never_equal.get(k, ())]
-            base = _System()
-            _conjunction_sat(base, pre)
-            pos_args: dict[str, set] = {}
-            for lit in pre:
-                if not lit.negated and lit.pred != "=":
-                    pos_args.setdefault(lit.pred, set()).add(lit.args)
             a = _Action(act.params, tuple(pre),
                         tuple(_Lit(x.pred, x.args, False) for x in act.add),
-                        tuple(_Lit(x.pred, x.args, True) for x in act.delete), base, pos_args)
+                        tuple(_Lit(x.pred, x.args, True) for x in act.delete))
             self.actions.append(a)
             for lit in a.adds:
                 lst = self.threats.setdefault(lit.pred, [])
@@ -255,27 +276,19 @@ class InvariantFinder:
 
     def _balanced(self, inv: Invariant, act: _Action, add: _Lit, part: Part,
                   dels: list[_Lit]) -> bool:
-        # what holds whenever the action applies and really adds ``add``
-        produced: dict[str, list[_Lit]] = {}
-        for lit in (*act.pre, _Lit(add.pred, add.args, True)):
-            produced.setdefault(lit.pred, []).append(lit)
+        # a delete is sure to happen when its atom is one the preconditions require (only
+        # positive preconditions can say so: act.pos_args)
         add_cover = part.cover(add.args)
         # each invariant parameter meets one argument: its class is that argument's
         rep: dict[Term, Term] = {a: a for _, a in add_cover}
         rep.update(add_cover)
-        # the balance must hold for every binding: no parameter may be fixed to an object,
-        # and no two be made equal, beyond what covering the add effect already implies
-        params = _System()
-        for p in act.params:
-            r = rep.get(p, p)
-            if not _is_const(r):
-                params.not_const.append(p)
-        for a, b in itertools.combinations(act.params, 2):
-            if rep.get(a, a) != rep.get(b, b):
-                params.ineqs.append([(a, b)])
+        params: _System | None = None
         param_set = set(act.params)
         add_arg = dict(add_cover)
         for d in dels:
+            options = [list(zip(d.args, m, strict=True)) for m in act.pos_args.get(d.pred, ())]
+            if not options:
+                continue  # the deleted atom is not known to hold: no guaranteed balance
             del_cover = _part_of(inv, d.pred).cover(d.args)
             # both covers make parameter k equal to their argument: two different action
             # parameters (kept apart by ``params``) or two objects cannot both be it
@@ -283,10 +296,16 @@ class InvariantFinder:
                                or (_is_const(a) and _is_const(b)))
                    for k, b in del_cover for a in (add_arg[k],)):
                 continue
-            options = [list(zip(d.args, m.args, strict=True))
-                       for m in produced.get(d.pred, ()) if not m.negated]
-            if not options:
-                continue  # the deleted atom is not known to hold: no guaranteed balance
+            if params is None:
+                # the balance must hold for every binding: no parameter may be fixed to an
+                # object, and no two be made equal, beyond what covering the add implies
+                params = _System()
+                for p in act.params:
+                    if not _is_const(rep.get(p, p)):
+                        params.not_const.append(p)
+                for a, b in itertools.combinations(act.params, 2):
+                    if rep.get(a, a) != rep.get(b, b):
+                        params.ineqs.append([(a, b)])
             s = _System()
             s.dnfs.append([add_cover])
             s.dnfs.append([del_cover])

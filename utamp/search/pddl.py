@@ -414,10 +414,12 @@ def parse_domain(source: str | Path) -> Domain:
         constants[sym.text] = frozenset().union(*(supertypes[t] for t in ts))
     flags: dict = {}
     actions: list[Action] = []
+    seen: set[str] = set()
     for node in action_nodes:
         act = _parse_action(ctx, node, supertypes, constants, predicates, requirements, flags)
-        if any(a.name == act.name for a in actions):
+        if act.name in seen:
             raise ctx.err(node, f"duplicate action {act.name!r}")
+        seen.add(act.name)
         actions.append(act)
     return Domain(name, requirements, supertypes, constants, predicates, tuple(actions), path)
 
