@@ -49,16 +49,9 @@ class Part:
 Invariant = frozenset  # of Part, at most one per predicate
 
 
-_PARTS: dict[Invariant, dict[str, Part]] = {}
-
-
-def _part_of(inv: Invariant, pred: str) -> Part | None:
-    by_pred = _PARTS.get(inv)
-    if by_pred is None:
-        if len(_PARTS) > 4096:
-            _PARTS.clear()
-        by_pred = _PARTS[inv] = {part.pred: part for part in inv}
-    return by_pred.get(pred)
+def _parts(inv: Invariant) -> dict[str, Part]:
+    """The invariant's parts by predicate (one part per predicate)."""
+    return {part.pred: part for part in inv}
 
 
 def _is_const(t: Term) -> bool:
@@ -241,14 +234,15 @@ class InvariantFinder:
         for part in sorted(inv):
             for k in self.threats.get(part.pred, ()):
                 todo[k] = None
+        parts = _parts(inv)
         for k in todo:
             act = self.actions[k]
-            if self._too_heavy(inv, act) or self._unbalanced(inv, act, enqueue):
+            if self._too_heavy(parts, act) or self._unbalanced(inv, parts, act, enqueue):
                 return False
         return True
 
-    def _too_heavy(self, inv: Invariant, act: _Action) -> bool:
-        adds = [(e, p) for e in act.adds if (p := _part_of(inv, e.pred)) is not None]
+    def _too_heavy(self, parts: dict[str, Part], act: _Action) -> bool:
+        adds = [(e, p) for e in act.adds if (p := parts.get(e.pred)) is not None]
         for (e1, p1), (e2, p2) in itertools.combinations(adds, 2):
             # the preconditions, and both atoms false before (each differs from every
             # positive precondition of its predicate): _conjunction_sat of all of them
@@ -265,16 +259,17 @@ class InvariantFinder:
                 return True
         return False
 
-    def _unbalanced(self, inv: Invariant, act: _Action, enqueue) -> bool:
-        dels = [e for e in act.dels if _part_of(inv, e.pred) is not None]
+    def _unbalanced(self, inv: Invariant, parts: dict[str, Part], act: _Action,
+                    enqueue) -> bool:
+        dels = [e for e in act.dels if e.pred in parts]
         for add in act.adds:
-            part = _part_of(inv, add.pred)
-            if part is not None and not self._balanced(inv, act, add, part, dels):
-                self._refine(inv, act, add, part, enqueue)
+            part = parts.get(add.pred)
+            if part is not None and not self._balanced(parts, act, add, part, dels):
+                self._refine(inv, parts, act, add, part, enqueue)
                 return True
         return False
 
-    def _balanced(self, inv: Invariant, act: _Action, add: _Lit, part: Part,
+    def _balanced(self, parts: dict[str, Part], act: _Action, add: _Lit, part: Part,
                   dels: list[_Lit]) -> bool:
         # a delete is sure to happen when its atom is one the preconditions require (only
         # positive preconditions can say so: act.pos_args)
@@ -289,7 +284,7 @@ class InvariantFinder:
             options = [list(zip(d.args, m, strict=True)) for m in act.pos_args.get(d.pred, ())]
             if not options:
                 continue  # the deleted atom is not known to hold: no guaranteed balance
-            del_cover = _part_of(inv, d.pred).cover(d.args)
+            del_cover = parts[d.pred].cover(d.args)
             # both covers make parameter k equal to their argument: two different action
             # parameters (kept apart by ``params``) or two objects cannot both be it
             if any(a != b and ((a in param_set and b in param_set)
@@ -316,9 +311,10 @@ class InvariantFinder:
                 return True
         return False
 
-    def _refine(self, inv: Invariant, act: _Action, add: _Lit, part: Part, enqueue) -> None:
+    def _refine(self, inv: Invariant, parts: dict[str, Part], act: _Action, add: _Lit,
+                part: Part, enqueue) -> None:
         for d in act.dels:
-            if _part_of(inv, d.pred) is None:
+            if d.pred not in parts:
                 for new in _matches(part, add.args, d):
                     enqueue(inv | {new})
 
