@@ -238,8 +238,12 @@ def _gmean(xs):
 
 def report(data: dict) -> str:
     m, st, rows = data["machine"], data["startup"], data["results"]
-    L = ["# Benchmarks", "", "![wall time per task](benchmarks.png)", "",
-         "Regenerate with `python3 bench/run_bench.py` (needs `pip install -e \".[bench,dev]\"`).",
+    L = ["# Benchmarks", "",
+         "![utamp against Fast Downward: wall time and expansions per task](benchmarks.png)", "",
+         "Regenerate with `python3 bench/run_bench.py --ipc DIR` (needs `pip install -e "
+         "\".[bench,dev]\"` and, for the IPC tasks of `bench/ipc-tasks.txt`, a checkout of "
+         "`aibasel/downward-benchmarks` at DIR). Measured with `--repeats 3 --strips-limit 30 "
+         "--limit 120 --pyperplan-limit 60`; pyperplan was not run on the IPC tasks.",
          "Contenders run interleaved, task by task, on one machine; times are medians of "
          f"{data['repeats']} runs (one run where a contender needs more than 20 s). Every plan "
          "was checked by VAL before it counted. Absolute times drift on these shared "
