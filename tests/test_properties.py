@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from utamp.search import solve
 from utamp.search.ground import ground
@@ -73,3 +74,43 @@ def test_h_zero_at_goal_and_infinite_exactly_when_relaxed_unsolvable(task):
             if h is not None:
                 assert (h == 0) == goal_holds(task, s), (heuristic, h, sorted(s))
                 assert (h == 0) == (not pref)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.integers(0, 300), min_size=1, max_size=60))
+def test_fd_heap_pops_in_key_order(keys):
+    """The h_add queue after FD's switch: libstdc++'s binary heap, by cost alone."""
+    import numpy as np
+
+    from utamp.search.heuristic import _std_pop, _std_push
+    heap = np.zeros(len(keys), dtype=np.int64)
+    n = 0
+    for i, k in enumerate(keys):
+        n = _std_push(heap, n, (k << 32) | i)
+    out = []
+    while n:
+        top, n = _std_pop(heap, n)
+        out.append(int(top) >> 32)
+    assert out == sorted(keys)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.integers(0, 40), min_size=1, max_size=60))
+def test_switch_to_heap_keeps_each_keys_push_order(keys):
+    """FD's BucketQueue hands its entries to the heap sorted by key and, within a key, in
+    the order they were pushed (the buckets here are last-in first-out lists)."""
+    import numpy as np
+
+    from utamp.search.heuristic import _to_heap
+    nb = 64
+    bhead = np.full(nb, -1, dtype=np.int32)
+    qnext = np.zeros(len(keys), dtype=np.int32)
+    qfact = np.arange(len(keys), dtype=np.int32)
+    for seq, k in enumerate(keys):
+        qnext[seq] = bhead[k]
+        bhead[k] = seq
+    fh = np.zeros(len(keys), dtype=np.int64)
+    n = _to_heap(bhead, qnext, qfact, np.zeros(1, np.int64), 0, fh, max(keys))
+    got = [(int(x) >> 32, int(x) & 0xFFFFFFFF) for x in fh[:n]]
+    assert got == sorted((k, i) for i, k in enumerate(keys))
+    assert (bhead == -1).all()

@@ -33,7 +33,7 @@ T_HADD_PTR, T_HADD_IDX = 14, 15  # add effects the relaxation uses (dominated on
 # indices into the scratch tuple (all int32 arrays)
 S_FCOST, S_REACHED_BY, S_MARKED, S_UNSAT, S_OPCOST, S_QFACT = range(6)
 S_PREF_FLAG, S_PREF_LIST, S_INPLAN, S_PLAN_LIST, S_STACK, S_STAMP, S_CNT, S_APP = range(6, 14)
-S_QNEXT, S_BHEAD = 14, 15
+S_QNEXT, S_BHEAD, S_MODE = 14, 15, 16
 
 
 MAX_SUBSET_PRECONDITIONS = 5
@@ -184,8 +184,8 @@ def make_scratch(task: GroundTask) -> tuple[tuple, np.ndarray]:
                z(no, np.int32), z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
                z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
                z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32),
-               np.full(N_BUCKETS, -1, np.int32))
-    return scratch, np.zeros(qcap, dtype=np.int64)
+               np.full(N_BUCKETS, -1, np.int32), z(2, np.int32))
+    return scratch, np.zeros((2, qcap), dtype=np.int64)
 
 
 @njit(cache=True, inline="always")
@@ -234,8 +234,94 @@ def _heap_pop(heap, n):
     return top, n
 
 
+@njit(cache=True)
+def _std_push(heap, n, value):
+    """``std::push_heap`` of libstdc++ with FD's min-heap order on the key (bits 32+)."""
+    hole = n
+    kv = value >> np.int64(32)
+    while hole > 0:
+        parent = (hole - 1) >> 1
+        if (heap[parent] >> np.int64(32)) <= kv:
+            break
+        heap[hole] = heap[parent]
+        hole = parent
+    heap[hole] = value
+    return n + 1
+
+
+@njit(cache=True)
+def _std_pop(heap, n):
+    """``std::pop_heap`` of libstdc++ (FD's HeapQueue): the top, and the new size."""
+    top = heap[0]
+    if n > 1:
+        length = n - 1
+        value = heap[length]
+        hole = 0
+        second = 0
+        while second < (length - 1) // 2:
+            second = 2 * (second + 1)
+            if (heap[second] >> np.int64(32)) > (heap[second - 1] >> np.int64(32)):
+                second -= 1
+            heap[hole] = heap[second]
+            hole = second
+        if (length & 1) == 0 and second == (length - 2) // 2:
+            second = 2 * (second + 1)
+            heap[hole] = heap[second - 1]
+            hole = second - 1
+        kv = value >> np.int64(32)
+        while hole > 0:
+            parent = (hole - 1) >> 1
+            if (heap[parent] >> np.int64(32)) <= kv:
+                break
+            heap[hole] = heap[parent]
+            hole = parent
+        heap[hole] = value
+    return top, n - 1
+
+
 _SEQ_MASK = np.int64(0xFFFFFFFF)
 N_BUCKETS = 4096  # costs below this go to LIFO buckets; rarer larger ones to a heap
+SWITCH_KEY = 100  # FD's BucketQueue becomes a heap at a key >= 100 above its pushes so far
+
+
+@njit(cache=True)
+def _to_heap(bhead, qnext, qfact, oh, hn, fh, hi):
+    """FD's BucketQueue turned into its HeapQueue: every entry, by key, each key's in the
+    order pushed (buckets up to ``hi``, then the overflow heap), as a sorted vector, which
+    is already a heap. Empties the buckets; returns the heap's size."""
+    n = 0
+    for key in range(hi + 1):
+        start = n
+        e = bhead[key]
+        while e != -1:
+            fh[n] = (np.int64(key) << np.int64(32)) | np.int64(qfact[e])
+            n += 1
+            e = qnext[e]
+        i, j = start, n - 1
+        while i < j:  # the bucket list is last in first; FD's vector is first in first
+            fh[i], fh[j] = fh[j], fh[i]
+            i += 1
+            j -= 1
+        bhead[key] = -1
+    start = n
+    while hn > 0:
+        k, hn = _heap_pop(oh, hn)
+        c = k >> np.int64(32)
+        e = _SEQ_MASK - (k & _SEQ_MASK)
+        fh[n] = (c << np.int64(32)) | np.int64(qfact[e])
+        n += 1
+    i = start
+    while i < n:  # equal keys came last in first: reverse each run
+        j = i
+        while j + 1 < n and (fh[j + 1] >> np.int64(32)) == (fh[i] >> np.int64(32)):
+            j += 1
+        a, b = i, j
+        while a < b:
+            fh[a], fh[b] = fh[b], fh[a]
+            a += 1
+            b -= 1
+        i = j + 1
+    return n
 
 
 @njit(cache=True)
@@ -244,18 +330,22 @@ def relaxed_exploration(state, T, S, heap):
 
     Hot loop: everything is inlined by hand (a call passing arrays costs reference-count
     updates per array, which dominated an earlier version). A fact is queued when its cost
-    strictly improves: costs below ``N_BUCKETS`` go to LIFO buckets, larger ones to a heap
-    keyed (cost, -sequence) so that ties stay last-in first-out there too. The buckets are
-    left empty on return, so only the part in use is ever touched.
+    strictly improves. The queue is FD's adaptive one: LIFO buckets (costs from
+    ``N_BUCKETS`` on in a heap keyed (cost, -sequence), LIFO too) until a key of at least
+    ``SWITCH_KEY`` exceeds the number of pushes of this evaluation; from then on, for the
+    rest of the search (``S[S_MODE]``), a binary heap ordered by cost alone, whose ties
+    fall as libstdc++'s ``std::priority_queue`` lets them. The buckets are left empty on
+    return, so only the part in use is ever touched.
     """
     nf = T[T_IS_GOAL].shape[0]
     no = T[T_NPRE].shape[0]
     fcost, reached_by, unsat, opcost = S[S_FCOST], S[S_REACHED_BY], S[S_UNSAT], S[S_OPCOST]
-    qfact, qnext, bhead = S[S_QFACT], S[S_QNEXT], S[S_BHEAD]
+    qfact, qnext, bhead, mode = S[S_QFACT], S[S_QNEXT], S[S_BHEAD], S[S_MODE]
     is_goal, npre = T[T_IS_GOAL], T[T_NPRE]
     add_ptr, add_idx = T[T_HADD_PTR], T[T_HADD_IDX]
     preof_ptr, preof_idx = T[T_PREOF_PTR], T[T_PREOF_IDX]
     nopre = T[T_NOPRE]
+    oh, fh = heap[0], heap[1]
     for f in range(nf):
         fcost[f] = -1
         reached_by[f] = -1
@@ -263,9 +353,12 @@ def relaxed_exploration(state, T, S, heap):
         unsat[o] = npre[o]
         opcost[o] = 1
     nb = bhead.shape[0]
-    hn = 0
+    hn = 0      # overflow heap (bucket mode)
+    fn = 0      # FD's heap (heap mode)
     seq = 0
     hi = 0
+    cur = 0
+    npush = 0
     # operators without preconditions fire first (FD's order), then the state's facts;
     # i < len(nopre) walks the former, the rest of the loop the latter
     for i in range(nopre.shape[0] + nf):
@@ -285,29 +378,39 @@ def relaxed_exploration(state, T, S, heap):
             if fcost[a] == -1 or fcost[a] > c:
                 fcost[a] = c
                 reached_by[a] = o
-                qfact[seq] = a
-                qnext[seq] = bhead[c]
-                bhead[c] = seq
-                seq += 1
-                if c > hi:
-                    hi = c
+                if mode[0] == 0:
+                    qfact[seq] = a
+                    qnext[seq] = bhead[c]
+                    bhead[c] = seq
+                    seq += 1
+                    if c > hi:
+                        hi = c
+                else:
+                    fn = _std_push(fh, fn, (np.int64(c) << np.int64(32)) | np.int64(a))
+                npush += 1
     unsolved = T[T_GOAL].shape[0]
-    cur = 0
     solved = unsolved == 0
     while not solved:
-        while cur <= hi and bhead[cur] == -1:
-            cur += 1
-        if cur <= hi:
-            e = bhead[cur]
-            bhead[cur] = qnext[e]
-            d = np.int32(cur)
-        elif hn > 0:
-            key, hn = _heap_pop(heap, hn)
-            d = np.int32(key >> np.int64(32))
-            e = np.int32(_SEQ_MASK - (key & _SEQ_MASK))
+        if mode[0] == 0:
+            while cur <= hi and bhead[cur] == -1:
+                cur += 1
+            if cur <= hi:
+                e = bhead[cur]
+                bhead[cur] = qnext[e]
+                d = np.int32(cur)
+            elif hn > 0:
+                key, hn = _heap_pop(oh, hn)
+                d = np.int32(key >> np.int64(32))
+                e = np.int32(_SEQ_MASK - (key & _SEQ_MASK))
+            else:
+                break
+            f = qfact[e]
         else:
-            break
-        f = qfact[e]
+            if fn == 0:
+                break
+            top, fn = _std_pop(fh, fn)
+            d = np.int32(top >> np.int64(32))
+            f = np.int32(top & _SEQ_MASK)
         if fcost[f] < d:
             continue
         if is_goal[f]:
@@ -326,18 +429,30 @@ def relaxed_exploration(state, T, S, heap):
                     if fcost[a] == -1 or fcost[a] > c:
                         fcost[a] = c
                         reached_by[a] = o
-                        qfact[seq] = a
-                        if c < nb:
-                            qnext[seq] = bhead[c]
-                            bhead[c] = seq
-                            if c > hi:
-                                hi = c
+                        if mode[0] == 0 and c >= SWITCH_KEY and c > npush:
+                            fn = _to_heap(bhead, qnext, qfact, oh, hn, fh, hi)
+                            hn = 0
+                            hi = 0
+                            cur = 0
+                            mode[0] = 1
+                        if mode[0] == 0:
+                            qfact[seq] = a
+                            if c < nb:
+                                qnext[seq] = bhead[c]
+                                bhead[c] = seq
+                                if c > hi:
+                                    hi = c
+                            else:
+                                key = ((np.int64(c) << np.int64(32))
+                                       | (_SEQ_MASK - np.int64(seq)))
+                                hn = _heap_push(oh, hn, key)
+                            seq += 1
                         else:
-                            key = (np.int64(c) << np.int64(32)) | (_SEQ_MASK - np.int64(seq))
-                            hn = _heap_push(heap, hn, key)
-                        seq += 1
-    for b in range(cur, hi + 1):
-        bhead[b] = -1
+                            fn = _std_push(fh, fn, (np.int64(c) << np.int64(32)) | np.int64(a))
+                        npush += 1
+    if mode[0] == 0:
+        for b in range(cur, hi + 1):
+            bhead[b] = -1
     return solved
 
 
