@@ -242,8 +242,10 @@ def report(data: dict) -> str:
          "![utamp against Fast Downward: wall time and expansions per task](benchmarks.png)", "",
          "Regenerate with `python3 bench/run_bench.py --ipc DIR` (needs `pip install -e "
          "\".[bench,dev]\"` and, for the IPC tasks of `bench/ipc-tasks.txt`, a checkout of "
-         "`aibasel/downward-benchmarks` at DIR). Measured with `--repeats 3 --strips-limit 30 "
-         "--limit 120 --pyperplan-limit 60`; pyperplan was not run on the IPC tasks.",
+         "`aibasel/downward-benchmarks` at DIR). Measured with "
+         f"`--repeats {data['repeats']} --strips-limit {data.get('strips_limit_s', 60):g} "
+         f"--limit {data['limit_s']:g} --pyperplan-limit {data['pyperplan_limit_s']:g}`; "
+         "pyperplan was not run on the IPC tasks.",
          "Contenders run interleaved, task by task, on one machine; times are medians of "
          f"{data['repeats']} runs (one run where a contender needs more than 20 s). Every plan "
          "was checked by VAL before it counted. Absolute times drift on these shared "
