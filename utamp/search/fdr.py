@@ -36,7 +36,7 @@ from . import fact_groups as fg
 from .ground import Grounding
 from .invariants import InvariantFinder
 from .pddl import Domain
-from .task import GroundTask, csr_rows
+from .task import GroundTask, csr_rows, op_label
 
 NONE = "<none of those>"
 
@@ -85,8 +85,7 @@ class FDRTask:
         return int((self.eff[:, 3] >= 0).sum()) if len(self.eff) else 0
 
     def op_name(self, i: int) -> str:
-        args = [self.objects[a] for a in self.op_args[i] if a >= 0]
-        return "(" + " ".join([self.schema_names[self.op_schema[i]], *args]) + ")"
+        return op_label(self.schema_names, self.objects, self.op_schema[i], self.op_args[i])
 
     # ---------------------------------------------------------------- outputs
 

@@ -46,6 +46,15 @@ def _sort_unique(rows, n):
     return m
 
 
+@njit(cache=True, inline="always")
+def _put(effs, r, ne, var, pre, post, cvar, cval):
+    effs[r, ne, 0] = var
+    effs[r, ne, 1] = pre
+    effs[r, ne, 2] = post
+    effs[r, ne, 3] = cvar
+    effs[r, ne, 4] = cval
+
+
 @njit(cache=True)
 def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
     """Per ground action: status (0 an operator, 1 dropped: violates a mutex group or has
@@ -123,11 +132,7 @@ def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
             astamp[v] = r
             pre = cval[v] if cstamp[v] == r else -1
             if pre != val_of[f]:
-                effs[r, ne, 0] = v
-                effs[r, ne, 1] = pre
-                effs[r, ne, 2] = val_of[f]
-                effs[r, ne, 3] = -1
-                effs[r, ne, 4] = -1
+                _put(effs, r, ne, v, pre, val_of[f], -1, -1)
                 ne += 1
         for j in range(D.shape[1]):
             f = D[r, j]
@@ -140,25 +145,13 @@ def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
             none = rng[v] - 1
             if cstamp[v] == r:
                 if cval[v] == d:
-                    effs[r, ne, 0] = v
-                    effs[r, ne, 1] = d
-                    effs[r, ne, 2] = none
-                    effs[r, ne, 3] = -1
-                    effs[r, ne, 4] = -1
+                    _put(effs, r, ne, v, d, none, -1, -1)
                     ne += 1
             elif rng[v] == 2:
-                effs[r, ne, 0] = v
-                effs[r, ne, 1] = -1
-                effs[r, ne, 2] = none
-                effs[r, ne, 3] = -1
-                effs[r, ne, 4] = -1
+                _put(effs, r, ne, v, -1, none, -1, -1)
                 ne += 1
             else:  # "if v = d then v := none of those"
-                effs[r, ne, 0] = v
-                effs[r, ne, 1] = -1
-                effs[r, ne, 2] = none
-                effs[r, ne, 3] = v
-                effs[r, ne, 4] = d
+                _put(effs, r, ne, v, -1, none, v, d)
                 ne += 1
         if ne == 0:
             status[r] = 1
@@ -263,11 +256,7 @@ def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
                     continue
                 if x >= 0:
                     cv, cx = new_var[c], x
-            effs[o, ne, 0] = new_var[v]
-            effs[o, ne, 1] = pre
-            effs[o, ne, 2] = post
-            effs[o, ne, 3] = cv
-            effs[o, ne, 4] = cx
+            _put(effs, o, ne, new_var[v], pre, post, cv, cx)
             ne += 1
         if ne == 0:
             continue

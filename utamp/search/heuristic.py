@@ -234,10 +234,9 @@ def _heap_pop(heap, n):
     return top, n
 
 
-@njit(cache=True)
-def _std_push(heap, n, value):
-    """``std::push_heap`` of libstdc++ with FD's min-heap order on the key (bits 32+)."""
-    hole = n
+@njit(cache=True, inline="always")
+def _sift_up(heap, hole, value):
+    """libstdc++'s ``__push_heap``: move ``value`` up from ``hole`` (min-heap on bits 32+)."""
     kv = value >> np.int64(32)
     while hole > 0:
         parent = (hole - 1) >> 1
@@ -246,6 +245,12 @@ def _std_push(heap, n, value):
         heap[hole] = heap[parent]
         hole = parent
     heap[hole] = value
+
+
+@njit(cache=True)
+def _std_push(heap, n, value):
+    """``std::push_heap`` of libstdc++ with FD's min-heap order on the key (bits 32+)."""
+    _sift_up(heap, n, value)
     return n + 1
 
 
@@ -268,14 +273,7 @@ def _std_pop(heap, n):
             second = 2 * (second + 1)
             heap[hole] = heap[second - 1]
             hole = second - 1
-        kv = value >> np.int64(32)
-        while hole > 0:
-            parent = (hole - 1) >> 1
-            if (heap[parent] >> np.int64(32)) <= kv:
-                break
-            heap[hole] = heap[parent]
-            hole = parent
-        heap[hole] = value
+        _sift_up(heap, hole, value)
     return top, n - 1
 
 

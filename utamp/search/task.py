@@ -75,6 +75,11 @@ def csr_transpose(ptr: np.ndarray, idx: np.ndarray, ncols: int
     return tptr, rows[order].astype(np.int32)
 
 
+def op_label(schema_names, objects, schema: int, args) -> str:
+    """An operator as IPC prints it: ``(name arg ...)``."""
+    return "(" + " ".join([schema_names[schema], *(objects[a] for a in args if a >= 0)]) + ")"
+
+
 @dataclass
 class GroundTask:
     """A STRIPS task over dense fact ids 0..n_facts-1, unit costs."""
@@ -107,8 +112,7 @@ class GroundTask:
         return len(self.op_schema)
 
     def op_name(self, i: int) -> str:
-        args = [self.objects[a] for a in self.op_args[i] if a >= 0]
-        return "(" + " ".join([self.schema_names[self.op_schema[i]], *args]) + ")"
+        return op_label(self.schema_names, self.objects, self.op_schema[i], self.op_args[i])
 
     def op_facts(self, i: int) -> tuple[list[str], list[str], list[str]]:
         """Readable (pre, add, del) of operator ``i``, for debugging and tests."""
