@@ -101,13 +101,13 @@ class FDRTask:
         names = [n for vals in self.value_names for n in vals]
         n = self.n_ops
         pre_ptr, pre_idx, add_ptr, add_idx, del_ptr, del_idx = K.strips_arrays(
-            self.prv_ptr.astype(np.int64), self.prv.astype(np.int64),
-            self.eff_ptr.astype(np.int64), self.eff.astype(np.int64), offset)
+            _i64(self.prv_ptr), _i64(self.prv),
+            _i64(self.eff_ptr), _i64(self.eff), offset)
         # FD's successor generator: operators sorted by their condition (var, value) lists
         width = int(np.diff(pre_ptr).max()) if n else 0
         keymat = np.full((n, width), -1, dtype=np.int64)
         rows = csr_rows(pre_ptr)
-        cols = np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1].astype(np.int64),
+        cols = np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1].astype(np.int64, copy=False),
                                                    np.diff(pre_ptr))
         keymat[rows, cols] = pre_idx  # facts ascend as (var, value) pairs do
         # list comparison: a prefix sorts first, so pad with -1 and compare column-wise
@@ -158,11 +158,16 @@ class FDRTask:
 # ------------------------------------------------------------------------- helpers
 
 
+def _i64(a: np.ndarray) -> np.ndarray:
+    """``a`` as int64, copied only if it is not already (kernels take int64 arrays)."""
+    return np.asarray(a, dtype=np.int64)
+
+
 def _csr(rows: np.ndarray, vals: np.ndarray, n: int, dedupe: bool = False
          ) -> tuple[np.ndarray, np.ndarray]:
     """CSR of (row, value) entries, values ascending within a row."""
-    rows = rows.astype(np.int64)
-    vals = vals.astype(np.int64)
+    rows = _i64(rows)
+    vals = _i64(vals)
     order = np.lexsort([vals, rows])
     rows, vals = rows[order], vals[order]
     if dedupe and len(rows):
@@ -180,8 +185,8 @@ def _member_rows(rows: np.ndarray, vals: np.ndarray, rows2: np.ndarray, vals2: n
     if len(rows) == 0 or len(rows2) == 0:
         return np.zeros(len(rows), dtype=bool)
     big = int(max(vals.max(initial=0), vals2.max(initial=0))) + 1
-    a = rows.astype(np.int64) * big + vals
-    b = rows2.astype(np.int64) * big + vals2
+    a = _i64(rows) * big + vals
+    b = _i64(rows2) * big + vals2
     if len(b) > 1 and not bool((b[1:] >= b[:-1]).all()):
         b = np.sort(b)
     pos = np.searchsorted(b, a)
@@ -292,28 +297,29 @@ def _translate_ops_fast(g: Grounding, var_of, val_of, rng, mgroups):
     from . import fdr_kernels as K
     n = g.op_schema.shape[0]
     i64 = np.int64
-    P = g.pre.astype(i64)
-    NEG = g.neg.astype(i64) if g.neg.size else np.zeros((n, 0), i64)
-    A = g.add.astype(i64)
-    D = g.dele.astype(i64)
+    P = g.pre.astype(i64, copy=False)
+    NEG = g.neg.astype(i64, copy=False) if g.neg.size else np.zeros((n, 0), i64)
+    A = g.add.astype(i64, copy=False)
+    D = g.dele.astype(i64, copy=False)
     m_rows = [f for grp in mgroups if len(grp) > 1 for f in grp]
     m_ids = [k for k, grp in enumerate(mgroups) if len(grp) > 1 for _ in grp]
     f2m_ptr, f2m = _csr(np.array(m_rows, i64), np.array(m_ids, i64), len(var_of))
     status, e_cnt, effs, p_cnt, prvs = K.translate_rows(
-        P, NEG, A, D, var_of.astype(i64), val_of.astype(i64), rng.astype(i64),
-        f2m_ptr.astype(i64), f2m.astype(i64), len(mgroups))
+        P, NEG, A, D, _i64(var_of), _i64(val_of), _i64(rng), _i64(f2m_ptr), _i64(f2m),
+        len(mgroups))
     rows = np.flatnonzero(status == 0)
-    parts = [_compact(rows, e_cnt, effs, p_cnt, prvs)]
     multi = np.flatnonzero(status == 2)
-    if len(multi):
-        Pd = _dedupe_cols(P)
-        pv = np.where(Pd >= 0, var_of[np.maximum(Pd, 0)], -1)
-        pval = np.where(Pd >= 0, val_of[np.maximum(Pd, 0)], -1)
-        nvar = np.where(NEG >= 0, var_of[np.maximum(NEG, 0)], -1)
-        nval = np.where(NEG >= 0, val_of[np.maximum(NEG, 0)], -1)
-        for r in multi:
-            parts.append(_multiplied_out(int(r), pv, pval, nvar, nval, None, A, D, var_of,
-                                         val_of, rng))
+    if not len(multi):  # one operator per row: gather the rows in FD's order at once
+        return _compact(rows[_name_order(g, rows)], e_cnt, effs, p_cnt, prvs)
+    parts = [_compact(rows, e_cnt, effs, p_cnt, prvs)]
+    Pd = _dedupe_cols(P)
+    pv = np.where(Pd >= 0, var_of[np.maximum(Pd, 0)], -1)
+    pval = np.where(Pd >= 0, val_of[np.maximum(Pd, 0)], -1)
+    nvar = np.where(NEG >= 0, var_of[np.maximum(NEG, 0)], -1)
+    nval = np.where(NEG >= 0, val_of[np.maximum(NEG, 0)], -1)
+    for r in multi:
+        parts.append(_multiplied_out(int(r), pv, pval, nvar, nval, None, A, D, var_of,
+                                     val_of, rng))
     return _merge_in_fd_order(g, parts)
 
 
@@ -324,9 +330,9 @@ def _compact(rows, e_cnt, effs, p_cnt, prvs):
     we, wp = effs.shape[1], prvs.shape[1]
     n = effs.shape[0]
     eptr, eff = K.gather_rows(np.arange(n + 1, dtype=np.int64) * we, effs.reshape(-1, 5),
-                              rows, e_cnt[rows].astype(np.int64))
+                              rows, _i64(e_cnt[rows]))
     pptr, prv = K.gather_rows(np.arange(n + 1, dtype=np.int64) * wp, prvs.reshape(-1, 2),
-                              rows, p_cnt[rows].astype(np.int64))
+                              rows, _i64(p_cnt[rows]))
     return pptr, prv, eptr, eff, rows
 
 
@@ -366,7 +372,7 @@ def _ops_from_conditions(rows, cv, cval, A, D, var_of, val_of, rng, fixed=None):
     ecval = np.concatenate([np.full(len(r_a), -1),
                             np.where(d_cond[r_d, c_d], dval[r_d, c_d], -1)])
     erow = np.concatenate([r_a, r_d])
-    e = np.stack([ev, epre, epost, ecv, ecval], axis=1).astype(np.int64)
+    e = np.stack([ev, epre, epost, ecv, ecval], axis=1).astype(np.int64, copy=False)
     order = np.lexsort([e[:, 4], e[:, 3], e[:, 2], e[:, 1], e[:, 0], erow])
     erow, e = erow[order], e[order]
     if len(erow):
@@ -394,7 +400,7 @@ def _ops_from_conditions(rows, cv, cval, A, D, var_of, val_of, rng, fixed=None):
     np.cumsum(np.bincount(new[erow[ke]], minlength=len(live)), out=eptr[1:])
     pptr = np.zeros(len(live) + 1, dtype=np.int32)
     np.cumsum(np.bincount(new[r_c[kp]], minlength=len(live)), out=pptr[1:])
-    prv = np.stack([pvar[kp], pvl[kp]], axis=1).astype(np.int64).reshape(-1, 2)
+    prv = np.stack([pvar[kp], pvl[kp]], axis=1).astype(np.int64, copy=False).reshape(-1, 2)
     return pptr, prv, eptr, e[ke].reshape(-1, 5), np.asarray(rows)[live]
 
 
@@ -433,25 +439,18 @@ def _multiplied_out(r, pv, pval, nvar, nval, open_neg, A, D, var_of, val_of, rng
 def _merge_in_fd_order(g: Grounding, parts):
     """Concatenate operator blocks and sort them by (name, prevail, effects)."""
     pptrs, prvs, eptrs, effs, rows = zip(*parts, strict=True)
-    op_row = np.concatenate(rows).astype(np.int64)
+    op_row = np.concatenate(rows).astype(np.int64, copy=False)
     n = len(op_row)
 
     def cat(ptrs, vals, width):
-        counts = np.concatenate([np.diff(p) for p in ptrs]).astype(np.int64)
+        counts = np.concatenate([np.diff(p) for p in ptrs]).astype(np.int64, copy=False)
         ptr = np.zeros(n + 1, dtype=np.int32)
         np.cumsum(counts, out=ptr[1:])
         return ptr, np.concatenate(vals).reshape(-1, width)
 
     pptr, prv = cat(pptrs, prvs, 2)
     eptr, eff = cat(eptrs, effs, 5)
-    # name order: schema name, then argument names token by token
-    schema_rank = np.argsort(np.argsort(np.array(g.schema_names, dtype=object)))
-    obj_rank = np.argsort(np.argsort(np.array(g.objects, dtype=object))) if g.objects \
-        else np.zeros(0, np.int64)
-    args = g.op_args[op_row]
-    argk = np.where(args >= 0, obj_rank[np.maximum(args, 0)] if len(obj_rank) else 0, -1)
-    keys = [argk[:, j] for j in range(argk.shape[1] - 1, -1, -1)]
-    order = np.lexsort([np.arange(n), *keys, schema_rank[g.op_schema[op_row]]])
+    order = _name_order(g, op_row)
     # operators of one name (multiplied out) by their prevail and effect lists
     srt = op_row[order]
     same = np.flatnonzero(srt[1:] == srt[:-1])
@@ -472,12 +471,25 @@ def _merge_in_fd_order(g: Grounding, parts):
     return _take_ops(pptr, prv, eptr, eff, op_row, order)
 
 
+def _name_order(g: Grounding, op_row: np.ndarray) -> np.ndarray:
+    """Positions of ``op_row`` sorted as FD sorts operator names: schema name, then the
+    argument names token by token (stable)."""
+    n = len(op_row)
+    schema_rank = np.argsort(np.argsort(np.array(g.schema_names, dtype=object)))
+    obj_rank = np.argsort(np.argsort(np.array(g.objects, dtype=object))) if g.objects \
+        else np.zeros(0, np.int64)
+    args = g.op_args[op_row]
+    argk = np.where(args >= 0, obj_rank[np.maximum(args, 0)] if len(obj_rank) else 0, -1)
+    keys = [argk[:, j] for j in range(argk.shape[1] - 1, -1, -1)]
+    return np.lexsort([np.arange(n), *keys, schema_rank[g.op_schema[op_row]]])
+
+
 def _take_ops(pptr, prv, eptr, eff, op_row, order):
     from . import fdr_kernels as K
     order = np.asarray(order, dtype=np.int64)
     whole = np.full(len(order), -1, dtype=np.int64)
-    a, b = K.gather_rows(pptr.astype(np.int64), prv.astype(np.int64), order, whole)
-    c, d = K.gather_rows(eptr.astype(np.int64), eff.astype(np.int64), order, whole)
+    a, b = K.gather_rows(_i64(pptr), _i64(prv), order, whole)
+    c, d = K.gather_rows(_i64(eptr), _i64(eff), order, whole)
     return a, b, c, d, op_row[order]
 
 
@@ -492,8 +504,8 @@ def _simplify(t: FDRTask) -> FDRTask:
     offs = np.zeros(t.n_vars + 1, dtype=np.int64)
     np.cumsum(ranges, out=offs[1:])
     eff_pre = np.where(e[:, 1] >= 0, e[:, 1], np.where(e[:, 3] == e[:, 0], e[:, 4], -1))
-    reach = K.dtg_reachable(e.astype(np.int64), eff_pre.astype(np.int64),
-                            t.init.astype(np.int64), offs)
+    reach = K.dtg_reachable(_i64(e), _i64(eff_pre),
+                            _i64(t.init), offs)
     # renaming: new value per (var, val); -1 never true; -2 always true (variable removed)
     new_var = np.full(t.n_vars, -1, dtype=np.int64)
     flat = np.full(int(offs[-1]), -1, dtype=np.int64)
@@ -520,11 +532,9 @@ def _simplify(t: FDRTask) -> FDRTask:
     keep_g = gv >= 0
     goal = np.stack([new_var[t.goal[keep_g, 0]], gv[keep_g]], 1) if keep_g.any() \
         else np.zeros((0, 2), np.int64)
-    keep, e_cnt, effs, p_cnt, prvs = K.rename_ops(
-        t.prv_ptr.astype(np.int64), t.prv.astype(np.int64), t.eff_ptr.astype(np.int64),
-        e.astype(np.int64), offs, flat, new_var)
+    keep, pptr, prv, eptr, eff = K.rename_ops(_i64(t.prv_ptr), _i64(t.prv), _i64(t.eff_ptr),
+                                              _i64(e), offs, flat, new_var)
     live = np.flatnonzero(keep)
-    pptr, prv, eptr, eff, _ = _compact(live, e_cnt, effs, p_cnt, prvs)
     init = np.array([tr(v, t.init[v]) for v in range(t.n_vars) if new_var[v] >= 0],
                     dtype=np.int64)
     mutexes = []
@@ -548,8 +558,8 @@ def _simplify(t: FDRTask) -> FDRTask:
 def _causal_graph(t: FDRTask) -> tuple[dict[int, dict[int, int]], list[set[int]]]:
     """Weighted pre -> eff arcs (one per operator, effect and condition) and predecessors."""
     n = t.n_vars
-    prow = csr_rows(t.prv_ptr).astype(np.int64)
-    erow = csr_rows(t.eff_ptr).astype(np.int64)
+    prow = csr_rows(t.prv_ptr).astype(np.int64, copy=False)
+    erow = csr_rows(t.eff_ptr).astype(np.int64, copy=False)
     e = t.eff
     hp = e[:, 1] >= 0
     # sources per operator: prevail vars and preconditioned effect vars (with repeats)
@@ -709,8 +719,8 @@ def _reorder(t: FDRTask) -> FDRTask:
     goal_vars = set(t.goal[:, 0].tolist())
     if n * n <= 16_000_000:
         from . import fdr_kernels as K
-        w = K.causal_weights(t.prv_ptr.astype(np.int64), t.prv.astype(np.int64),
-                             t.eff_ptr.astype(np.int64), t.eff.astype(np.int64), n)
+        w = K.causal_weights(_i64(t.prv_ptr), _i64(t.prv),
+                             _i64(t.eff_ptr), _i64(t.eff), n)
         is_goal = np.zeros(n, dtype=np.bool_)
         is_goal[list(goal_vars)] = True
         order = K.variable_order(w, is_goal).tolist()
@@ -721,8 +731,8 @@ def _reorder(t: FDRTask) -> FDRTask:
     # effects on dropped variables go; effect conditions on them too; order kept
     from . import fdr_kernels as K
     has, pptr, prv, eptr, ee = K.reorder_ops(
-        t.prv_ptr.astype(np.int64), t.prv.astype(np.int64), t.eff_ptr.astype(np.int64),
-        t.eff.astype(np.int64), new)
+        _i64(t.prv_ptr), _i64(t.prv), _i64(t.eff_ptr),
+        _i64(t.eff), new)
     live = np.flatnonzero(has)
     goal = t.goal.copy()
     goal[:, 0] = new[goal[:, 0]]

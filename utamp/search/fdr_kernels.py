@@ -13,46 +13,59 @@ from numba import njit
 
 
 @njit(cache=True, inline="always")
-def _less(a, b):
-    for k in range(a.shape[0]):
-        if a[k] != b[k]:
-            return a[k] < b[k]
+def _row_less(rows, a, b):
+    for k in range(rows.shape[1]):
+        if rows[a, k] != rows[b, k]:
+            return rows[a, k] < rows[b, k]
     return False
 
 
-@njit(cache=True)
-def _sort_unique(rows, n):
-    """Sort the first ``n`` rows lexicographically, drop repeats; the new count."""
-    for i in range(1, n):
-        j = i
-        while j > 0 and _less(rows[j], rows[j - 1]):
-            for k in range(rows.shape[1]):
-                tmp = rows[j, k]
-                rows[j, k] = rows[j - 1, k]
-                rows[j - 1, k] = tmp
-            j -= 1
-    m = 0
+@njit(cache=True, inline="always")
+def _sort_unique(rows, n, order, buf):
+    """Sort the first ``n`` rows lexicographically, drop repeats; the new count.
+
+    Insertion sort of row indices (``order``, scratch of at least ``n``), then one copy
+    through ``buf`` (scratch rows): rows are short and the first column nearly always
+    decides, so moving indices instead of rows is what makes this cheap.
+    """
     for i in range(n):
+        order[i] = i
+    for i in range(1, n):
+        x = order[i]
+        j = i
+        while j > 0 and _row_less(rows, x, order[j - 1]):
+            order[j] = order[j - 1]
+            j -= 1
+        order[j] = x
+    m = 0
+    w = rows.shape[1]
+    for i in range(n):
+        r = order[i]
         if m > 0:
             same = True
-            for k in range(rows.shape[1]):
-                if rows[i, k] != rows[m - 1, k]:
+            for k in range(w):
+                if rows[r, k] != buf[m - 1, k]:
                     same = False
                     break
             if same:
                 continue
-        rows[m] = rows[i]
+        for k in range(w):
+            buf[m, k] = rows[r, k]
         m += 1
+    for i in range(m):
+        for k in range(w):
+            rows[i, k] = buf[i, k]
     return m
 
 
 @njit(cache=True, inline="always")
-def _put(effs, r, ne, var, pre, post, cvar, cval):
-    effs[r, ne, 0] = var
-    effs[r, ne, 1] = pre
-    effs[r, ne, 2] = post
-    effs[r, ne, 3] = cvar
-    effs[r, ne, 4] = cval
+def _put(rows, i, var, pre, post, cvar, cval):
+    """Effect row ``i`` of ``rows``: (var, pre, post, cvar, cval)."""
+    rows[i, 0] = var
+    rows[i, 1] = pre
+    rows[i, 2] = post
+    rows[i, 3] = cvar
+    rows[i, 4] = cval
 
 
 @njit(cache=True)
@@ -75,6 +88,9 @@ def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
     astamp = np.full(nv, -1, np.int64)
     estamp = np.full(nv, -1, np.int64)
     cvars = np.empty(max(wc, 1), np.int64)
+    order = np.empty(max(we, wc, 1), np.int64)
+    ebuf = np.empty((max(we, 1), 5), np.int32)
+    pbuf = np.empty((max(wc, 1), 2), np.int32)
     for r in range(n):
         bad = False
         nc = 0
@@ -132,7 +148,7 @@ def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
             astamp[v] = r
             pre = cval[v] if cstamp[v] == r else -1
             if pre != val_of[f]:
-                _put(effs, r, ne, v, pre, val_of[f], -1, -1)
+                _put(effs[r], ne, v, pre, val_of[f], -1, -1)
                 ne += 1
         for j in range(D.shape[1]):
             f = D[r, j]
@@ -145,18 +161,18 @@ def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
             none = rng[v] - 1
             if cstamp[v] == r:
                 if cval[v] == d:
-                    _put(effs, r, ne, v, d, none, -1, -1)
+                    _put(effs[r], ne, v, d, none, -1, -1)
                     ne += 1
             elif rng[v] == 2:
-                _put(effs, r, ne, v, -1, none, -1, -1)
+                _put(effs[r], ne, v, -1, none, -1, -1)
                 ne += 1
             else:  # "if v = d then v := none of those"
-                _put(effs, r, ne, v, -1, none, v, d)
+                _put(effs[r], ne, v, -1, none, v, d)
                 ne += 1
         if ne == 0:
             status[r] = 1
             continue
-        ne = _sort_unique(effs[r], ne)
+        ne = _sort_unique(effs[r], ne, order, ebuf)
         e_cnt[r] = ne
         for i in range(ne):
             estamp[effs[r, i, 0]] = r
@@ -167,7 +183,7 @@ def translate_rows(P, NEG, A, D, var_of, val_of, rng, f2m_ptr, f2m, n_mutex):
                 prvs[r, npv, 0] = v
                 prvs[r, npv, 1] = cval[v]
                 npv += 1
-        p_cnt[r] = _sort_unique(prvs[r], npv)
+        p_cnt[r] = _sort_unique(prvs[r], npv, order, pbuf)
     return status, e_cnt, effs, p_cnt, prvs
 
 
@@ -196,8 +212,9 @@ def dtg_reachable(eff, eff_pre, init, offs):
 @njit(cache=True)
 def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
     """Operators after simplification: ``flat`` maps each (var, val) to its new value
-    (-1 never true, -2 always true: its variable is gone). Returns (keep, e_cnt, effs,
-    p_cnt, prvs) with effects and prevail conditions per operator, sorted."""
+    (-1 never true, -2 always true: its variable is gone). Returns (keep, prv_ptr, prv,
+    eff_ptr, eff) of the operators kept, effects and prevail conditions sorted; an
+    operator's rows are written in place of its old ones, never more of them."""
     n = prv_ptr.shape[0] - 1
     nv = new_var.shape[0]
     we = 1
@@ -206,14 +223,20 @@ def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
         we = max(we, eff_ptr[o + 1] - eff_ptr[o])
         wc = max(wc, prv_ptr[o + 1] - prv_ptr[o] + eff_ptr[o + 1] - eff_ptr[o])
     keep = np.zeros(n, np.bool_)
-    e_cnt = np.zeros(n, np.int64)
-    p_cnt = np.zeros(n, np.int64)
-    effs = np.empty((n, we, 5), np.int32)
-    prvs = np.empty((n, wc, 2), np.int32)
+    out_e = np.empty((max(eff.shape[0], 1), 5), np.int64)
+    out_p = np.empty((max(prv.shape[0] + eff.shape[0], 1), 2), np.int64)
+    eptr = np.zeros(n + 1, np.int32)
+    pptr = np.zeros(n + 1, np.int32)
     cstamp = np.full(nv, -1, np.int64)
     cval = np.zeros(nv, np.int64)
     estamp = np.full(nv, -1, np.int64)
     cvars = np.empty(wc, np.int64)
+    order = np.empty(max(we, wc), np.int64)
+    ebuf = np.empty((we, 5), np.int64)
+    pbuf = np.empty((wc, 2), np.int64)
+    a = 0  # effect rows written
+    b = 0  # prevail rows written
+    k = 0  # operators kept
     for o in range(n):
         bad = False
         nc = 0
@@ -231,8 +254,8 @@ def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
                 cval[v] = eff[i, 1]
                 cvars[nc] = v
                 nc += 1
-        for k in range(nc):
-            v = cvars[k]
+        for j in range(nc):
+            v = cvars[j]
             if flat[offs[v] + cval[v]] == -1:
                 bad = True
         if bad:
@@ -256,25 +279,32 @@ def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
                     continue
                 if x >= 0:
                     cv, cx = new_var[c], x
-            _put(effs, o, ne, new_var[v], pre, post, cv, cx)
+            _put(out_e, a + ne, new_var[v], pre, post, cv, cx)
             ne += 1
         if ne == 0:
             continue
-        ne = _sort_unique(effs[o], ne)
-        keep[o] = True
-        e_cnt[o] = ne
-        for i in range(ne):
-            estamp[effs[o, i, 0]] = o
+        ne = _sort_unique(out_e[a:a + ne], ne, order, ebuf)
+        for i in range(a, a + ne):
+            estamp[out_e[i, 0]] = o
+        a += ne
         npv = 0
-        for k in range(nc):
-            v = cvars[k]
+        for j in range(nc):
+            v = cvars[j]
             x = flat[offs[v] + cval[v]]
             if x >= 0 and estamp[new_var[v]] != o:
-                prvs[o, npv, 0] = new_var[v]
-                prvs[o, npv, 1] = x
+                out_p[b + npv, 0] = new_var[v]
+                out_p[b + npv, 1] = x
                 npv += 1
-        p_cnt[o] = _sort_unique(prvs[o], npv)
-    return keep, e_cnt, effs, p_cnt, prvs
+        b += _sort_unique(out_p[b:b + npv], npv, order, pbuf)
+        keep[o] = True
+        k += 1
+        eptr[k] = a
+        pptr[k] = b
+    if 10 * a < 9 * out_e.shape[0]:
+        out_e = out_e[:a].copy()
+    if 10 * b < 9 * out_p.shape[0]:
+        out_p = out_p[:b].copy()
+    return keep, pptr[:k + 1], out_p[:b], eptr[:k + 1], out_e[:a]
 
 
 @njit(cache=True)
@@ -363,7 +393,12 @@ def reorder_ops(prv_ptr, prv, eff_ptr, eff, new):
         k += 1
         ep[k] = a
         pp[k] = b
-    return keep, pp[:k + 1].copy(), npv[:b].copy(), ep[:k + 1].copy(), ne[:a].copy()
+    # views where little was dropped: a copy of 10^6 effect rows costs more than the slack
+    if 10 * a < 9 * ne.shape[0]:
+        ne = ne[:a].copy()
+    if 10 * b < 9 * npv.shape[0]:
+        npv = npv[:b].copy()
+    return keep, pp[:k + 1], npv[:b], ep[:k + 1], ne[:a]
 
 
 @njit(cache=True)
@@ -428,9 +463,19 @@ def strips_arrays(prv_ptr, prv, eff_ptr, eff, offset):
     return pre_ptr, pre[:p].copy(), add_ptr, add, del_ptr, dele[:d].copy()
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _sort_unique_1d(x, n):
-    x[:n] = np.sort(x[:n])
+    """Sort ``x[:n]`` in place, drop repeats; the new count. A few entries (the usual
+    case) are insertion-sorted, which allocates nothing; long rows go to ``np.sort``."""
+    if n > 32:
+        x[:n] = np.sort(x[:n])
+    for i in range(1, n):
+        v = x[i]
+        j = i
+        while j > 0 and x[j - 1] > v:
+            x[j] = x[j - 1]
+            j -= 1
+        x[j] = v
     m = 0
     for i in range(n):
         if m == 0 or x[i] != x[m - 1]:

@@ -83,6 +83,24 @@ class _ActionGrounder:
         self.add = [(a.pred, _compile_args(a, action.params, oid)) for a in action.add]
         self.delete = [(a.pred, _compile_args(a, action.params, oid)) for a in action.delete]
 
+    @staticmethod
+    def _join_size(n_table: int, tvars: list[int], rows: np.ndarray, vars_: list[int],
+                   distinct: list[list[int] | None], i: int) -> tuple[bool, float]:
+        """Sort key for the next join: connected relations first, then the smallest
+        estimated result, ``n_table`` times the relation's rows per value of its most
+        selective shared variable (a relation of few rows but many values per key, joined
+        early, multiplies the table; one that pins a bound variable does not)."""
+        shared = [j for j, v in enumerate(vars_) if v in tvars]
+        if tvars and not shared:
+            return True, float(rows.shape[0])
+        if not shared:
+            return False, float(rows.shape[0])
+        if distinct[i] is None:
+            distinct[i] = [len(set(rows[:, j].tolist())) if rows.shape[0] <= 512
+                           else len(np.unique(rows[:, j])) for j in range(rows.shape[1])]
+        per_key = rows.shape[0] / max(distinct[i][j] for j in shared)
+        return False, n_table * per_key
+
     def bindings(self, rel: dict[str, np.ndarray], radix: int) -> np.ndarray:
         """All parameter tuples whose positive preconditions hold in ``rel``, sorted."""
         nparams = len(self.action.params)
@@ -97,14 +115,15 @@ class _ActionGrounder:
             pending.append((rows, vars_))
         table = np.zeros((1, 0), dtype=np.int32)
         tvars: list[int] = []
+        distinct: list[list[int] | None] = [None] * len(pending)
         while pending:
             best, best_key = 0, None
             for i, (rows, vars_) in enumerate(pending):
-                connected = (not tvars) or any(v in tvars for v in vars_)
-                key = (not connected, rows.shape[0])
+                key = self._join_size(table.shape[0], tvars, rows, vars_, distinct, i)
                 if best_key is None or key < best_key:
                     best, best_key = i, key
             rows, vars_ = pending.pop(best)
+            distinct.pop(best)
             new_vars = [v for v in vars_ if v not in tvars]
             table, tvars = join(table, tvars, rows, vars_, radix)
             for v in new_vars:
@@ -199,23 +218,41 @@ class _Propositional:
 
 def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarray],
                       radix: int) -> tuple[list[np.ndarray], int, _Propositional | None]:
-    """Grow the reachable atoms until no action adds a new one; return the last bindings."""
+    """Grow the reachable atoms until no action adds a new one; return the last bindings.
+
+    An action's bindings depend only on the atoms of its positive preconditions' predicates,
+    so an action is joined again only when one of those predicates has grown since its last
+    join (``version`` counts each predicate's growth); otherwise its bindings, and the adds
+    they made, stand. The last round, which only confirms the fixpoint, thus costs nearly
+    nothing.
+    """
     flat = [g for g in grounders if not g.action.params]
     prop = _Propositional(flat) if len(flat) > 1 else None
+    version = dict.fromkeys(rel, 0)
+    seen: list[tuple[int, ...] | None] = [None] * len(grounders)
+    all_binds: list[np.ndarray] = [np.zeros((0, 0), dtype=np.int32)] * len(grounders)
     rounds = 0
     while True:
         rounds += 1
-        changed = prop.step(rel, radix) if prop is not None else False
-        all_binds = []
+        changed = False
+        if prop is not None:
+            before = {p: rel[p].shape[0] for p in rel}
+            changed = prop.step(rel, radix)
+            for p, n in before.items():
+                if rel[p].shape[0] != n:
+                    version[p] += 1
         k = 0
-        for g in grounders:
+        for i, g in enumerate(grounders):
             if prop is not None and not g.action.params:
-                binds = np.zeros((int(prop.applicable[k]), 0), dtype=np.int32)
+                all_binds[i] = np.zeros((int(prop.applicable[k]), 0), dtype=np.int32)
                 k += 1
-                all_binds.append(binds)
                 continue
+            key = tuple(version[pred] for pred, _ in g.pos)
+            if key == seen[i]:
+                continue
+            seen[i] = key
             binds = g.bindings(rel, radix)
-            all_binds.append(binds)
+            all_binds[i] = binds
             for pred, args in g.add:
                 if binds.shape[0] == 0:
                     continue
@@ -224,6 +261,7 @@ def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarra
                 merged = unique_rows(np.concatenate([old, new]), radix)
                 if merged.shape[0] != old.shape[0]:
                     rel[pred] = merged
+                    version[pred] += 1
                     changed = True
         if not changed:  # nothing new since prop.step: its applicable actions are final
             return all_binds, rounds, prop
