@@ -230,9 +230,11 @@ def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
         val_of[grp] = np.arange(len(grp))
     rng = np.array([len(grp) + 1 for grp in chosen], dtype=np.int64)
     atoms = _fd_atoms(g)
-    names = [[f"Atom {atoms[f]}" for f in grp] + [f"NegatedAtom {atoms[grp[0]]}"
-                                                  if len(grp) == 1 else NONE]
-             for grp in chosen]
+    names = []
+    for grp in chosen:
+        fs = np.asarray(grp).tolist()  # list indexing by numpy ints is slow
+        names.append([f"Atom {atoms[f]}" for f in fs]
+                     + [f"NegatedAtom {atoms[fs[0]]}" if len(fs) == 1 else NONE])
 
     init = rng - 1
     ini = np.flatnonzero(g.init)
@@ -507,19 +509,25 @@ def _simplify(t: FDRTask) -> FDRTask:
     reach = K.dtg_reachable(_i64(e), _i64(eff_pre),
                             _i64(t.init), offs)
     # renaming: new value per (var, val); -1 never true; -2 always true (variable removed)
-    new_var = np.full(t.n_vars, -1, dtype=np.int64)
-    flat = np.full(int(offs[-1]), -1, dtype=np.int64)
-    names = []
-    k = 0
-    for v in range(t.n_vars):
-        r = reach[offs[v]:offs[v + 1]]
-        if r.sum() <= 1:
-            flat[offs[v] + t.init[v]] = -2
-            continue
-        flat[offs[v]:offs[v + 1]] = np.where(r, np.cumsum(r) - 1, -1)
-        new_var[v] = k
-        names.append([t.value_names[v][i] for i in np.flatnonzero(r)])
-        k += 1
+    # per variable: its reachable values renumbered 0.. in order; a variable with one
+    # reachable value (its initial one) goes
+    cs = np.cumsum(reach)
+    before = cs[offs[:-1]] - reach[offs[:-1]]       # reachable values of earlier variables
+    n_reach = cs[offs[1:] - 1] - before
+    kept = n_reach > 1
+    new_var = np.where(kept, np.cumsum(kept) - 1, -1)
+    var_of_val = np.repeat(np.arange(t.n_vars), ranges)
+    flat = np.where(reach & kept[var_of_val], cs - 1 - before[var_of_val], -1)
+    gone = np.flatnonzero(~kept)
+    flat[offs[gone] + t.init[gone]] = -2
+    hit = np.flatnonzero(reach & kept[var_of_val]).tolist()
+    names = [[] for _ in range(int(kept.sum()))]
+    nv_list = new_var[var_of_val].tolist()
+    offs_list = offs.tolist()
+    vov = var_of_val.tolist()
+    for x in hit:
+        v = vov[x]
+        names[nv_list[x]].append(t.value_names[v][x - offs_list[v]])
     removed = int((flat < 0).sum())
 
     def tr(var, val):
@@ -535,11 +543,12 @@ def _simplify(t: FDRTask) -> FDRTask:
     keep, pptr, prv, eptr, eff = K.rename_ops(_i64(t.prv_ptr), _i64(t.prv), _i64(t.eff_ptr),
                                               _i64(e), offs, flat, new_var)
     live = np.flatnonzero(keep)
-    init = np.array([tr(v, t.init[v]) for v in range(t.n_vars) if new_var[v] >= 0],
-                    dtype=np.int64)
+    init = flat[offs[:-1][kept] + t.init[kept]].astype(np.int64)
     mutexes = []
+    flat_l, nvar_l = flat.tolist(), new_var.tolist()
     for mg in t.mutexes:
-        facts = [(int(new_var[v]), int(tr(v, x))) for v, x in mg if tr(v, x) >= 0]
+        facts = [(nvar_l[v], flat_l[offs_list[v] + x]) for v, x in mg
+                 if flat_l[offs_list[v] + x] >= 0]
         if len(facts) >= 2:
             mutexes.append(facts)
     stats = dict(t.stats, removed_values=removed, operators_removed=t.n_ops - len(live))

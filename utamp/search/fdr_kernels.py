@@ -32,9 +32,14 @@ def _sort_unique(rows, n, order, buf):
         order[i] = i
     for i in range(1, n):
         x = order[i]
+        kx = rows[x, 0]
         j = i
-        while j > 0 and _row_less(rows, x, order[j - 1]):
-            order[j] = order[j - 1]
+        while j > 0:
+            y = order[j - 1]
+            ky = rows[y, 0]
+            if kx > ky or (kx == ky and not _row_less(rows, x, y)):
+                break
+            order[j] = y
             j -= 1
         order[j] = x
     m = 0
