@@ -110,8 +110,17 @@ class FDRTask:
         cols = np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1].astype(np.int64, copy=False),
                                                    np.diff(pre_ptr))
         keymat[rows, cols] = pre_idx  # facts ascend as (var, value) pairs do
-        # list comparison: a prefix sorts first, so pad with -1 and compare column-wise
-        order = np.lexsort([np.arange(n)] + [keymat[:, j] for j in range(width - 1, -1, -1)])
+        # list comparison: a prefix sorts first, so pad with -1 and compare column-wise;
+        # columns are packed several to an int64 key (fact id + 1 in ``bits`` bits each)
+        bits = int(len(names) + 1).bit_length()
+        per = max(1, 63 // bits)
+        keys = []
+        for start in range(0, width, per):
+            k = np.zeros(n, dtype=np.int64)
+            for j in range(start, min(start + per, width)):
+                k = (k << bits) | (keymat[:, j] + 1)
+            keys.append(k)
+        order = np.lexsort([np.arange(n), *keys[::-1]])
         rank = np.empty(n, dtype=np.int64)
         rank[order] = np.arange(n)
         init = (offset[:-1] + self.init).astype(np.int32)

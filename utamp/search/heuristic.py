@@ -59,14 +59,20 @@ def relaxation_adds(task: GroundTask) -> tuple[np.ndarray, np.ndarray]:
     return ptr, task.add_idx[keep]
 
 
-@njit(cache=True)
-def _key_hash(pre_idx, lo, hi, mask_bits, eff):
-    """Hash of (the preconditions pre_idx[lo:hi] selected by ``mask_bits``, eff)."""
+@njit(cache=True, inline="always")
+def _pre_hash(pre_idx, lo, hi, mask_bits):
+    """Hash state after the preconditions pre_idx[lo:hi] selected by ``mask_bits``."""
     h = np.uint64(0xCBF29CE484222325)
     for i in range(hi - lo):
         if mask_bits >> i & 1:
             h ^= np.uint64(pre_idx[lo + i] + 1)
             h *= np.uint64(0x100000001B3)
+    return h
+
+
+@njit(cache=True, inline="always")
+def _key_hash(h, eff):
+    """Hash of (preconditions hashed into ``h`` by :func:`_pre_hash`, effect ``eff``)."""
     h ^= np.uint64(eff + 7)
     h *= np.uint64(0x100000001B3)
     h ^= h >> np.uint64(31)
@@ -87,15 +93,17 @@ def _undominated(pre_ptr, pre_idx, add_ptr, add_idx, kmax):
     size = 1
     while size < 2 * nu + 2:
         size *= 2
-    table = np.full(size, -1, np.int64)
+    table = np.full(size, -1, np.int32)  # 4-byte slots: the table is the cache-bound part
     mask = np.uint64(size - 1)
     keep = np.ones(nu, np.bool_)
     full = np.int64(-1)
     # exact keys: the first unary operator of each (preconditions, effect) stays
+    hp = np.empty(n_ops, np.uint64)  # each operator's preconditions hashed once
+    for o in range(n_ops):
+        hp[o] = _pre_hash(pre_idx, pre_ptr[o], pre_ptr[o + 1], full)
     for u in range(nu):
         o = u_op[u]
-        lo, hi = pre_ptr[o], pre_ptr[o + 1]
-        slot = np.int64(_key_hash(pre_idx, lo, hi, full, add_idx[u]) & mask)
+        slot = np.int64(_key_hash(hp[o], add_idx[u]) & mask)
         while True:
             v = table[slot]
             if v < 0:
@@ -115,7 +123,7 @@ def _undominated(pre_ptr, pre_idx, add_ptr, add_idx, kmax):
         if k > kmax or k == 0:
             continue
         for m in range((1 << k) - 1):
-            slot = np.int64(_key_hash(pre_idx, lo, hi, m, add_idx[u]) & mask)
+            slot = np.int64(_key_hash(_pre_hash(pre_idx, lo, hi, m), add_idx[u]) & mask)
             found = False
             while True:
                 v = table[slot]

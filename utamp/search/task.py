@@ -68,7 +68,9 @@ def csr_transpose(ptr: np.ndarray, idx: np.ndarray, ncols: int
                   ) -> tuple[np.ndarray, np.ndarray]:
     """Column -> rows lists (rows ascending within each column)."""
     rows = csr_rows(ptr)
-    order = np.argsort(idx, kind="stable")
+    # numpy sorts 16-bit keys stably by radix sort, in linear time
+    keys = idx.astype(np.uint16) if ncols <= 1 << 16 else idx
+    order = np.argsort(keys, kind="stable")
     counts = np.bincount(idx, minlength=ncols)
     tptr = np.zeros(ncols + 1, dtype=np.int32)
     np.cumsum(counts, out=tptr[1:])
