@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-import utamp.sim.verify as verify
+import utamp.sim.loop as loop
 from utamp.execution import solve_scene
 from utamp.scene import load_scene, scene_path
 from utamp.sim import execute
@@ -74,13 +74,13 @@ def test_what_was_cleaned_is_carried_into_the_replan(dinner):
 def test_no_plan_after_a_push_is_reported_and_the_state_kept(monkeypatch):
     """Replanning to a goal nothing can reach (the planner proves it): the report says so
     and the scene is left as the push made it."""
-    real = verify.solve_scene
+    real = loop.solve_scene
 
     def impossible(now, **kw):
         kw["goal_atoms"] = (*kw["goal_atoms"], "(oc in hand hand)")
         return real(now, **kw)
 
-    monkeypatch.setattr(verify, "solve_scene", impossible)
+    monkeypatch.setattr(loop, "solve_scene", impossible)
     scene = load_scene(scene_path("mixed"))
     sol = solve_scene(scene)
     r = execute(scene, sol, disturb=1, seed=0)

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from utamp.execution import Trajectory, solve_scene, spline_trajectory
 from utamp.execution.tamp import tamp_actions
 from utamp.scene import load_scene, scene_path
+from utamp.search.plan import as_steps
 from utamp.sim import execute
 from utamp.sim.motion import RESOLUTION, densify
 from utamp.sim.walls import container_walls
@@ -20,6 +21,8 @@ from .test_execution import _shelf_scene, _table_scene
 
 
 def _copy(sol, **kw):
+    if "plan" in kw:  # a Solution holds its plan as steps; ``plan`` is their IPC text
+        kw["steps"] = as_steps(kw.pop("plan"))
     return dataclasses.replace(sol, **kw)
 
 

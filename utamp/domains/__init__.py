@@ -11,8 +11,7 @@ from __future__ import annotations
 import re
 from importlib import resources
 
-from ..geometry import base2base, free_parts_of_grasp, isopposite, legal_grasps
-from ..geometry import legal_placements as _legal_placements
+from . import vocabulary as V
 
 MODES = {"support": ("pick", "place"), "container": ("pick-space", "place-space"),
          "hybrid": ("pick", "place", "pick-space", "place-space", "clean", "cook")}
@@ -31,14 +30,14 @@ def domain_text(mode: str = "hybrid") -> str:
 def static_facts(grasps=None, placements=None) -> list[str]:
     """Static facts as PDDL atoms: the task's grasps and placements (default: all legal),
     opposite sides, equal sides, base2base and the free sides of each grasp."""
-    grasps = list(legal_grasps() if grasps is None else grasps)
-    placements = list(_legal_placements() if placements is None else placements)
-    free = free_parts_of_grasp()
-    parts = ("on", "under", "left", "right", "front", "back", "in")
-    out = [f"(isgrasp {p} {f1} {f2})" for p, f1, f2 in grasps]
-    out += [f"(allowed-placement {a} {b})" for a, b in placements]
-    out += [f"(isopposite {a} {b})" for a, b in isopposite()]
-    out += [f"(isequal {p} {p})" for p in parts]
-    out += [f"(base2base {a} {b} {c} {d})" for a, b, c, d in base2base()]
-    out += [f"(grasp-free {g[0]} {g[1]} {g[2]} {' '.join(free[g])})" for g in grasps]
-    return out
+    from .. import geometry as G  # geometry sits below this package and imports its vocabulary
+    grasps = list(G.legal_grasps() if grasps is None else grasps)
+    placements = list(G.legal_placements() if placements is None else placements)
+    free = G.free_parts_of_grasp()
+    out = [V.isgrasp(*g) for g in grasps]
+    out += [V.allowed_placement(a, b) for a, b in placements]
+    out += [V.isopposite(a, b) for a, b in G.isopposite()]
+    out += [V.isequal(p, p) for p in V.PARTS]
+    out += [V.base2base(*x) for x in G.base2base()]
+    out += [V.grasp_free(*g, tuple(free[g])) for g in grasps]
+    return [str(f) for f in out]

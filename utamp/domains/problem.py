@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..geometry import PARTS, GeometryError, Percept, perceive
+from ..geometry import GeometryError, Percept, perceive
 from ..scene.model import Goal, Scene
 from . import domain_text, static_facts
+from . import vocabulary as V
 
 
 @dataclass(frozen=True)
@@ -17,24 +18,25 @@ class UTampTask:
     goal_atoms: tuple[str, ...]
 
 
-def _goal_atoms(goal: Goal, percept: Percept) -> list[str]:
+def goal_facts(goal: Goal, percept: Percept) -> list[V.Fact]:
+    """The facts a scene goal asks for, given what perception sees now ("at start")."""
     s, t = goal.subject, goal.target
     if goal.relation == "hand-empty":
-        return ["(oc in hand air)"]
-    if goal.relation in ("cooked", "cleaned"):
-        return [f"({goal.relation} {s})"]
+        return [V.hand_empty()]
+    if goal.relation in V.PROCESS_GOALS:
+        return [V.PROCESS_GOALS[goal.relation](s)]
     if goal.relation == "in":
-        return [f"(oc in {t} {s})"]
+        return [V.inside(s, t)]
     if goal.relation == "on":
-        return [f"(oc under {s} {t})", f"(oc on {t} {s})"]
+        return list(V.rests_on(s, t))
     # "at start": the relation the object has now
     if s in percept.absorbed:
-        return [f"(oc in {percept.absorbed[s]} {s})"]
-    under = [f[3] for f in percept.facts if f[:3] == ("oc", "under", s) and f[3] != "air"]
+        return [V.inside(s, percept.absorbed[s])]
+    under = V.supports_of(percept.facts, s)
     if not under:
         raise GeometryError(f"goal '{s} at start': {s} is in no space and rests on no "
                             "support, so there is no relation to keep")
-    return [f"(oc under {s} {under[0]})", f"(oc on {under[0]} {s})"]
+    return list(V.rests_on(s, under[0]))
 
 
 def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
@@ -49,10 +51,10 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
     # spaces tagged "room" only give the hand room: nothing may be placed in them
-    no_force = {f"(force {i.name} in)" for i in scene.items
-                if i.kind == "space" and "room" in i.tags}
-    init = ["(oc in hand air)", *(f for f in percept.pddl() if f not in no_force)]
-    init += [f"({tag} {n})" for n in names for tag in ("dishwasher", "microwave")
+    no_force = {str(V.force(i.name, V.IN)) for i in scene.items
+                if i.kind == "space" and V.ROOM_TAG in i.tags}
+    init = [str(V.hand_empty()), *(f for f in percept.pddl() if f not in no_force)]
+    init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)
     init += [a for a in known if a not in init]
@@ -61,21 +63,17 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     else:
         goal = []
         for g in scene.task.goal:
-            goal += [a for a in _goal_atoms(g, percept) if a not in goal]
-    parts = " ".join(PARTS)
+            goal += [a for a in map(str, goal_facts(g, percept)) if a not in goal]
+    parts = " ".join(V.PARTS)
     problem = (f"(define (problem {scene.name}) (:domain utamp)\n"
                f"  (:objects {' '.join(names)} - thing)\n"
-               f"  ;; constants: {parts} - part; hand air - thing\n"
+               f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
     return UTampTask(domain_text(scene.task.mode), problem, percept, tuple(goal))
 
 
-PAPER_NAMES = {"pick": "Pk", "place": "Pl", "pick-space": "Pk-s", "place-space": "Pl-s"}
-
-
 def paper_notation(step: str) -> str:
     """``(pick-space bblue4 sblue4 front ...)`` -> ``Pk-s(bblue4,sblue4)`` as in the paper."""
     words = step.strip("()").split()
-    name = PAPER_NAMES.get(words[0], words[0])
-    return f"{name}({','.join(words[1:3])})"
+    return V.paper_notation(words[0], words[1:])

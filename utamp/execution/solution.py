@@ -5,10 +5,12 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from ..domains.problem import UTampTask, paper_notation, utamp_task
+from ..domains.problem import UTampTask, utamp_task
+from ..domains.vocabulary import paper_notation
 from ..geometry import Pose
 from ..scene.model import Scene
 from ..search import parse_domain, parse_problem, solve, validate_plan
+from ..search.plan import Step, as_steps, ipc_lines
 from .tamp import TampAction, tamp_actions
 from .trajectory import Trajectory, spline_trajectory
 
@@ -17,7 +19,7 @@ from .trajectory import Trajectory, spline_trajectory
 class Solution:
     scene: Scene
     status: str
-    plan: list[str]
+    steps: list[Step]                        # the symbolic plan
     actions: list[TampAction]
     trajectories: list[Trajectory | None]   # one per action; None for grasp/release
     final_poses: dict[str, Pose]
@@ -28,8 +30,13 @@ class Solution:
     def solved(self) -> bool:
         return self.status == "solved"
 
+    @property
+    def plan(self) -> list[str]:
+        """The symbolic plan as IPC lines."""
+        return ipc_lines(self.steps)
+
     def paper_plan(self) -> list[str]:
-        return [paper_notation(s) for s in self.plan]
+        return [paper_notation(s.name, s.args) for s in self.steps]
 
     def to_json(self) -> dict:
         stats = {k: (float(v) if hasattr(v, "item") else v) for k, v in self.stats.items()}
@@ -67,27 +74,27 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress,
                 encoding=encoding)
     t2 = time.perf_counter()
-    out = plan_solution(scene, task, res.plan if res.solved else None, hand=hand,
+    out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status)
     out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
                      plan_length=len(res.plan))
     return out
 
 
-def plan_solution(scene: Scene, task: UTampTask, plan: list[str] | None, *,
+def plan_solution(scene: Scene, task: UTampTask, plan: list | None, *,
                   hand: Pose | None = None, retreat: Pose | None = None, samples: int = 50,
                   status: str = "solved") -> Solution:
     """A Solution for a plan already known to reach ``task``'s goal (None: not solved):
-    its TAMP actions and trajectories."""
-    plan = plan or []
+    its TAMP actions and trajectories. ``plan``: steps, or IPC lines."""
+    plan = as_steps(plan or [])
     actions, final = (tamp_actions(scene, plan, hand, retreat) if status == "solved"
                       else ([], {}))
     trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
              else None for a in actions]
-    return Solution(scene, status, list(plan), actions, trajs, final, task, {})
+    return Solution(scene, status, plan, actions, trajs, final, task, {})
 
 
-def plan_holds(task: UTampTask, plan: list[str]) -> bool:
+def plan_holds(task: UTampTask, plan: list) -> bool:
     """Does ``plan`` reach ``task``'s goal from its initial state (the lifted validator)?"""
     domain = parse_domain(task.domain)
     return validate_plan(domain, parse_problem(task.problem, domain), plan).valid

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..domains import vocabulary as V
 from ..geometry import Pose, hand_pose_grasping, object_pose_placed, pre_grasp_pose, pre_place_pose
 from ..scene.model import Scene
 
@@ -71,9 +72,12 @@ def motion_waypoints(start: Pose, retreat: Pose | None, pre: Pose, end: Pose,
     return tuple(pts)
 
 
-def _args(step: str) -> tuple[str, list[str]]:
-    w = step.strip("()").split()
-    return w[0], w[1:]
+def _args(step) -> tuple[str, tuple[str, ...]]:
+    """A plan step, given as ``Step`` (name, args) or as IPC text, as (name, args)."""
+    if isinstance(step, str):
+        w = step.strip("()").split()
+        return w[0], tuple(w[1:])
+    return step[0], tuple(step[1])
 
 
 def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose:
@@ -98,27 +102,23 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
     out: list[TampAction] = []
     for k, step in enumerate(plan):
         name, a = _args(step)
-        if name in ("pick", "pick-space"):
-            o1, o2 = a[0], a[1]
-            g = (a[4], a[5], a[6]) if name == "pick" else (a[2], a[3], a[4])
+        r = V.read_step(name, a)
+        o1, o2, g, pl = r.obj, r.support, r.grasp, r.placement
+        if r.roles.picks:
             end = hand_pose_grasping(world[o1], g, size[o1])
             pre = pre_grasp_pose(world[o1], g, size[o1])
-            pl = (a[2], a[3]) if name == "pick" else ("in", "in")
             via = motion_waypoints(hand, retreat, pre, end, height)
             out.append(TampAction("moveF", k, o1, o2, hand, end, pre, via, world[o1], g, pl))
             out.append(TampAction("grasp", k, o1, o2, end, end, None, (), world[o1], g, pl))
             hand, held, retreat = end, (o1, g), pre
-        elif name in ("place", "place-space"):
-            o1, o2 = a[0], a[1]
+        elif r.roles.places:
             if held is None or held[0] != o1:
                 raise ValueError(f"step {k + 1} {step}: places {o1}, which is not held")
             g = held[1]
-            if name == "place":
-                pl = (a[2], a[3])
+            if pl != V.IN_SPACE:
                 target = object_pose_placed(world[o2], pl, size[o1], size[o2])
                 pre = pre_place_pose(world[o2], pl, g, size[o1], size[o2])
             else:
-                pl = ("in", "in")
                 target = in_space_pose(world[o2], size[o2], size[o1])
                 pre = pre_grasp_pose(target, g, size[o1])
             end = hand_pose_grasping(target, g, size[o1])
@@ -128,6 +128,5 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
             world[o1] = target
             hand, held, retreat = end, None, pre
         else:  # clean, cook: a process on an object where it stands
-            out.append(TampAction("process", k, a[0], a[1], hand, hand, None, (),
-                                  world[a[0]]))
+            out.append(TampAction("process", k, o1, o2, hand, hand, None, (), world[o1]))
     return out, {n: world[n] for n in world if boxes[n].kind == "object"}

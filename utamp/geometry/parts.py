@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..domains.vocabulary import PARTS, SIDES
 from .errors import GeometryError
 
-SIDES = ("on", "under", "left", "right", "front", "back")
-PARTS = (*SIDES, "in")
+__all__ = ["PARTS", "SIDES", "adjacent_space_center", "axis", "centroid", "check_part",
+           "check_size", "normal", "opposite", "part_from_normal"]
 _NORMAL = {"front": (1, 0, 0), "back": (-1, 0, 0), "left": (0, 1, 0), "right": (0, -1, 0),
            "on": (0, 0, 1), "under": (0, 0, -1), "in": (0, 0, 0)}
 _OPPOSITE = {"on": "under", "under": "on", "left": "right", "right": "left",

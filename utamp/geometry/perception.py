@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..domains.vocabulary import AIR, IN, RESERVED, Fact, base, force, oc
 from .errors import GeometryError
 from .parts import SIDES, adjacent_space_center, centroid, check_size, normal
 from .pose import Pose, check_vector
@@ -54,18 +55,18 @@ class Box:
 
 @dataclass
 class Percept:
-    facts: set[tuple[str, ...]] = field(default_factory=set)
+    facts: set[Fact] = field(default_factory=set)
     absorbed: dict[str, str] = field(default_factory=dict)  # object -> its space
 
     def pddl(self) -> list[str]:
-        return sorted("(" + " ".join(f) + ")" for f in self.facts)
+        return sorted(str(f) for f in self.facts)
 
 
 def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str]:
     """For each side of ``box`` (SIDES order): the candidate whose centroid lies in the
     adjacent space nearest its centre, or "air". Vectorised over sides and candidates."""
     if not candidates:
-        return ["air"] * len(SIDES)
+        return [AIR] * len(SIDES)
     local = (centers - box.pose.position) @ box.pose.rotation        # (n, 3) in box frame
     offs = np.array([adjacent_space_center(p, box.size) for p in SIDES])  # (6, 3) centres
     rel = local[None, :, :] - offs[:, None, :]                       # (6, n, 3)
@@ -78,7 +79,7 @@ def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str
     for k in range(len(SIDES)):
         idx = np.flatnonzero(inside[k])
         if len(idx) == 0:
-            out.append("air")
+            out.append(AIR)
         else:
             best = min(idx, key=lambda i, k=k: (float(dist[k, i]), names[i]))
             out.append(names[best])
@@ -127,8 +128,8 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
     if len(set(names)) != len(names):
         dup = sorted({n for n in names if names.count(n) > 1})
         raise GeometryError(f"duplicate box names: {', '.join(dup)}")
-    if "air" in names or "hand" in names:
-        raise GeometryError("'air' and 'hand' are reserved names")
+    if any(r in names for r in RESERVED):
+        raise GeometryError(f"{' and '.join(repr(r) for r in RESERVED)} are reserved names")
     spaces = [b for b in boxes if b.kind == "space"]
     things = [b for b in boxes if b.kind != "space"]
     out = Percept()
@@ -139,18 +140,18 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
                                 f"{', '.join(sorted(b.name for b in inside))}")
         if inside:
             out.absorbed[inside[0].name] = s.name
-        out.facts.add(("oc", "in", s.name, inside[0].name if inside else "air"))
-        out.facts.add(("force", s.name, "in"))
-        out.facts.add(("base", s.name, base_side_of(s, robot_base)))
+        out.facts.add(oc(IN, s.name, inside[0].name if inside else AIR))
+        out.facts.add(force(s.name, IN))
+        out.facts.add(base(s.name, base_side_of(s, robot_base)))
     space_centers = np.array([s.pose.position for s in spaces]).reshape(-1, 3)
     for s in spaces:
         for p, o in zip(SIDES, _occupants(s, spaces, space_centers), strict=True):
-            out.facts.add(("oc", p, s.name, o))
+            out.facts.add(oc(p, s.name, o))
     visible = [b for b in things if b.name not in out.absorbed]
     centers = np.array([b.pose.position for b in visible]).reshape(-1, 3)
     for b in visible:
-        out.facts.add(("force", b.name, up_side_of(b, up, tilt_tolerance_deg)))
-        out.facts.add(("base", b.name, base_side_of(b, robot_base)))
+        out.facts.add(force(b.name, up_side_of(b, up, tilt_tolerance_deg)))
+        out.facts.add(base(b.name, base_side_of(b, robot_base)))
         for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
-            out.facts.add(("oc", p, b.name, o))
+            out.facts.add(oc(p, b.name, o))
     return out

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..domains.vocabulary import DISHWASHER_TAG, MICROWAVE_TAG
+
 CELL = 0.1      # a space is a 10 cm cube; blocks are 5 cm cubes standing in its centre
 BLOCK = 0.05
 
@@ -124,8 +126,8 @@ position = [0.3, 0.0, -0.025]
         parts.append(_block(f"bturnips{k}", 0.1, y, ["red", "turnip"]))
         parts.append(_block(f"bturnips{k + 2}", 0.2, y, ["red", "turnip"]))
     # appliances, plates and glass places on the table (y < 0.4), glasses standing on it
-    parts.append(_support("dishw", 0.3, 0.2, ["dishwasher", "blue"]))
-    parts.append(_support("microw", 0.5, 0.2, ["microwave", "yellow"]))
+    parts.append(_support("dishw", 0.3, 0.2, [DISHWASHER_TAG, "blue"]))
+    parts.append(_support("microw", 0.5, 0.2, [MICROWAVE_TAG, "yellow"]))
     parts.append(_support("plate1", 0.6, -0.3, ["orange"]))
     parts.append(_support("plate2", 0.6, -0.5, ["orange"]))
     parts.append(_support("table-glass1", 0.4, -0.3))

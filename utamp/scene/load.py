@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..domains.vocabulary import PROCESS_GOALS
 from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
 from ..geometry.collision import boxes_overlap
 from ..geometry.parts import PARTS
@@ -86,7 +87,7 @@ def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> 
     w = text.lower().split()
     if w == ["hand", "empty"]:
         return Goal("hand-empty")
-    if len(w) == 2 and w[0] in ("cooked", "cleaned"):
+    if len(w) == 2 and w[0] in PROCESS_GOALS:
         goal = Goal(w[0], w[1])
     elif len(w) == 3 and w[1] in ("on", "in"):
         goal = Goal(w[1], w[0], w[2])

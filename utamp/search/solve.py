@@ -8,21 +8,27 @@ from pathlib import Path
 
 from .ground import ground_actions, strips_task
 from .pddl import Domain, Problem, parse_domain, parse_problem
+from .plan import Step, ipc_lines
 from .task import GroundTask
 
 
 @dataclass
 class SearchResult:
-    """``status`` is "solved", "unsolvable", "timeout" or "memory"; ``plan`` IPC lines."""
+    """``status`` is "solved", "unsolvable", "timeout" or "memory"; ``steps`` the plan as
+    (action, arguments) steps, ``plan`` the same as IPC lines."""
 
     status: str
-    plan: list[str]
+    steps: list[Step]
     stats: dict = field(default_factory=dict)
     task: GroundTask | None = field(default=None, repr=False)
 
     @property
     def solved(self) -> bool:
         return self.status == "solved"
+
+    @property
+    def plan(self) -> list[str]:
+        return ipc_lines(self.steps)
 
     def plan_text(self) -> str:
         """The plan in IPC format, one action a line, then its (unit) cost."""
@@ -108,4 +114,4 @@ def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = Tru
     if out.status == "unsolvable":
         stats["reason"] = "the search exhausted the reachable state space"
     stats["total_s"] = time.perf_counter() - t0
-    return SearchResult(out.status, [task.op_name(o) for o in out.plan], stats, task)
+    return SearchResult(out.status, [Step(*task.op_step(o)) for o in out.plan], stats, task)

@@ -116,6 +116,11 @@ class GroundTask:
     def op_name(self, i: int) -> str:
         return op_label(self.schema_names, self.objects, self.op_schema[i], self.op_args[i])
 
+    def op_step(self, i: int) -> tuple[str, tuple[str, ...]]:
+        """Operator ``i`` as (schema name, object arguments)."""
+        return (self.schema_names[self.op_schema[i]],
+                tuple(self.objects[a] for a in self.op_args[i] if a >= 0))
+
     def op_facts(self, i: int) -> tuple[list[str], list[str], list[str]]:
         """Readable (pre, add, del) of operator ``i``, for debugging and tests."""
         def part(ptr, idx):

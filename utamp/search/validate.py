@@ -27,10 +27,10 @@ class ValidationResult:
         return self.valid
 
 
-def read_plan(source: str | Path | list[str]) -> list[tuple[str, tuple[str, ...], int]]:
+def read_plan(source: str | Path | list) -> list[tuple[str, tuple[str, ...], int]]:
     """Plan steps ``(name, args, line)`` from IPC text (``(a x y)`` lines, ``;`` comments)."""
     if isinstance(source, list):
-        text, path = "\n".join(source), "<plan>"
+        text, path = "\n".join(map(str, source)), "<plan>"
     elif isinstance(source, Path) or "(" not in source:
         path = str(source)
         try:

@@ -1,0 +1,133 @@
+"""The closed loop above the simulator and the planner: execute, push, perceive, replan.
+
+:class:`ClosedLoop` runs a Solution's TAMP actions through :mod:`utamp.sim.checks`. With
+pushes asked for, it moves objects between actions (:mod:`utamp.sim.disturb`), perceives
+the scene again, remakes the tabletop parts and plans from there to the same goal atoms
+(:func:`utamp.execution.solve_scene`), then executes that plan in turn. At the end the
+scene is perceived once more and must hold the goal.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from ..domains import vocabulary as V
+from ..execution import Solution, plan_holds, plan_solution, solve_scene
+from ..execution.tamp import home_pose
+from ..geometry import Pose, perceive
+from ..scene.model import Scene
+from .checks import CHECKS, Checks
+from .disturb import Disturbance, Replan, displace, scene_now
+from .hand import hand_parts
+from .report import Failure
+
+__all__ = ["ClosedLoop"]
+
+
+class ClosedLoop:
+    """One execution of a solution, with its pushes and replans."""
+
+    def __init__(self, scene: Scene, solution: Solution, checks: Checks,
+                 progress: Callable[[int, int], None] | None):
+        self.scene = scene
+        self.state = checks
+        self.goal = solution.task.goal_atoms
+        words = {w.strip("()") for g in self.goal for w in g.split()}
+        self.pinned = tuple(b for n, b in checks.regions.items() if n in words)
+        self.progress = progress
+
+    def current_scene(self) -> Scene:
+        return scene_now(self.scene, dict(self.state.world.poses), self.pinned)
+
+    def run(self, solution: Solution, disturb: int, rng: np.random.Generator,
+            time_limit: float | None) -> tuple[Failure | None, list[Disturbance],
+                                               list[Solution]]:
+        st = self.state
+        w = st.world
+        for n in w.names:
+            if w.kind[w.index[n]] == "object":
+                st.checks["support"] += 1
+                if not w.supports_under(n):
+                    return st.fail(0, None, "fall", [n], None, f"nothing holds {n} up at "
+                                   "the start"), [], [solution]
+        sol, done = solution, []
+        hand = sol.actions[0].hand_start if sol.actions else home_pose(self.scene)
+        total = len(sol.actions)
+        executed = 0
+        disturbances: list[Disturbance] = []
+        last_pre: Pose | None = None
+        while True:
+            done.append(sol)
+            st.start_plan(len(done) - 1, sol.steps)
+            releases = [k for k, a in enumerate(sol.actions) if a.kind == "release"]
+            chances = releases[:-1]          # between actions: never after the last place
+            restart = False
+            for i, (a, traj) in enumerate(zip(sol.actions, sol.trajectories, strict=True)):
+                f, hand = CHECKS[V.PRIMITIVE_CHECKS[a.kind]](st, i, a, traj, hand)
+                if a.pre is not None:
+                    last_pre = a.pre
+                if f is not None:
+                    return f, disturbances, done
+                executed += 1
+                if self.progress is not None:
+                    self.progress(executed, total)
+                left = disturb - len(disturbances)
+                if a.kind == "release" and i in chances and left > 0:
+                    k = len([c for c in chances if c >= i])
+                    if rng.uniform() < left / k:
+                        d, new = self._disturb(i, hand, last_pre, rng, time_limit,
+                                               len(disturbances) + 1, sol.steps[a.step + 1:])
+                        disturbances.append(d)
+                        if new is None:
+                            continue
+                        if not new.solved:
+                            return (st.fail(i, a, "replan", [d.obj], None,
+                                            f"after disturbance {d.number} no plan "
+                                            f"reaches the goal: {new.status}"),
+                                    disturbances, done)
+                        sol, restart = new, True
+                        total = executed + len(new.actions)
+                        break
+            if not restart:
+                break
+        return self.goal_check(sol), disturbances, done
+
+    def _disturb(self, i, hand, last_pre, rng, time_limit, number, remainder):
+        st = self.state
+        hand_boxes = [(hand @ p.offset, p.size) for p in hand_parts(*st.opening)]
+        got = displace(st.world, hand_boxes, rng)
+        if got is None:
+            return Disturbance(number, st.plan_no, i, "", (0.0, 0.0), 0.0), None
+        obj, shift, yaw = got
+        st.snapshot = st._snapshot()
+        t0 = time.perf_counter()
+        now = self.current_scene()
+        new = solve_scene(now, goal_atoms=self.goal, hand=hand, retreat=last_pre,
+                          time_limit=time_limit, known=tuple(sorted(st.facts)))
+        source = "search"
+        if not new.solved and new.status != "unsolvable" and remainder:
+            # the search gave up: the rest of the plan being executed may still hold
+            if plan_holds(new.task, remainder):
+                new = plan_solution(now, new.task, remainder, hand=hand, retreat=last_pre)
+                source = "previous plan"
+        st._regions(now)
+        rp = Replan(new.status, time.perf_counter() - t0, len(new.steps), source)
+        at = st.world.poses[obj].position
+        return Disturbance(number, st.plan_no, i, obj, shift, yaw, rp,
+                           (float(at[0]), float(at[1]))), new
+
+    def goal_check(self, sol: Solution) -> Failure | None:
+        st = self.state
+        st.checks["goal"] += 1
+        now = self.current_scene()
+        facts = set(perceive(now).pddl()) | st.facts
+        facts.add(str(V.holding(st.held[0]) if st.held is not None else V.hand_empty()))
+        missing = [g for g in self.goal if g not in facts]
+        if missing:
+            last = sol.actions[-1] if sol.actions else None
+            return st.fail(len(sol.actions) - 1, last, "goal", (), None,
+                           f"not perceived at the end: {', '.join(missing)}")
+        return None
