@@ -21,7 +21,7 @@ sys.path.insert(0, str(HERE))
 
 import contenders as C  # noqa: E402
 
-from utamp.search.errors import PlanningError  # noqa: E402
+from utamp.errors import PlanningError  # noqa: E402
 from utamp.search.pddl import load  # noqa: E402
 
 

@@ -31,7 +31,7 @@ sys.path.insert(0, str(HERE))
 
 import contenders as C  # noqa: E402
 
-from utamp.search import classic  # noqa: E402
+from utamp.examples import classic  # noqa: E402
 
 REFERENCE = ROOT / "tests" / "data" / "reference"
 TASK_DIR = HERE / "out" / "tasks"

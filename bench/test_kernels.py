@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from utamp.search import classic
+from utamp.examples import classic
 from utamp.search import heuristic as H
 from utamp.search.ground import ground
 from utamp.search.lazy_search import lazy_gbfs, warm_up

@@ -25,7 +25,7 @@ sys.path.insert(0, str(HERE))
 import contenders as C  # noqa: E402
 from ipc_select import domain_file, natural, problems  # noqa: E402
 
-from utamp.search.errors import PlanningError  # noqa: E402
+from utamp.errors import PlanningError  # noqa: E402
 from utamp.search.fdr import translate, warm_up  # noqa: E402
 from utamp.search.ground import ground_actions  # noqa: E402
 from utamp.search.pddl import load  # noqa: E402

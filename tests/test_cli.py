@@ -7,7 +7,7 @@ import subprocess
 import sys
 
 from utamp.cli import main
-from utamp.search.classic import blocksworld, domain_text
+from utamp.examples.classic import blocksworld, domain_text
 
 from .conftest import REFERENCE, assert_plan_valid
 
@@ -68,7 +68,7 @@ def test_validate_reports_first_failing_step(tmp_path, capsys):
 
 
 def test_time_limit_exit_23(tmp_path, capsys):
-    from utamp.search.classic import visitall
+    from utamp.examples.classic import visitall
     d, p = tmp_path / "d.pddl", tmp_path / "p.pddl"
     d.write_text(domain_text("visitall"))
     p.write_text(visitall(9, 9, 1, 0.0, 0))
@@ -79,7 +79,7 @@ def test_time_limit_exit_23(tmp_path, capsys):
 
 
 def test_memory_limit_exit_22(tmp_path, capsys):
-    from utamp.search.classic import visitall
+    from utamp.examples.classic import visitall
     d, p = tmp_path / "d.pddl", tmp_path / "p.pddl"
     d.write_text(domain_text("visitall"))
     p.write_text(visitall(9, 9, 1, 0.0, 0))
@@ -93,7 +93,7 @@ def test_usage_errors_exit_2(capsys):
 
 
 def test_example_runs_as_a_process(tmp_path):
-    from utamp.search.classic import gripper
+    from utamp.examples.classic import gripper
     out = subprocess.run([sys.executable, "-m", "utamp.cli", "plan", "--example",
                           "gripper:4", "--quiet"], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr

@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 
 from utamp.cli import main
-from utamp.search import classic
-from utamp.search.errors import PDDLError
+from utamp.errors import PDDLError
+from utamp.examples import classic
 from utamp.search.lazy_search import lazy_gbfs
 from utamp.search.sas import read_sas
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from utamp.examples.classic import blocksworld, domain_text, gripper, logistics, visitall
 from utamp.search import solve
-from utamp.search.classic import blocksworld, domain_text, gripper, logistics, visitall
 
 from .conftest import REFERENCE, assert_plan_valid
 

@@ -10,7 +10,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from .search import errors as E
+from . import errors as E
 
 STATUS_EXIT = {"solved": E.EXIT_PLAN_FOUND, "unsolvable": E.EXIT_UNSOLVABLE,
                "timeout": E.EXIT_OUT_OF_TIME, "memory": E.EXIT_OUT_OF_MEMORY}
@@ -32,7 +32,7 @@ def _write_atomic(path: str, text: str) -> None:
 
 def _inputs(args) -> tuple[str, str, str]:
     """(domain, problem, label): files, or an example generated from the package."""
-    from .search.classic import example
+    from .examples.classic import example
     if args.example:
         if args.domain or args.problem:
             raise SystemExit("utamp plan: give either DOMAIN PROBLEM or --example, not both")

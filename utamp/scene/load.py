@@ -12,10 +12,10 @@ from pathlib import Path
 import numpy as np
 
 from ..domains.vocabulary import PROCESS_GOALS
+from ..errors import PlanningError
 from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
 from ..geometry.collision import boxes_overlap
 from ..geometry.parts import PARTS
-from ..search.errors import PlanningError
 from .model import Goal, Item, Scene, Task
 
 KINDS = {"table": "table", "object": "object", "support": "support", "space": "space"}

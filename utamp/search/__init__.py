@@ -3,7 +3,7 @@
 It knows nothing about robots; :mod:`utamp.domains` feeds it U-TAMP tasks.
 """
 
-from .errors import PDDLError, PlanningError, UnsupportedFeature
+from ..errors import PDDLError, PlanningError, UnsupportedFeature
 from .pddl import parse_domain, parse_problem
 from .plan import Step
 from .solve import SearchResult, solve

@@ -1,44 +1,20 @@
-"""User-facing errors of the planner, each with the exit code the CLI returns for it."""
+"""The planner's errors and exit codes, defined in :mod:`utamp.errors` (kept importable here)."""
 
-from __future__ import annotations
+from ..errors import (
+                      EXIT_INCOMPLETE,
+                      EXIT_INPUT_ERROR,
+                      EXIT_OUT_OF_MEMORY,
+                      EXIT_OUT_OF_TIME,
+                      EXIT_PLAN_FOUND,
+                      EXIT_PLAN_INVALID,
+                      EXIT_UNSOLVABLE,
+                      EXIT_UNSUPPORTED,
+                      EXIT_USAGE,
+                      PDDLError,
+                      PlanningError,
+                      UnsupportedFeature,
+)
 
-EXIT_PLAN_FOUND = 0
-EXIT_PLAN_INVALID = 1
-EXIT_USAGE = 2
-EXIT_UNSOLVABLE = 11
-EXIT_INCOMPLETE = 12
-EXIT_OUT_OF_MEMORY = 22
-EXIT_OUT_OF_TIME = 23
-EXIT_INPUT_ERROR = 31
-EXIT_UNSUPPORTED = 34
-
-
-class PlanningError(Exception):
-    """Base class: a problem in what the user gave us, never a bug of ours."""
-
-    exit_code = EXIT_INPUT_ERROR
-
-    def __init__(self, message: str, path: str | None = None, line: int = 0, col: int = 0):
-        self.message = message
-        self.path = path or "<string>"
-        self.line = line
-        self.col = col
-        super().__init__(self.format())
-
-    def format(self) -> str:
-        where = self.path
-        if self.line:
-            where += f":{self.line}:{self.col}"
-        return f"{where}: {self.message}"
-
-
-class PDDLError(PlanningError):
-    """Malformed PDDL: syntax, unknown names, arity, types (exit 31)."""
-
-    exit_code = EXIT_INPUT_ERROR
-
-
-class UnsupportedFeature(PlanningError):
-    """Valid PDDL that uses a feature utamp does not support (exit 34)."""
-
-    exit_code = EXIT_UNSUPPORTED
+__all__ = ["EXIT_INCOMPLETE", "EXIT_INPUT_ERROR", "EXIT_OUT_OF_MEMORY", "EXIT_OUT_OF_TIME",
+           "EXIT_PLAN_FOUND", "EXIT_PLAN_INVALID", "EXIT_UNSOLVABLE", "EXIT_UNSUPPORTED",
+           "EXIT_USAGE", "PDDLError", "PlanningError", "UnsupportedFeature"]

@@ -12,7 +12,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import PDDLError, UnsupportedFeature
+from ..errors import PDDLError, UnsupportedFeature
 from .sexpr import Lst, Node, Sym, parse_sexpr
 
 SUPPORTED_REQUIREMENTS = frozenset({":strips", ":typing", ":negative-preconditions", ":equality"})

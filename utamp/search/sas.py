@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import PDDLError, UnsupportedFeature
+from ..errors import PDDLError, UnsupportedFeature
 from .task import GroundTask, csr_from_padded
 
 

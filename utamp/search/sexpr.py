@@ -9,7 +9,7 @@ from __future__ import annotations
 import bisect
 import re
 
-from .errors import PDDLError
+from ..errors import PDDLError
 
 
 class _Located:

@@ -71,7 +71,7 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
     finite-domain translation, built in-house) or ``"strips"`` (facts with complement
-    facts). Raises :class:`~utamp.search.errors.PDDLError` / ``UnsupportedFeature`` on bad
+    facts). Raises :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad
     input; every other outcome, unsolvable included, is a status of the result.
     """
     t0 = time.perf_counter()

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import PDDLError
+from ..errors import PDDLError
 from .pddl import Atom, Domain, Literal, Problem
 
 State = frozenset
