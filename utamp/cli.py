@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 from . import errors as E
+from .search.registry import REGISTRY as HEURISTIC_REGISTRY
 
 STATUS_EXIT = {"solved": E.EXIT_PLAN_FOUND, "unsolvable": E.EXIT_UNSOLVABLE,
                "timeout": E.EXIT_OUT_OF_TIME, "memory": E.EXIT_OUT_OF_MEMORY}
@@ -296,7 +297,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sas", metavar="FILE", help="plan for a Fast Downward translator output "
                                                  "(output.sas) instead of PDDL")
     p.add_argument("--plan-file", metavar="F", help="also write the plan to F (IPC format)")
-    p.add_argument("--heuristic", choices=["ff", "add", "blind"], default="ff")
+    p.add_argument("--heuristic", choices=list(HEURISTIC_REGISTRY), default="ff",
+                   help="; ".join(f"{n}: {h.summary}" for n, h in HEURISTIC_REGISTRY.items()))
     p.add_argument("--encoding", choices=["fdr", "strips"], default="fdr",
                    help="task the search runs on: finite-domain variables as Fast Downward's "
                         "translator builds them (default), or STRIPS with complement facts")

@@ -10,30 +10,69 @@ Tie-breaking follows Fast Downward's exploration order (operators without precon
 first, then the state's facts in id order; within one cost the most recently queued fact
 first), so that relaxed plans and hence expansion counts are comparable with FD's.
 
-Everything here is allocation-free per call: callers pass a ``Task`` tuple of int32 arrays and
-a ``Scratch`` tuple, built once by :func:`make_kernel_task` and :func:`make_scratch`.
+Everything here is allocation-free per call: callers pass a :class:`KernelTask` and a
+:class:`Scratch` (named tuples of int32 arrays), built once by :func:`make_kernel_task` and
+:func:`make_scratch`. :data:`REGISTRY` lists the heuristics the search can run.
 """
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
+from .registry import H_ADD, H_BLIND, H_FF, HEURISTICS, REGISTRY, HeuristicSpec
 from .task import GroundTask, csr_transpose
 
-DEAD_END = -1
-H_FF, H_ADD, H_BLIND = 0, 1, 2
-HEURISTICS = {"ff": H_FF, "add": H_ADD, "blind": H_BLIND}
+__all__ = ["DEAD_END", "H_ADD", "H_BLIND", "H_FF", "HEURISTICS", "REGISTRY", "HeuristicSpec",
+           "KernelTask", "Scratch", "evaluate", "evaluate_facts", "make_kernel_task",
+           "make_scratch"]
 
-# indices into the kernel task tuple
-T_PRE_PTR, T_PRE_IDX, T_ADD_PTR, T_ADD_IDX, T_DEL_PTR, T_DEL_IDX = range(6)
-T_PREOF_PTR, T_PREOF_IDX, T_NPRE, T_NOPRE, T_GOAL, T_IS_GOAL = range(6, 12)
-T_SUCC_RANK, T_SUCC_OP = 12, 13  # successor order: rank of each op, op of each rank
-T_HADD_PTR, T_HADD_IDX = 14, 15  # add effects the relaxation uses (dominated ones dropped)
-# indices into the scratch tuple (all int32 arrays)
-S_FCOST, S_REACHED_BY, S_MARKED, S_UNSAT, S_OPCOST, S_QFACT = range(6)
-S_PREF_FLAG, S_PREF_LIST, S_INPLAN, S_PLAN_LIST, S_STACK, S_STAMP, S_CNT, S_APP = range(6, 14)
-S_QNEXT, S_BHEAD, S_MODE = 14, 15, 16
+DEAD_END = -1
+
+
+class KernelTask(NamedTuple):
+    """The task as the kernels read it: contiguous int32 arrays, by name."""
+
+    pre_ptr: np.ndarray
+    pre_idx: np.ndarray
+    add_ptr: np.ndarray
+    add_idx: np.ndarray
+    del_ptr: np.ndarray
+    del_idx: np.ndarray
+    preof_ptr: np.ndarray     # fact -> operators it is a precondition of
+    preof_idx: np.ndarray
+    npre: np.ndarray          # preconditions per operator
+    nopre: np.ndarray         # operators without preconditions
+    goal: np.ndarray
+    is_goal: np.ndarray       # per fact
+    succ_rank: np.ndarray     # successor order: rank of each op ...
+    succ_op: np.ndarray       # ... and op of each rank
+    hadd_ptr: np.ndarray      # add effects the relaxation uses (dominated ones dropped)
+    hadd_idx: np.ndarray
+
+
+class Scratch(NamedTuple):
+    """Per-evaluation work arrays (int32), reused for every state."""
+
+    fcost: np.ndarray         # per fact: h_add cost, -1 unreached
+    reached_by: np.ndarray    # per fact: best supporter, -1 none (or the state)
+    marked: np.ndarray        # per fact: visited by the relaxed plan walk
+    unsat: np.ndarray         # per op: preconditions not yet reached
+    opcost: np.ndarray        # per op: 1 + the sum of its preconditions' costs
+    qfact: np.ndarray         # bucket queue entries: fact ...
+    pref_flag: np.ndarray     # per op: preferred in this state
+    pref_list: np.ndarray
+    inplan: np.ndarray        # per op: in the relaxed plan
+    plan_list: np.ndarray
+    stack: np.ndarray
+    stamp: np.ndarray         # applicable_ops: per-op visit stamp ...
+    cnt: np.ndarray           # ... and preconditions seen
+    app: np.ndarray           # applicable operators, successor order
+    qnext: np.ndarray         # ... and next entry in its bucket
+    bhead: np.ndarray         # bucket heads
+    mode: np.ndarray          # [0]: 0 bucket queue, 1 heap (for the rest of the search)
 
 
 MAX_SUBSET_PRECONDITIONS = 5
@@ -163,8 +202,9 @@ def _is_subset_pick(pre_ptr, pre_idx, a, lo, hi, m):
     return j == end
 
 
-def make_kernel_task(task: GroundTask) -> tuple:
-    """The task as a homogeneous tuple of contiguous int32 arrays (numba-friendly)."""
+def make_kernel_task(task: GroundTask) -> KernelTask:
+    """The task as named contiguous int32 arrays (numba reads a named tuple of one array
+    type field by field as fast as a plain tuple: docs/architecture.md has the figures)."""
     nf = task.n_facts
     preof_ptr, preof_idx = csr_transpose(task.pre_ptr, task.pre_idx, nf)
     npre = np.diff(task.pre_ptr).astype(np.int32)
@@ -180,15 +220,15 @@ def make_kernel_task(task: GroundTask) -> tuple:
     arrays = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
               task.del_idx, preof_ptr, preof_idx, npre,
               np.flatnonzero(npre == 0), task.goal, is_goal, rank, succ_op, hadd_ptr, hadd_idx)
-    return tuple(np.ascontiguousarray(a, dtype=np.int32) for a in arrays)
+    return KernelTask(*(np.ascontiguousarray(a, dtype=np.int32) for a in arrays))
 
 
-def make_scratch(task: GroundTask) -> tuple[tuple, np.ndarray]:
+def make_scratch(task: GroundTask) -> tuple[Scratch, np.ndarray]:
     """Per-evaluation work arrays (reused for every state) and the heap."""
     nf, no = task.n_facts, task.n_ops
     qcap = nf + len(task.add_idx) + 1
     z = np.zeros
-    scratch = (z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(no, np.int32),
+    scratch = Scratch(z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(no, np.int32),
                z(no, np.int32), z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
                z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
                z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32),
@@ -203,7 +243,7 @@ def has_fact(state, f):
 
 @njit(cache=True)
 def is_goal_state(state, T):
-    goal = T[T_GOAL]
+    goal = T.goal
     for i in range(goal.shape[0]):
         if has_fact(state, goal[i]) == 0:
             return False
@@ -339,18 +379,18 @@ def relaxed_exploration(state, T, S, heap):
     strictly improves. The queue is FD's adaptive one: LIFO buckets (costs from
     ``N_BUCKETS`` on in a heap keyed (cost, -sequence), LIFO too) until a key of at least
     ``SWITCH_KEY`` exceeds the number of pushes of this evaluation; from then on, for the
-    rest of the search (``S[S_MODE]``), a binary heap ordered by cost alone, whose ties
+    rest of the search (``S.mode``), a binary heap ordered by cost alone, whose ties
     fall as libstdc++'s ``std::priority_queue`` lets them. The buckets are left empty on
     return, so only the part in use is ever touched.
     """
-    nf = T[T_IS_GOAL].shape[0]
-    no = T[T_NPRE].shape[0]
-    fcost, reached_by, unsat, opcost = S[S_FCOST], S[S_REACHED_BY], S[S_UNSAT], S[S_OPCOST]
-    qfact, qnext, bhead, mode = S[S_QFACT], S[S_QNEXT], S[S_BHEAD], S[S_MODE]
-    is_goal, npre = T[T_IS_GOAL], T[T_NPRE]
-    add_ptr, add_idx = T[T_HADD_PTR], T[T_HADD_IDX]
-    preof_ptr, preof_idx = T[T_PREOF_PTR], T[T_PREOF_IDX]
-    nopre = T[T_NOPRE]
+    nf = T.is_goal.shape[0]
+    no = T.npre.shape[0]
+    fcost, reached_by, unsat, opcost = S.fcost, S.reached_by, S.unsat, S.opcost
+    qfact, qnext, bhead, mode = S.qfact, S.qnext, S.bhead, S.mode
+    is_goal, npre = T.is_goal, T.npre
+    add_ptr, add_idx = T.hadd_ptr, T.hadd_idx
+    preof_ptr, preof_idx = T.preof_ptr, T.preof_idx
+    nopre = T.nopre
     oh, fh = heap[0], heap[1]
     for f in range(nf):
         fcost[f] = -1
@@ -394,7 +434,7 @@ def relaxed_exploration(state, T, S, heap):
                 else:
                     fn = _std_push(fh, fn, (np.int64(c) << np.int64(32)) | np.int64(a))
                 npush += 1
-    unsolved = T[T_GOAL].shape[0]
+    unsolved = T.goal.shape[0]
     solved = unsolved == 0
     while not solved:
         if mode[0] == 0:
@@ -466,13 +506,13 @@ def relaxed_exploration(state, T, S, heap):
 def mark_relaxed_plan(state, T, S):
     """Walk back from the goals along best supporters: (relaxed plan size, #preferred).
 
-    Preferred operators land in ``S[S_PREF_LIST]`` and are flagged in ``S[S_PREF_FLAG]``.
+    Preferred operators land in ``S.pref_list`` and are flagged in ``S.pref_flag``.
     """
-    goal = T[T_GOAL]
-    pre_ptr, pre_idx = T[T_PRE_PTR], T[T_PRE_IDX]
-    marked, reached_by = S[S_MARKED], S[S_REACHED_BY]
-    inplan, plan_list, stack = S[S_INPLAN], S[S_PLAN_LIST], S[S_STACK]
-    pref_flag, pref_list = S[S_PREF_FLAG], S[S_PREF_LIST]
+    goal = T.goal
+    pre_ptr, pre_idx = T.pre_ptr, T.pre_idx
+    marked, reached_by = S.marked, S.reached_by
+    inplan, plan_list, stack = S.inplan, S.plan_list, S.stack
+    pref_flag, pref_list = S.pref_flag, S.pref_list
     nf = marked.shape[0]
     for f in range(nf):
         marked[f] = 0
@@ -523,16 +563,16 @@ def evaluate(state, kind, want_preferred, T, S, heap):
         return DEAD_END, 0
     if kind == H_ADD:
         h = 0
-        goal = T[T_GOAL]
+        goal = T.goal
         for i in range(goal.shape[0]):
-            h += S[S_FCOST][goal[i]]
+            h += S.fcost[goal[i]]
         npref = 0
         if want_preferred:
             _, npref = mark_relaxed_plan(state, T, S)
         return h, npref
     nplan, npref = mark_relaxed_plan(state, T, S)
     if not want_preferred:
-        pf, pl = S[S_PREF_FLAG], S[S_PREF_LIST]
+        pf, pl = S.pref_flag, S.pref_list
         for i in range(npref):
             pf[pl[i]] = 0
         npref = 0
@@ -542,10 +582,10 @@ def evaluate(state, kind, want_preferred, T, S, heap):
 @njit(cache=True)
 def applicable_ops(state, T, S, stamp_value):
     """Applicable operators of ``state`` in successor order (ascending ``succ_rank``, by
-    default the operator id), into ``S[S_APP]``; returns their number."""
-    preof_ptr, preof_idx, npre = T[T_PREOF_PTR], T[T_PREOF_IDX], T[T_NPRE]
-    stamp, cnt, app = S[S_STAMP], S[S_CNT], S[S_APP]
-    nopre = T[T_NOPRE]
+    default the operator id), into ``S.app``; returns their number."""
+    preof_ptr, preof_idx, npre = T.preof_ptr, T.preof_idx, T.npre
+    stamp, cnt, app = S.stamp, S.cnt, S.app
+    nopre = T.nopre
     n = 0
     for i in range(nopre.shape[0]):
         app[n] = nopre[i]
@@ -571,7 +611,7 @@ def applicable_ops(state, T, S, stamp_value):
                 if cnt[o] == npre[o]:
                     app[n] = o
                     n += 1
-    rank, succ_op = T[T_SUCC_RANK], T[T_SUCC_OP]
+    rank, succ_op = T.succ_rank, T.succ_op
     for i in range(n):
         app[i] = rank[app[i]]
     app[:n].sort()
@@ -598,5 +638,5 @@ def evaluate_facts(task: GroundTask, facts, heuristic: str = "ff") -> tuple[int 
     S, heap = make_scratch(task)
     h, npref = evaluate(pack_state(np.asarray(facts), task.n_facts), HEURISTICS[heuristic],
                         True, T, S, heap)
-    pref = sorted(int(o) for o in S[S_PREF_LIST][:npref])
+    pref = sorted(int(o) for o in S.pref_list[:npref])
     return (None if h == DEAD_END else int(h)), pref

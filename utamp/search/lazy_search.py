@@ -124,8 +124,8 @@ def _pop(L, sc, head_blk, head_pos, tail_blk, tail_pos, blk, blk_next):
 def _successor(parent, op, out, T):
     """``out`` = the packed state ``op`` makes of the packed state ``parent``."""
     out[:] = parent
-    del_ptr, del_idx = T[H.T_DEL_PTR], T[H.T_DEL_IDX]
-    add_ptr, add_idx = T[H.T_ADD_PTR], T[H.T_ADD_IDX]
+    del_ptr, del_idx = T.del_ptr, T.del_idx
+    add_ptr, add_idx = T.add_ptr, T.add_idx
     for j in range(del_ptr[op], del_ptr[op + 1]):
         f = del_idx[j]
         out[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
@@ -221,8 +221,8 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
             sc[SC_BEST_H] = h
             _record_event(sc, events, h)
         sc[SC_GENERATED] += napp
-        app = S[H.S_APP]
-        pref_flag = S[H.S_PREF_FLAG]
+        app = S.app
+        pref_flag = S.pref_flag
         for i in range(napp):
             o = app[i]
             # push (s, o) at key h on the regular list, and on the preferred one if o is
@@ -255,7 +255,7 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
                 sc[SC_SIZE0 + L] += 1
                 if h < sc[SC_MIN0 + L]:
                     sc[SC_MIN0 + L] = h
-        pl = S[H.S_PREF_LIST]
+        pl = S.pref_list
         for i in range(sc[SC_PENDING_NPREF]):
             pref_flag[pl[i]] = 0
         sc[SC_EXPANDED] += 1
@@ -359,11 +359,12 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
               time_limit: float | None = None, memory_limit_mb: float | None = None,
               progress: bool = False) -> SearchOutcome:
     """Search ``task``; the time and memory limits end it cleanly with that status."""
-    if heuristic not in H.HEURISTICS:
-        raise ValueError(f"unknown heuristic {heuristic!r}; choose from {sorted(H.HEURISTICS)}")
+    spec = H.REGISTRY.get(heuristic)
+    if spec is None:
+        raise ValueError(f"unknown heuristic {heuristic!r}; choose from {sorted(H.REGISTRY)}")
     t_setup = time.perf_counter()
-    kind = H.HEURISTICS[heuristic]
-    use_pref = bool(preferred) and kind != H.H_BLIND
+    kind = spec.code
+    use_pref = bool(preferred) and spec.preferred
     T = H.make_kernel_task(task)
     S, heap = H.make_scratch(task)
     A = _Arrays(task.n_facts, task.n_ops)
@@ -435,7 +436,7 @@ def _creating_op(task: GroundTask, T: tuple, parent: np.ndarray, child: np.ndarr
     pre_rows = np.repeat(np.arange(task.n_ops), np.diff(task.pre_ptr))
     sat = np.bincount(pre_rows, weights=facts[task.pre_idx], minlength=task.n_ops)
     app = np.flatnonzero(sat >= np.diff(task.pre_ptr))
-    rank = np.asarray(T[H.T_SUCC_RANK])
+    rank = np.asarray(T.succ_rank)
     out = np.empty_like(parent)
     for o in app[np.argsort(rank[app], kind="stable")]:
         _successor(parent, int(o), out, T)
