@@ -214,6 +214,15 @@ def dtg_reachable(eff, eff_pre, init, offs):
     return reach
 
 
+@njit(cache=True, inline="always")
+def _used(rows, n):
+    """The first ``n`` rows: a view where little is left unused (a copy of 10^6 effect rows
+    costs more than the slack), a copy where more than a tenth would be."""
+    if 10 * n < 9 * rows.shape[0]:
+        return rows[:n].copy()
+    return rows[:n]
+
+
 @njit(cache=True)
 def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
     """Operators after simplification: ``flat`` maps each (var, val) to its new value
@@ -305,11 +314,7 @@ def rename_ops(prv_ptr, prv, eff_ptr, eff, offs, flat, new_var):
         k += 1
         eptr[k] = a
         pptr[k] = b
-    if 10 * a < 9 * out_e.shape[0]:
-        out_e = out_e[:a].copy()
-    if 10 * b < 9 * out_p.shape[0]:
-        out_p = out_p[:b].copy()
-    return keep, pptr[:k + 1], out_p[:b], eptr[:k + 1], out_e[:a]
+    return keep, pptr[:k + 1], _used(out_p, b), eptr[:k + 1], _used(out_e, a)
 
 
 @njit(cache=True)
@@ -398,12 +403,7 @@ def reorder_ops(prv_ptr, prv, eff_ptr, eff, new):
         k += 1
         ep[k] = a
         pp[k] = b
-    # views where little was dropped: a copy of 10^6 effect rows costs more than the slack
-    if 10 * a < 9 * ne.shape[0]:
-        ne = ne[:a].copy()
-    if 10 * b < 9 * npv.shape[0]:
-        npv = npv[:b].copy()
-    return keep, pp[:k + 1], npv[:b], ep[:k + 1], ne[:a]
+    return keep, pp[:k + 1], _used(npv, b), ep[:k + 1], _used(ne, a)
 
 
 @njit(cache=True)
