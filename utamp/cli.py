@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import tempfile
@@ -11,24 +12,78 @@ import time
 from pathlib import Path
 
 from . import errors as E
-from .search.registry import REGISTRY as HEURISTIC_REGISTRY
 
 STATUS_EXIT = {"solved": E.EXIT_PLAN_FOUND, "unsolvable": E.EXIT_UNSOLVABLE,
                "timeout": E.EXIT_OUT_OF_TIME, "memory": E.EXIT_OUT_OF_MEMORY}
 
 
 def _write_atomic(path: str, text: str) -> None:
-    """Write all of ``text`` or nothing: a temporary file renamed into place."""
+    """Write all of ``text`` or nothing: a temporary file renamed into place. The file gets
+    the mode an earlier file of that name had (:func:`_claim_outputs` noted it), else the
+    mode a new file gets under the umask."""
     target = Path(path)
     fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
                                prefix=f".{target.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w") as fh:
             fh.write(text)
+        os.chmod(tmp, _OLD_MODES.get(str(target), _new_file_mode()))
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+_OLD_MODES: dict[str, int] = {}   # output path -> the mode of the file it replaces
+
+
+def _new_file_mode() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
+def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
+    """Before any work: every output path (option -> path) must name a file in an existing
+    folder, and no file left there by an earlier run survives this one (as Fast Downward's
+    driver removes old plan files), so a failed run never leaves a stale output that reads
+    as its own. Its mode is kept for the new file."""
+    for opt, path in outputs.items():
+        if not path:
+            continue
+        p = Path(path)
+        parent = p.parent if str(p.parent) else Path(".")
+        if not parent.is_dir():
+            raise SystemExit(f"utamp {verb}: {opt} {path}: no such folder {str(parent)!r}")
+        if p.is_dir():
+            raise SystemExit(f"utamp {verb}: {opt} {path}: is a folder, not a file")
+        if p.exists() or p.is_symlink():
+            try:
+                _OLD_MODES[str(p)] = p.stat().st_mode & 0o7777
+                p.unlink()
+            except OSError as exc:
+                raise SystemExit(f"utamp {verb}: {opt} {path}: cannot replace it: "
+                                 f"{exc.strerror}") from None
+
+
+def _seconds(text: str) -> float:
+    """A positive, finite number of seconds (argparse type)."""
+    return _positive(text, "seconds")
+
+
+def _megabytes(text: str) -> float:
+    return _positive(text, "MiB")
+
+
+def _positive(text: str, unit: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of {unit}, got {text!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive, finite number of {unit}, "
+                                         f"got {text!r}")
+    return value
 
 
 def _inputs(args) -> tuple[str, str, str]:
@@ -73,6 +128,7 @@ def _skip_scipy() -> None:
 
 
 def cmd_plan(args) -> int:
+    _claim_outputs("plan", {"--plan-file": args.plan_file})
     _skip_scipy()
     from .search import solve
     from .search.solve import solve_task
@@ -143,6 +199,7 @@ def _outcome(res, args) -> str:
 
 def cmd_translate(args) -> int:
     """Write the finite-domain task as Fast Downward's translator would (output.sas)."""
+    _claim_outputs("translate", {"-o": args.output})
     _skip_scipy()
     from .search.fdr import translate
     from .search.ground import ground_actions
@@ -186,6 +243,7 @@ def _with_scene(name: str, work):
 
 
 def cmd_solve(args) -> int:
+    _claim_outputs(args.verb, {"--json": args.json})
     from .execution import solve_scene
     t0 = time.perf_counter()
     scene, sol = _with_scene(args.scene, lambda sc: solve_scene(
@@ -221,11 +279,8 @@ def cmd_simulate(args) -> int:
     if args.disturb < 0:
         print("utamp simulate: --disturb must be at least 0", file=sys.stderr)
         return E.EXIT_USAGE
-    for opt in ("png", "gif", "glb", "json"):
-        out = getattr(args, opt)
-        if out and not Path(out).resolve().parent.is_dir():
-            print(f"utamp simulate: --{opt} {out}: no such directory", file=sys.stderr)
-            return E.EXIT_USAGE
+    _claim_outputs("simulate", {f"--{o}": getattr(args, o) for o in ("png", "gif", "glb",
+                                                                       "json")})
     scene, sol = _with_scene(args.scene,
                              lambda sc: solve_scene(sc, time_limit=args.time_limit))
     if not sol.solved:
@@ -277,8 +332,13 @@ def cmd_demo(args) -> int:
 
 def cmd_export(args) -> int:
     from .domains.problem import utamp_task
-    scene, task = _with_scene(args.scene, utamp_task)
     out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise SystemExit(f"utamp export-pddl: -o {out}: is a file, not a folder")
+    if out.is_dir():
+        for name in ("domain.pddl", "problem.pddl"):
+            _claim_outputs("export-pddl", {"-o": str(out / name)})
+    scene, task = _with_scene(args.scene, utamp_task)
     out.mkdir(parents=True, exist_ok=True)
     _write_atomic(str(out / "domain.pddl"), task.domain)
     _write_atomic(str(out / "problem.pddl"), task.problem)
@@ -287,6 +347,7 @@ def cmd_export(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .search.registry import REGISTRY as HEURISTIC_REGISTRY
     ap = argparse.ArgumentParser(prog="utamp", description="Unified task and motion planning.")
     sub = ap.add_subparsers(dest="verb", required=True)
     p = sub.add_parser("plan", help="plan for a PDDL domain and problem (lazy GBFS, h_FF)")
@@ -303,8 +364,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="task the search runs on: finite-domain variables as Fast Downward's "
                         "translator builds them (default), or STRIPS with complement facts")
     p.add_argument("--no-preferred", action="store_true", help="do not use preferred operators")
-    p.add_argument("--time-limit", type=float, metavar="S", help="seconds (exit 23 when hit)")
-    p.add_argument("--memory-limit", type=float, metavar="MB",
+    p.add_argument("--time-limit", type=_seconds, metavar="S",
+                   help="seconds (exit 23 when hit)")
+    p.add_argument("--memory-limit", type=_megabytes, metavar="MB",
                    help="search memory in MiB (exit 22 when hit)")
     p.add_argument("--quiet", action="store_true", help="no progress or summary on stderr")
     p.add_argument("--json", action="store_true", help="print status, plan and statistics "
@@ -324,12 +386,12 @@ def build_parser() -> argparse.ArgumentParser:
     so = sub.add_parser("solve", help="perceive a scene, plan its task (U-TAMP)")
     so.add_argument("scene", help="a scene file (.toml) or a shipped scene's name")
     so.add_argument("--json", metavar="FILE", help="write plan and statistics as JSON")
-    so.add_argument("--time-limit", type=float, metavar="S")
+    so.add_argument("--time-limit", type=_seconds, metavar="S")
     so.add_argument("--quiet", action="store_true")
     so.set_defaults(func=cmd_solve)
     de = sub.add_parser("demo", help="solve the paper's Task 1 (green-blocks) end to end")
     de.add_argument("--json", metavar="FILE", help="write plan, TAMP actions, trajectories")
-    de.add_argument("--time-limit", type=float, metavar="S")
+    de.add_argument("--time-limit", type=_seconds, metavar="S")
     de.add_argument("--quiet", action="store_true")
     de.set_defaults(func=cmd_demo)
     si = sub.add_parser("simulate", help="solve a scene, execute and verify the solution")
@@ -342,9 +404,9 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--disturb", type=int, default=0, metavar="N",
                     help="push an object N times between actions, then replan")
     si.add_argument("--seed", type=int, default=0, help="seed of the disturbances")
-    si.add_argument("--replan-limit", type=float, default=10.0, metavar="S",
+    si.add_argument("--replan-limit", type=_seconds, default=10.0, metavar="S",
                     help="search time limit of each replan (default 10)")
-    si.add_argument("--time-limit", type=float, metavar="S")
+    si.add_argument("--time-limit", type=_seconds, metavar="S")
     si.add_argument("--quiet", action="store_true", help="no progress on stderr")
     si.set_defaults(func=cmd_simulate)
     ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
@@ -355,8 +417,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
     try:
+        args = build_parser().parse_args(argv)
         return args.func(args)
     except E.PlanningError as exc:
         print(f"utamp: error: {exc.format()}", file=sys.stderr)

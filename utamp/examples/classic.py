@@ -127,6 +127,21 @@ def example(spec: str) -> tuple[str, str]:
     name = parts[0]
     if name not in GENERATORS:
         raise KeyError(f"unknown example {name!r}; choose from {', '.join(sorted(GENERATORS))}")
-    size = int(parts[1]) if len(parts) > 1 else 8
-    seed = int(parts[2]) if len(parts) > 2 else 0
+    if len(parts) > 3:
+        raise ValueError("expected NAME[:SIZE[:SEED]]")
+    size = _number(parts[1], "size", 1, MAX_SIZE) if len(parts) > 1 else 8
+    seed = _number(parts[2], "seed", 0, 2**31 - 1) if len(parts) > 2 else 0
     return domain_text(name), GENERATORS[name](size, seed)
+
+
+MAX_SIZE = 10_000   # beyond this a generated problem is no longer an example
+
+
+def _number(text: str, what: str, lo: int, hi: int) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise ValueError(f"{what} must be a whole number, got {text!r}") from None
+    if not lo <= value <= hi:
+        raise ValueError(f"{what} must be from {lo} to {hi:,}, got {value}")
+    return value

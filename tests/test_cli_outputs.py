@@ -1,0 +1,93 @@
+"""Outputs that cannot mislead: paths checked before any work, no stale file left by a
+failed run, modes kept; limits and generated sizes that make no sense refused up front."""
+
+from __future__ import annotations
+
+import os
+import stat
+
+import pytest
+
+from utamp.cli import main
+from utamp.examples.classic import domain_text, visitall
+
+
+def _task(tmp_path, size=9):
+    d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    d.write_text(domain_text("visitall"))
+    p.write_text(visitall(size, size, 2, 0.1, 4))
+    return str(d), str(p)
+
+
+@pytest.mark.parametrize("where", ["missing/out.plan", "."])
+def test_a_bad_plan_file_is_refused_before_planning(tmp_path, capsys, where, monkeypatch):
+    d, p = _task(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    assert main(["plan", d, p, "--quiet", "--plan-file", where]) == 2
+    cap = capsys.readouterr()
+    assert cap.out == "", "no plan was made: the path is checked first"
+    assert cap.err.count("\n") == 1 and f"--plan-file {where}" in cap.err
+
+
+def test_a_failed_run_leaves_no_stale_plan_file(tmp_path, capsys):
+    d, p = _task(tmp_path, 12)
+    old = tmp_path / "sol.plan"
+    old.write_text("(an old plan)\n")
+    assert main(["plan", d, p, "--quiet", "--plan-file", str(old),
+                 "--time-limit", "0.001"]) == 23
+    assert not old.exists()
+
+
+def test_a_replaced_plan_file_keeps_its_mode(tmp_path, capsys):
+    d, p = _task(tmp_path, 5)
+    out = tmp_path / "sol.plan"
+    out.write_text("(an old plan)\n")
+    os.chmod(out, 0o640)
+    assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
+    assert stat.S_IMODE(out.stat().st_mode) == 0o640
+    assert out.read_text().startswith("(") and "(an old plan)" not in out.read_text()
+
+
+def test_a_new_file_gets_the_umask_mode(tmp_path, capsys):
+    d, p = _task(tmp_path, 5)
+    out = tmp_path / "new.plan"
+    umask = os.umask(0o022)
+    try:
+        assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
+    finally:
+        os.umask(umask)
+    assert stat.S_IMODE(out.stat().st_mode) == 0o644
+
+
+@pytest.mark.parametrize("argv", [
+    ["translate", "D", "P", "-o", "{tmp}"],
+    ["simulate", "stack", "--json", "{tmp}"],
+    ["simulate", "stack", "--png", "{tmp}/no/such/pic.png"],
+    ["solve", "stack", "--json", "{tmp}/none/x.json"],
+])
+def test_other_outputs_are_checked_first(tmp_path, capsys, argv):
+    args = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and ("folder" in err)
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "0", "-1", "soon"])
+def test_limits_must_be_positive_finite_numbers(tmp_path, capsys, value):
+    d, p = _task(tmp_path, 5)
+    for opt in ("--time-limit", "--memory-limit"):
+        with pytest.raises(SystemExit) as exc:
+            main(["plan", d, p, opt, value])
+        assert exc.value.code == 2
+        assert f"argument {opt}" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("spec, why", [("blocksworld:0", "size must be from 1"),
+                                       ("gripper:-4", "size must be from 1"),
+                                       ("logistics:x", "size must be a whole number"),
+                                       ("visitall:3:-1", "seed must be from 0"),
+                                       ("gripper:3:1:2", "NAME[:SIZE[:SEED]]")])
+def test_generated_examples_need_a_sensible_size(capsys, spec, why):
+    assert main(["plan", "--example", spec, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert why in err and err.count("\n") == 1
