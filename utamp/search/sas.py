@@ -55,59 +55,84 @@ def _parse(lines: list[str], path: str, where: list[int]) -> GroundTask:
         if got != word:
             raise ValueError(f"expected {word!r}, found {got!r}")
 
+    def count(what: str) -> int:
+        """A count on a line of its own: never negative, never more than lines are left."""
+        n = int(nxt())
+        if not 0 <= n <= len(lines) - pos:
+            raise ValueError(f"{what} count {n} is out of range")
+        return n
+
+    def var(v: int) -> int:
+        if not 0 <= v < nvars:
+            raise ValueError(f"variable {v} is out of range 0..{nvars - 1}")
+        return v
+
+    def value(v: int, x: int, any_ok: bool = False) -> int:
+        if not (0 <= x < sizes[var(v)] or (any_ok and x == -1)):
+            raise ValueError(f"value {x} of variable {v} is out of range 0..{sizes[v] - 1}")
+        return x
+
+    def pair() -> tuple[int, int]:
+        v, x = map(int, nxt().split())
+        return var(v), value(v, x)
+
     expect("begin_version")
     nxt()
     expect("end_version")
     expect("begin_metric")
     nxt()
     expect("end_metric")
-    nvars = int(nxt())
+    nvars = count("variable")
     offset, names = [], []
     for _ in range(nvars):
         expect("begin_variable")
         nxt()
         nxt()
-        rng = int(nxt())
+        rng = count("value")
+        if rng < 1:
+            raise ValueError("a variable needs at least one value")
         offset.append(len(names))
         names.extend(nxt() for _ in range(rng))
         expect("end_variable")
     sizes = np.diff([*offset, len(names)])
-    for _ in range(int(nxt())):
+    for _ in range(count("mutex group")):
         expect("begin_mutex_group")
-        for _ in range(int(nxt())):
-            nxt()
+        for _ in range(count("mutex fact")):
+            pair()
         expect("end_mutex_group")
     expect("begin_state")
-    init = [offset[v] + int(nxt()) for v in range(nvars)]
+    init = [offset[v] + value(v, int(nxt())) for v in range(nvars)]
     expect("end_state")
     expect("begin_goal")
-    goal = [offset[v] + val for v, val in (map(int, nxt().split()) for _ in range(int(nxt())))]
+    goal = [offset[v] + val for v, val in (pair() for _ in range(count("goal")))]
     expect("end_goal")
     pres, adds, dels, keys, op_names = [], [], [], [], []
-    for _ in range(int(nxt())):
+    for _ in range(count("operator")):
         expect("begin_operator")
         op_names.append(nxt())
-        cond = [tuple(map(int, nxt().split())) for _ in range(int(nxt()))]
+        cond = [pair() for _ in range(count("prevail condition"))]
         add, dele = [], []
-        for _ in range(int(nxt())):
+        for _ in range(count("effect")):
             parts = list(map(int, nxt().split()))
             if parts[0] != 0:
                 raise UnsupportedFeature("unsupported SAS feature: conditional effects",
                                          path, pos, 1)
-            var, pre, post = parts[1:]
+            v, pre, post = parts[1:]
+            value(v, pre, any_ok=True)
+            value(v, post)
             if pre != -1:
-                cond.append((var, pre))
-                dele.append(offset[var] + pre)
+                cond.append((v, pre))
+                dele.append(offset[v] + pre)
             else:
-                dele.extend(offset[var] + v for v in range(sizes[var]) if v != post)
-            add.append(offset[var] + post)
+                dele.extend(offset[v] + x for x in range(sizes[v]) if x != post)
+            add.append(offset[v] + post)
         nxt()  # the cost: utamp's search counts every operator as 1
         expect("end_operator")
         keys.append(sorted(cond))
         pres.append([offset[v] + val for v, val in cond])
         adds.append(add)
         dels.append([d for d in dele if d not in add])
-    if int(nxt()) != 0:
+    if count("axiom") != 0:
         raise UnsupportedFeature("unsupported SAS feature: axioms", path, pos, 1)
 
     def pad(rows):
