@@ -120,12 +120,9 @@ def _read(source: str | Path) -> tuple[str, str]:
             data = path.read_bytes()
         except OSError as exc:
             raise PDDLError(f"cannot read file: {exc.strerror}", str(path)) from None
-        try:
-            return data.decode("utf-8"), str(path)
-        except UnicodeDecodeError as exc:
-            line = data[: exc.start].count(b"\n") + 1
-            raise PDDLError("not PDDL text: the file is not UTF-8 (binary file?)",
-                            str(path), line, 1) from None
+        # bytes that are not UTF-8 become U+FFFD: harmless in a comment (FD reads them
+        # there), an error naming their position anywhere else (parse_sexpr)
+        return data.decode("utf-8", errors="replace"), str(path)
     return source, "<string>"
 
 
@@ -244,6 +241,8 @@ class _FormulaReader:
         return name
 
     def atom(self, node: Lst) -> Atom:
+        if len(node) == 0:
+            raise self.ctx.err(node, "expected an atom, found ()")
         pred = _sym(self.ctx, node.items[0], "a predicate name")
         args = tuple(self.term(a) for a in node.items[1:])
         if pred == "=":
@@ -261,20 +260,24 @@ class _FormulaReader:
         return Atom(pred, args)
 
     def _conj(self, node: Node, what: str) -> list[Lst]:
-        node = _lst(self.ctx, node, what)
-        if len(node) == 0:
-            return []
-        head = node.head()
-        if head == "and":
-            out: list[Lst] = []
-            for sub in node.items[1:]:
-                out.extend(self._conj(sub, what))
-            return out
-        if head in UNSUPPORTED_FORMULAS and head not in self.predicates:
-            raise self.ctx.unsupported(node, UNSUPPORTED_FORMULAS[head])
-        if head is None:
-            raise self.ctx.err(node, f"expected a literal in {what}, found a nested list")
-        return [node]
+        """The literals of a conjunction, nested ``and``s flattened in order (an explicit
+        stack: no depth of nesting reaches Python's recursion limit)."""
+        out: list[Lst] = []
+        stack = [node]
+        while stack:
+            node = _lst(self.ctx, stack.pop(), what)
+            if len(node) == 0:
+                continue
+            head = node.head()
+            if head == "and":
+                stack.extend(reversed(node.items[1:]))
+                continue
+            if head in UNSUPPORTED_FORMULAS and head not in self.predicates:
+                raise self.ctx.unsupported(node, UNSUPPORTED_FORMULAS[head])
+            if head is None:
+                raise self.ctx.err(node, f"expected a literal in {what}, found a nested list")
+            out.append(node)
+        return out
 
     def condition(self, node: Node, what: str) -> tuple[Literal, ...]:
         lits = []
@@ -334,24 +337,29 @@ def _types_section(ctx: _Ctx, node: Lst, parents: dict[str, set[str]]) -> None:
 
 
 def _close_types(ctx: _Ctx, parents: dict[str, set[str]], node: Node) -> dict:
-    """Transitive closure of the supertype relation; reject cycles."""
-    closed: dict[str, frozenset] = {}
-
-    def up(t: str, seen: tuple) -> frozenset:
-        if t in closed:
-            return closed[t]
-        if t in seen:
-            raise ctx.err(node, f"the type hierarchy has a cycle through {t!r}")
-        acc = {t, "object"}
-        for p in parents.get(t, ()):
-            if p != "object":
-                acc |= up(p, (*seen, t))
-        closed[t] = frozenset(acc)
-        return closed[t]
-
-    for t in list(parents):
-        up(t, ())
-    closed["object"] = frozenset({"object"})
+    """Transitive closure of the supertype relation; reject cycles. Depth-first with an
+    explicit stack, so a chain of any length is fine (FD accepts 1,200 levels)."""
+    closed: dict[str, frozenset] = {"object": frozenset({"object"})}
+    for root in list(parents):
+        if root in closed:
+            continue
+        on_path: set[str] = {root}
+        stack = [(root, iter(sorted(parents.get(root, ()))))]
+        while stack:
+            t, todo = stack[-1]
+            p = next(todo, None)
+            if p is None:
+                acc = {t, "object"}
+                for q in parents.get(t, ()):
+                    acc |= closed[q]
+                closed[t] = frozenset(acc)
+                on_path.discard(t)
+                stack.pop()
+            elif p in on_path:
+                raise ctx.err(node, f"the type hierarchy has a cycle through {p!r}")
+            elif p not in closed:
+                on_path.add(p)
+                stack.append((p, iter(sorted(parents.get(p, ())))))
     return closed
 
 
@@ -495,8 +503,12 @@ def parse_problem(source: str | Path, domain: Domain) -> Problem:
                 objects[sym.text] = frozenset().union(*(domain.supertypes[t] for t in ts))
                 order.append(sym.text)
         elif key == ":init":
+            if init_node is not None:
+                raise ctx.err(sec, "a second :init section (the problem has one already)")
             init_node = sec
         elif key == ":goal":
+            if goal_node is not None:
+                raise ctx.err(sec, "a second :goal section (the problem has one already)")
             if len(sec) != 2:
                 raise ctx.err(sec, "expected (:goal formula)")
             goal_node = sec.items[1]

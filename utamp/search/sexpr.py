@@ -64,6 +64,7 @@ Node = Sym | Lst
 
 
 _BAD_CHAR = re.compile(r"[\x00-\x08\x0e-\x1f\x7f\ufffd]")
+_COMMENT = re.compile(r";[^\n]*")
 # a "?" always starts a token, as in FD's tokenizer: "(aircraft?a)" is "aircraft ?a"
 _TOKEN = re.compile(r"\(|\)|;[^\n]*|\??[^\s();?]+|\?")
 
@@ -76,7 +77,8 @@ def parse_sexpr(text: str, path: str = "<string>") -> Lst:
         line = bisect.bisect_right(lines, offset)
         return line, offset - lines[line - 1] + 1
 
-    bad = _BAD_CHAR.search(text)
+    # comments may hold anything (FD skips them unread); blanked out, offsets kept
+    bad = _BAD_CHAR.search(_COMMENT.sub(lambda m: " " * len(m.group()), text))
     if bad:
         raise PDDLError(f"not PDDL text: control or undecodable character {bad.group()!r} "
                         "(binary file?)", path, *where(bad.start()))

@@ -1,0 +1,2 @@
+(define (problem x) (:domain d)
+ (:init (pÿ)) (:goal (q)))

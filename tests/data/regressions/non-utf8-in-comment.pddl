@@ -1,0 +1,2 @@
+(define (problem x) (:domain d) ; cafÃ© ÿ
+ (:init (p)) (:goal (q)))
