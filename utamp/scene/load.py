@@ -6,6 +6,7 @@ exit code 31: nothing is planned from a bad scene.
 
 from __future__ import annotations
 
+import re
 import tomllib
 from pathlib import Path
 
@@ -30,14 +31,58 @@ class SceneError(PlanningError):
         super().__init__(f"{key}: {message}" if key else message, path)
 
 
-def _vec(path, key, value, n=3) -> np.ndarray:
+LIMIT_M = 1000.0   # no coordinate or size of a tabletop scene is a kilometre
+
+
+def _vec(path, key, value, n=3, limit: float = LIMIT_M) -> np.ndarray:
     if not isinstance(value, list) or len(value) != n or not all(
             isinstance(v, int | float) and not isinstance(v, bool) for v in value):
-        raise SceneError(path, key, f"expected a list of {n} numbers, got {value!r}")
-    v = np.array(value, dtype=float)
+        raise SceneError(path, key, f"expected a list of {n} numbers, got {_short(value)}")
+    try:
+        v = np.array(value, dtype=float)
+    except OverflowError:
+        raise SceneError(path, key, "a number too large for a float") from None
     if not np.all(np.isfinite(v)):
         raise SceneError(path, key, f"must be finite, got {value!r}")
+    if np.any(np.abs(v) > limit):
+        raise SceneError(path, key, f"each number must be within ±{limit:g}, got {value!r}")
     return v
+
+
+_NAME = re.compile(r"[a-z][a-z0-9_-]*")
+
+
+def _pddl_name(path, key, value) -> str:
+    """A name that can stand in PDDL as it is: a letter, then letters, digits, - or _."""
+    if not isinstance(value, str) or not _NAME.fullmatch(value.lower()) or len(value) > 100:
+        raise SceneError(path, key, "a name of a letter, then letters, digits, '-' or '_' "
+                                    f"(at most 100), got {_short(value)}")
+    return value.lower()
+
+
+def _short(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _table(path, key, value) -> dict:
+    if not isinstance(value, dict):
+        raise SceneError(path, key, f"expected a table, got {_short(value)}")
+    return value
+
+
+def _pairs(path, key, value, width: int) -> tuple[tuple[str, ...], ...]:
+    """A list of lists of ``width`` strings (grasps, placements)."""
+    if not isinstance(value, list):
+        raise SceneError(path, key, f"expected a list of lists, got {_short(value)}")
+    out = []
+    for i, row in enumerate(value):
+        if not isinstance(row, list) or len(row) != width or \
+                not all(isinstance(x, str) for x in row):
+            raise SceneError(path, f"{key}[{i}]", f"expected {width} part names, "
+                                                  f"got {_short(row)}")
+        out.append(tuple(x.lower() for x in row))
+    return tuple(out)
 
 
 def _check_keys(path, key, table: dict, allowed: set[str], required: set[str]) -> None:
@@ -55,12 +100,7 @@ def _item(path: str, kind: str, idx: int, t: dict) -> Item:
         raise SceneError(path, key, "expected a table")
     _check_keys(path, key, t, {"name", "size", "position", "rpy", "tags"},
                 {"name", "size", "position"})
-    name = t["name"]
-    if not isinstance(name, str) or not name or not name.replace("-", "").replace(
-            "_", "").isalnum():
-        raise SceneError(path, f"{key}.name", f"a name of letters, digits, '-' or '_', "
-                                              f"got {name!r}")
-    name = name.lower()
+    name = _pddl_name(path, f"{key}.name", t["name"])
     if name in RESERVED:
         raise SceneError(path, f"{key}.name", f"{name!r} is reserved")
     size = _vec(path, f"{key}.size", t["size"])
@@ -96,6 +136,8 @@ def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> 
     else:
         raise SceneError(path, key, f"cannot read {text!r}: expected 'A on B', 'A in S', "
                                     "'A at start', 'cooked A', 'cleaned A' or 'hand empty'")
+    if goal.target and goal.target == goal.subject:
+        raise SceneError(path, key, f"{text!r} relates {goal.subject!r} to itself")
     for n in (goal.subject, goal.target):
         if n and n not in names:
             raise SceneError(path, key, f"unknown object {n!r} in {text!r}")
@@ -126,7 +168,7 @@ def load_scene(source: str | Path) -> Scene:
     except tomllib.TOMLDecodeError as exc:
         raise SceneError(path, "", f"TOML syntax: {exc}") from None
     _check_keys(path, "", data, {"scene", "task", *KINDS}, {"scene", "task"})
-    sc = data["scene"]
+    sc = _table(path, "scene", data["scene"])
     _check_keys(path, "scene", sc, {"name", "description", "robot_base", "up",
                                     "tabletop_prefix", "free_tabletop_parts"},
                 {"name", "robot_base"})
@@ -163,13 +205,22 @@ def load_scene(source: str | Path) -> Scene:
             raise SceneError(path, f"object {o.name}", "floats: nothing is under it")
     task = _task(path, data["task"], {i.name for i in items},
                  {i.name: i.kind for i in items})
+    name = _pddl_name(path, "scene.name", sc["name"])
+    prefix = _pddl_name(path, "scene.tabletop_prefix", sc.get("tabletop_prefix", "table"))
+    free = sc.get("free_tabletop_parts", False)
+    if not isinstance(free, bool):
+        raise SceneError(path, "scene.free_tabletop_parts", f"expected true or false, got "
+                                                            f"{_short(free)}")
+    description = sc.get("description", "")
+    if not isinstance(description, str):
+        raise SceneError(path, "scene.description", f"expected a string, got "
+                                                    f"{_short(description)}")
     try:
-        return Scene(name=str(sc["name"]), path=path,
+        return Scene(name=name, path=path,
                      robot_base=_vec(path, "scene.robot_base", sc["robot_base"]),
-                     items=tuple(items), task=task, description=str(sc.get("description", "")),
+                     items=tuple(items), task=task, description=description,
                      up=_vec(path, "scene.up", sc.get("up", [0, 0, 1])),
-                     tabletop_prefix=str(sc.get("tabletop_prefix", "table")),
-                     free_tabletop_parts=bool(sc.get("free_tabletop_parts", False)))
+                     tabletop_prefix=prefix, free_tabletop_parts=free)
     except GeometryError as exc:
         raise SceneError(path, "scene", str(exc)) from None
 
@@ -195,14 +246,15 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str]) -> Task:
         raise SceneError(path, "task", "expected a table")
     _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal"}, {"mode", "goal"})
     mode = t["mode"]
-    if mode not in MODES:
+    if not isinstance(mode, str) or mode not in MODES:
         raise SceneError(path, "task.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
-    grasps = tuple(tuple(g) for g in t.get("grasps", legal_grasps()))
+    grasps = _pairs(path, "task.grasps", t["grasps"], 3) if "grasps" in t else legal_grasps()
     for i, g in enumerate(grasps):
         if g not in legal_grasps():
             raise SceneError(path, f"task.grasps[{i}]", f"{list(g)} is not a legal grasp "
                              "(palm, finger1, finger2: fingers on opposite sides)")
-    placements = tuple(tuple(p) for p in t.get("placements", legal_placements()))
+    placements = (_pairs(path, "task.placements", t["placements"], 2) if "placements" in t
+                  else legal_placements())
     for i, p in enumerate(placements):
         if p not in legal_placements():
             raise SceneError(path, f"task.placements[{i}]", f"{list(p)} is not a placement "
