@@ -91,3 +91,16 @@ def test_generated_examples_need_a_sensible_size(capsys, spec, why):
     assert main(["plan", "--example", spec, "--quiet"]) == 2
     err = capsys.readouterr().err
     assert why in err and err.count("\n") == 1
+
+
+def test_the_time_limit_binds_the_grounding_too(tmp_path, capsys):
+    """support.pddl grounds 138,720 actions: a 10 ms limit ends the run there, exit 23,
+    one line saying where, no plan file."""
+    from .conftest import REFERENCE
+    plan = tmp_path / "p.plan"
+    code = main(["plan", str(REFERENCE / "reference-domain.pddl"),
+                 str(REFERENCE / "support.pddl"), "--quiet", "--time-limit", "0.01",
+                 "--plan-file", str(plan)])
+    err = capsys.readouterr().err
+    assert code == 23 and not plan.exists()
+    assert err.count("\n") == 1 and ("while grounding" in err or "while translating" in err)

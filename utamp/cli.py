@@ -161,7 +161,10 @@ def cmd_plan(args) -> int:
         if res.solved:
             sys.stdout.write(res.plan_text())
         s = res.stats
-        if not args.quiet:
+        if not args.quiet and "facts" not in s:   # stopped before the task was built
+            print(f"task: {label}\nstatus: {res.status} ({s.get('reason', '')})",
+                  file=sys.stderr)
+        elif not args.quiet:
             lines = [f"task: {label}",
                      f"status: {res.status}" + (f" ({s['reason']})" if "reason" in s else ""),
                      f"ground: {s['facts']} facts, {s['ground_actions']} actions "
@@ -193,7 +196,9 @@ def _outcome(res, args) -> str:
         return (f"out of memory: the search would pass --memory-limit "
                 f"{args.memory_limit:g} MB {done}")
     if res.status == "timeout":
-        return f"out of time: --time-limit {args.time_limit:g} s reached {done}"
+        when = s["reason"].removeprefix("the time limit was reached ") if "reason" in s \
+            else done
+        return f"out of time: --time-limit {args.time_limit:g} s reached {when}"
     return f"{res.status}" + (f": {s['reason']}" if "reason" in s else "")
 
 

@@ -8,6 +8,8 @@ unsupported PDDL feature.
 
 from __future__ import annotations
 
+import time
+
 EXIT_PLAN_FOUND = 0
 EXIT_PLAN_INVALID = 1
 EXIT_USAGE = 2
@@ -48,3 +50,18 @@ class UnsupportedFeature(PlanningError):
     """Valid PDDL that uses a feature utamp does not support (exit 34)."""
 
     exit_code = EXIT_UNSUPPORTED
+
+
+class OutOfTime(Exception):
+    """The time limit passed before the search began (while grounding or translating).
+    Not an input error: ``solve`` turns it into the status "timeout" (exit 23)."""
+
+    def __init__(self, stage: str):
+        self.stage = stage
+        super().__init__(f"the time limit was reached while {stage}")
+
+
+def check_deadline(deadline: float | None, stage: str) -> None:
+    """Raise :class:`OutOfTime` once ``time.perf_counter()`` has passed ``deadline``."""
+    if deadline is not None and time.perf_counter() > deadline:
+        raise OutOfTime(stage)

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import check_deadline
 from . import fact_groups as fg
 from .ground import Grounding
 from .invariants import InvariantFinder
@@ -218,13 +219,19 @@ def _lookup_cond(cv: np.ndarray, cval: np.ndarray, var: np.ndarray) -> np.ndarra
 
 
 def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
-              max_invariant_seconds: float = 300.0, reorder: bool = True) -> FDRTask:
+              max_invariant_seconds: float = 300.0, reorder: bool = True,
+              deadline: float | None = None) -> FDRTask:
     """The finite-domain task of a grounding (see the module docstring for the stages;
-    ``reorder=False`` stops before the last, the variable order)."""
+    ``reorder=False`` stops before the last, the variable order). ``deadline`` (a
+    ``time.perf_counter()`` value) is checked between stages and bounds the invariant
+    synthesis; passed, it raises :class:`~utamp.errors.OutOfTime`."""
     t0 = time.perf_counter()
     n_facts = g.n_facts
     finder = InvariantFinder(domain, fg.never_equal(g))
+    if deadline is not None:
+        max_invariant_seconds = min(max_invariant_seconds, max(0.0, deadline - t0))
     invariants, inv_stats = finder.find(max_candidates, max_invariant_seconds)
+    check_deadline(deadline, "translating")
     t1 = time.perf_counter()
     rank = fg.fd_atom_order(g)
     groups = fg.sort_groups(fg.instantiate(invariants, g), rank)
@@ -255,7 +262,9 @@ def translate(domain: Domain, g: Grounding, *, max_candidates: int = 100_000,
     if g.goal_false or len({v for v, _ in goal_pairs}) < len(set(goal_pairs)):
         return _trivial(base, "the goal contradicts itself or the static facts", stats)
 
+    check_deadline(deadline, "translating")
     ops = _translate_ops_fast(g, var_of, val_of, rng, mgroups)
+    check_deadline(deadline, "translating")
     t3 = time.perf_counter()
     stats["operators_translated"] = int(len(ops[4]))
     task = FDRTask(value_names=names, init=init, goal=np.array(sorted(set(goal_pairs)),

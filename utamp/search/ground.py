@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import check_deadline
 from .pddl import Action, Atom, Domain, Problem
 from .relations import join, lookup, member, unique_rows
 from .task import GroundTask, csr_filter, csr_from_padded, csr_rows, csr_select_rows, csr_to_padded
@@ -101,8 +102,10 @@ class _ActionGrounder:
         per_key = rows.shape[0] / max(distinct[i][j] for j in shared)
         return False, n_table * per_key
 
-    def bindings(self, rel: dict[str, np.ndarray], radix: int) -> np.ndarray:
-        """All parameter tuples whose positive preconditions hold in ``rel``, sorted."""
+    def bindings(self, rel: dict[str, np.ndarray], radix: int,
+                 deadline: float | None = None) -> np.ndarray:
+        """All parameter tuples whose positive preconditions hold in ``rel``, sorted (the
+        clock is read between joins: ``deadline`` raises OutOfTime)."""
         nparams = len(self.action.params)
         empty = np.zeros((0, nparams), dtype=np.int32)
         pending = []
@@ -124,6 +127,7 @@ class _ActionGrounder:
                     best, best_key = i, key
             rows, vars_ = pending.pop(best)
             distinct.pop(best)
+            check_deadline(deadline, "grounding")
             new_vars = [v for v in vars_ if v not in tvars]
             table, tvars = join(table, tvars, rows, vars_, radix)
             for v in new_vars:
@@ -217,7 +221,8 @@ class _Propositional:
 
 
 def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarray],
-                      radix: int) -> tuple[list[np.ndarray], int, _Propositional | None]:
+                      radix: int, deadline: float | None = None
+                      ) -> tuple[list[np.ndarray], int, _Propositional | None]:
     """Grow the reachable atoms until no action adds a new one; return the last bindings.
 
     An action's bindings depend only on the atoms of its positive preconditions' predicates,
@@ -251,7 +256,7 @@ def _relaxed_fixpoint(grounders: list[_ActionGrounder], rel: dict[str, np.ndarra
             if key == seen[i]:
                 continue
             seen[i] = key
-            binds = g.bindings(rel, radix)
+            binds = g.bindings(rel, radix, deadline)
             all_binds[i] = binds
             for pred, args in g.add:
                 if binds.shape[0] == 0:
@@ -326,8 +331,10 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     return strips_task(ground_actions(domain, problem))
 
 
-def ground_actions(domain: Domain, problem: Problem) -> Grounding:
-    """Relaxed reachability over the lifted actions: reachable atoms and ground actions."""
+def ground_actions(domain: Domain, problem: Problem, deadline: float | None = None
+                   ) -> Grounding:
+    """Relaxed reachability over the lifted actions: reachable atoms and ground actions.
+    ``deadline`` (a ``time.perf_counter()`` value) raises OutOfTime when passed."""
     t0 = time.perf_counter()
     objects = problem.object_order
     oid = {o: i for i, o in enumerate(objects)}
@@ -343,7 +350,8 @@ def ground_actions(domain: Domain, problem: Problem) -> Grounding:
         rel[pred] = unique_rows(np.array(rows, dtype=np.int32).reshape(len(rows), arity), radix)
     init_rel = {p: r.copy() for p, r in rel.items()}
     grounders = [_ActionGrounder(a, oid, obj_types, fluent) for a in domain.actions]
-    all_binds, rounds, prop = _relaxed_fixpoint(grounders, rel, radix)
+    all_binds, rounds, prop = _relaxed_fixpoint(grounders, rel, radix, deadline)
+    check_deadline(deadline, "grounding")
     n_reached = int(sum(b.shape[0] for b in all_binds))
     t1 = time.perf_counter()
 

@@ -6,6 +6,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..errors import OutOfTime, check_deadline
 from .ground import ground_actions, strips_task
 from .pddl import Domain, Problem, parse_domain, parse_problem
 from .plan import Step, ipc_lines
@@ -39,18 +40,21 @@ class SearchResult:
 ENCODINGS = ("fdr", "strips")
 
 
-def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr") -> GroundTask:
+def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr",
+                deadline: float | None = None) -> GroundTask:
     """The search's task: finite-domain variables (``"fdr"``, as Fast Downward's translator
-    builds them) or STRIPS facts with complement facts (``"strips"``)."""
+    builds them) or STRIPS facts with complement facts (``"strips"``). ``deadline`` (a
+    ``time.perf_counter()`` value) raises :class:`~utamp.errors.OutOfTime` when passed."""
     if encoding not in ENCODINGS:
         raise ValueError(f"unknown encoding {encoding!r}: choose one of {', '.join(ENCODINGS)}")
-    g = ground_actions(dom, prob)
+    g = ground_actions(dom, prob, deadline)
     if encoding == "strips":
         return strips_task(g)
     from .fdr import translate, warm_up
     jit = warm_up()  # numba load/compile of the translation, once a process
     t0 = time.perf_counter()
-    fdr = translate(dom, g)
+    fdr = translate(dom, g, deadline=deadline)
+    check_deadline(deadline, "translating")
     if fdr.conditional_effects:
         # a delete with no precondition on a many-valued variable: FD writes a conditional
         # effect, which utamp's search does not run; the STRIPS encoding is exact there
@@ -78,7 +82,12 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
     prob = problem if isinstance(problem, Problem) else parse_problem(problem, dom)
     t1 = time.perf_counter()
-    task = ground_task(dom, prob, encoding)
+    try:
+        task = ground_task(dom, prob, encoding,
+                           None if time_limit is None else t0 + time_limit)
+    except OutOfTime as exc:
+        return SearchResult("timeout", [], dict(parse_s=t1 - t0, reason=str(exc),
+                                                total_s=time.perf_counter() - t0))
     t2 = time.perf_counter()
     res = solve_task(task, heuristic=heuristic, preferred=preferred,
                      time_limit=None if time_limit is None else time_limit - (t2 - t0),
