@@ -69,7 +69,7 @@ def test_other_outputs_are_checked_first(tmp_path, capsys, argv):
     args = [a.replace("{tmp}", str(tmp_path)) for a in argv]
     assert main(args) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and ("folder" in err)
+    assert err.count("\n") == 1 and "directory" in err
 
 
 @pytest.mark.parametrize("value", ["nan", "inf", "0", "-1", "soon"])

@@ -54,9 +54,9 @@ def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
         p = Path(path)
         parent = p.parent if str(p.parent) else Path(".")
         if not parent.is_dir():
-            raise SystemExit(f"utamp {verb}: {opt} {path}: no such folder {str(parent)!r}")
+            raise SystemExit(f"utamp {verb}: {opt} {path}: no such directory {str(parent)!r}")
         if p.is_dir():
-            raise SystemExit(f"utamp {verb}: {opt} {path}: is a folder, not a file")
+            raise SystemExit(f"utamp {verb}: {opt} {path}: is a directory, not a file")
         if p.exists() or p.is_symlink():
             try:
                 _OLD_MODES[str(p)] = p.stat().st_mode & 0o7777
@@ -339,7 +339,7 @@ def cmd_export(args) -> int:
     from .domains.problem import utamp_task
     out = Path(args.output)
     if out.exists() and not out.is_dir():
-        raise SystemExit(f"utamp export-pddl: -o {out}: is a file, not a folder")
+        raise SystemExit(f"utamp export-pddl: -o {out}: is a file, not a directory")
     if out.is_dir():
         for name in ("domain.pddl", "problem.pddl"):
             _claim_outputs("export-pddl", {"-o": str(out / name)})
