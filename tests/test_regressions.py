@@ -31,3 +31,21 @@ def test_regression_input(tmp_path, capsys, case):
     assert f"{case['file']}:{case['where']}:" in err
     assert case["says"] in err
     assert not plan.exists()
+
+
+PLANS = [("plan-non-utf8-in-comment.plan", 0, None), ("plan-tab-in-step.plan", 0, None),
+         ("plan-non-utf8-in-step.plan", 31, "1:3"), ("plan-binary.plan", 31, "1:1")]
+
+
+@pytest.mark.parametrize("name, code, where", PLANS)
+def test_plan_file_regressions(capsys, name, code, where):
+    """Plans for domain.pddl/plain.pddl (one step, ``(a)``): bytes that are not UTF-8 are
+    fine in a comment and named by position in a step; a tab is whitespace."""
+    plan = DIR / name
+    assert main(["validate", str(DIR / "domain.pddl"), str(DIR / "plain.pddl"),
+                 str(plan)]) == code
+    cap = capsys.readouterr()
+    if code == 0:
+        assert "Plan valid" in cap.out
+    else:
+        assert cap.err.count("\n") == 1 and f"{name}:{where}:" in cap.err

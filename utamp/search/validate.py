@@ -34,9 +34,10 @@ def read_plan(source: str | Path | list) -> list[tuple[str, tuple[str, ...], int
     elif isinstance(source, Path) or "(" not in source:
         path = str(source)
         try:
-            text = Path(source).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise PDDLError(f"cannot read plan file: {exc}", path) from None
+            # bytes that are not UTF-8 are fine in a comment; in a step they are named
+            text = Path(source).read_bytes().decode("utf-8", errors="replace")
+        except OSError as exc:
+            raise PDDLError(f"cannot read plan file: {exc.strerror}", path) from None
     else:
         text, path = source, "<plan>"
     steps = []
@@ -51,11 +52,20 @@ def read_plan(source: str | Path | list) -> list[tuple[str, tuple[str, ...], int
             col = raw.find(line) + 1
             raise PDDLError(f"expected a plan step '(action arg ...)', found {line!r}",
                             path, lineno, col)
+        if any(_bad_char(c) for c in line):
+            bad = next(i for i, c in enumerate(raw) if _bad_char(c))
+            raise PDDLError("not plan text: an undecodable or control character in a step",
+                            path, lineno, bad + 1)
         words = line[1:-1].lower().split()
         if not words:
             raise PDDLError("empty plan step '()'", path, lineno, raw.find("(") + 1)
         steps.append((words[0], tuple(words[1:]), lineno))
     return steps
+
+
+def _bad_char(c: str) -> bool:
+    """Undecodable (U+FFFD) or a control character other than a tab."""
+    return c == "\ufffd" or (ord(c) < 32 and c != "\t") or c == "\x7f"
 
 
 def _holds(lit: Literal, binding: dict[str, str], state: State) -> bool:
