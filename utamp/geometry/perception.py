@@ -65,6 +65,12 @@ class Percept:
 def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str]:
     """For each side of ``box`` (SIDES order): the candidate whose centroid lies in the
     adjacent space nearest its centre, or "air". Vectorised over sides and candidates."""
+    # broad phase: an adjacent space lies within 1.5 box sizes of the box's centre on each
+    # of its axes, so no centroid farther than 1.5 |size| can be in one
+    reach = 1.5 * float(np.linalg.norm(box.size)) + 1e-6
+    near = np.flatnonzero(np.sum((centers - box.pose.position) ** 2, axis=1) <= reach * reach)
+    candidates = [candidates[i] for i in near.tolist()]
+    centers = centers[near]
     if not candidates:
         return [AIR] * len(SIDES)
     local = (centers - box.pose.position) @ box.pose.rotation        # (n, 3) in box frame

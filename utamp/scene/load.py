@@ -184,8 +184,13 @@ def load_scene(source: str | Path) -> Scene:
             raise SceneError(path, it.kind, f"duplicate name {it.name!r}")
         seen[it.name] = 1
     solid = [i for i in items if i.kind != "space"]
+    lo, hi = _aabbs(solid)
     for i, a in enumerate(solid):
-        for b in solid[i + 1:]:
+        # broad phase: only boxes whose world-aligned bounds meet can overlap
+        near = np.flatnonzero(np.all(lo[i + 1:] <= hi[i] + 1e-9, axis=1)
+                              & np.all(hi[i + 1:] >= lo[i] - 1e-9, axis=1)) + i + 1
+        for j in near.tolist():
+            b = solid[j]
             if {a.kind, b.kind} == {"table", "support"}:
                 continue  # a support may be set into a table, like a tabletop part
             if _overlap(a, b):
@@ -223,6 +228,15 @@ def load_scene(source: str | Path) -> Scene:
                      tabletop_prefix=prefix, free_tabletop_parts=free)
     except GeometryError as exc:
         raise SceneError(path, "scene", str(exc)) from None
+
+
+def _aabbs(items: list[Item]) -> tuple[np.ndarray, np.ndarray]:
+    """Each item's world-aligned bounding box, as (low corners, high corners)."""
+    if not items:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    c = np.array([i.pose.position for i in items])
+    half = np.array([np.abs(i.pose.rotation) @ i.size / 2 for i in items])
+    return c - half, c + half
 
 
 def _inside_xy(o: Item, t: Item) -> bool:
