@@ -104,3 +104,20 @@ def test_the_time_limit_binds_the_grounding_too(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 23 and not plan.exists()
     assert err.count("\n") == 1 and ("while grounding" in err or "while translating" in err)
+
+
+def test_a_mode_is_not_carried_to_a_later_run(tmp_path, capsys):
+    """The mode noted for a replaced file belongs to that run: a later run in the same
+    process writing a new file of that name gives it the umask's mode."""
+    d, p = _task(tmp_path, 5)
+    out = tmp_path / "sol.plan"
+    out.write_text("(old)\n")
+    os.chmod(out, 0o600)
+    assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
+    out.unlink()
+    umask = os.umask(0o022)
+    try:
+        assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
+    finally:
+        os.umask(umask)
+    assert stat.S_IMODE(out.stat().st_mode) == 0o644

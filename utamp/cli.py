@@ -52,6 +52,7 @@ def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
         if not path:
             continue
         p = Path(path)
+        _OLD_MODES.pop(str(p), None)   # nothing from an earlier call in this process
         parent = p.parent if str(p.parent) else Path(".")
         if not parent.is_dir():
             raise SystemExit(f"utamp {verb}: {opt} {path}: no such directory {str(parent)!r}")
