@@ -213,6 +213,7 @@ def _actions() -> dict:
     return {a.name: a for a in parse_domain(text).actions}
 
 
+@cache
 def _parameters() -> dict[str, tuple[str, ...]]:
     """Each action's parameter names (the roles name them)."""
     return {name: tuple(a.params) for name, a in _actions().items()}

@@ -108,7 +108,7 @@ class FDRTask:
         width = int(np.diff(pre_ptr).max()) if n else 0
         keymat = np.full((n, width), -1, dtype=np.int64)
         rows = csr_rows(pre_ptr)
-        cols = np.arange(len(pre_idx)) - np.repeat(pre_ptr[:-1].astype(np.int64, copy=False),
+        cols = np.arange(len(pre_idx)) - np.repeat(_i64(pre_ptr[:-1]),
                                                    np.diff(pre_ptr))
         keymat[rows, cols] = pre_idx  # facts ascend as (var, value) pairs do
         # list comparison: a prefix sorts first, so pad with -1 and compare column-wise;
@@ -317,10 +317,10 @@ def _translate_ops_fast(g: Grounding, var_of, val_of, rng, mgroups):
     from . import fdr_kernels as K
     n = g.op_schema.shape[0]
     i64 = np.int64
-    P = g.pre.astype(i64, copy=False)
-    NEG = g.neg.astype(i64, copy=False) if g.neg.size else np.zeros((n, 0), i64)
-    A = g.add.astype(i64, copy=False)
-    D = g.dele.astype(i64, copy=False)
+    P = _i64(g.pre)
+    NEG = _i64(g.neg) if g.neg.size else np.zeros((n, 0), i64)
+    A = _i64(g.add)
+    D = _i64(g.dele)
     m_rows = [f for grp in mgroups if len(grp) > 1 for f in grp]
     m_ids = [k for k, grp in enumerate(mgroups) if len(grp) > 1 for _ in grp]
     f2m_ptr, f2m = _csr(np.array(m_rows, i64), np.array(m_ids, i64), len(var_of))
@@ -392,7 +392,7 @@ def _ops_from_conditions(rows, cv, cval, A, D, var_of, val_of, rng, fixed=None):
     ecval = np.concatenate([np.full(len(r_a), -1),
                             np.where(d_cond[r_d, c_d], dval[r_d, c_d], -1)])
     erow = np.concatenate([r_a, r_d])
-    e = np.stack([ev, epre, epost, ecv, ecval], axis=1).astype(np.int64, copy=False)
+    e = _i64(np.stack([ev, epre, epost, ecv, ecval], axis=1))
     order = np.lexsort([e[:, 4], e[:, 3], e[:, 2], e[:, 1], e[:, 0], erow])
     erow, e = erow[order], e[order]
     if len(erow):
@@ -420,7 +420,7 @@ def _ops_from_conditions(rows, cv, cval, A, D, var_of, val_of, rng, fixed=None):
     np.cumsum(np.bincount(new[erow[ke]], minlength=len(live)), out=eptr[1:])
     pptr = np.zeros(len(live) + 1, dtype=np.int32)
     np.cumsum(np.bincount(new[r_c[kp]], minlength=len(live)), out=pptr[1:])
-    prv = np.stack([pvar[kp], pvl[kp]], axis=1).astype(np.int64, copy=False).reshape(-1, 2)
+    prv = _i64(np.stack([pvar[kp], pvl[kp]], axis=1)).reshape(-1, 2)
     return pptr, prv, eptr, e[ke].reshape(-1, 5), np.asarray(rows)[live]
 
 
@@ -459,11 +459,11 @@ def _multiplied_out(r, pv, pval, nvar, nval, open_neg, A, D, var_of, val_of, rng
 def _merge_in_fd_order(g: Grounding, parts):
     """Concatenate operator blocks and sort them by (name, prevail, effects)."""
     pptrs, prvs, eptrs, effs, rows = zip(*parts, strict=True)
-    op_row = np.concatenate(rows).astype(np.int64, copy=False)
+    op_row = _i64(np.concatenate(rows))
     n = len(op_row)
 
     def cat(ptrs, vals, width):
-        counts = np.concatenate([np.diff(p) for p in ptrs]).astype(np.int64, copy=False)
+        counts = _i64(np.concatenate([np.diff(p) for p in ptrs]))
         ptr = np.zeros(n + 1, dtype=np.int32)
         np.cumsum(counts, out=ptr[1:])
         return ptr, np.concatenate(vals).reshape(-1, width)
@@ -585,8 +585,8 @@ def _simplify(t: FDRTask) -> FDRTask:
 def _causal_graph(t: FDRTask) -> tuple[dict[int, dict[int, int]], list[set[int]]]:
     """Weighted pre -> eff arcs (one per operator, effect and condition) and predecessors."""
     n = t.n_vars
-    prow = csr_rows(t.prv_ptr).astype(np.int64, copy=False)
-    erow = csr_rows(t.eff_ptr).astype(np.int64, copy=False)
+    prow = _i64(csr_rows(t.prv_ptr))
+    erow = _i64(csr_rows(t.eff_ptr))
     e = t.eff
     hp = e[:, 1] >= 0
     # sources per operator: prevail vars and preconditioned effect vars (with repeats)
