@@ -6,12 +6,14 @@ import argparse
 import json
 import math
 import os
+import signal
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 from . import errors as E
+from . import limits
 
 STATUS_EXIT = {"solved": E.EXIT_PLAN_FOUND, "unsolvable": E.EXIT_UNSOLVABLE,
                "timeout": E.EXIT_OUT_OF_TIME, "memory": E.EXIT_OUT_OF_MEMORY}
@@ -23,7 +25,7 @@ def _write_atomic(path: str, text: str) -> None:
     mode a new file gets under the umask."""
     target = Path(path)
     fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
-                               prefix=f".{target.name}.", suffix=".tmp")
+                               prefix=limits.temp_name(target), suffix=".tmp")
     try:
         with os.fdopen(fd, "w") as fh:
             fh.write(text)
@@ -119,6 +121,25 @@ class _NoScipy:
 
 
 _OWN_PROCESS = {"yes": False}  # set by run(): the process is the command's own
+_STARTED = {"at": time.perf_counter()}   # what --time-limit counts from (run() resets it)
+
+
+def _time_left(args) -> float | None:
+    """What is left of ``--time-limit`` (counted from the command's start), for the
+    planner's own clean stop; at least a millisecond, so an expired limit stops it at once."""
+    if getattr(args, "time_limit", None) is None:
+        return None
+    return max(1e-3, args.time_limit - (time.perf_counter() - _STARTED["at"]))
+
+
+def _search_memory(args) -> float | None:
+    """``--memory-limit`` bounds the whole process; the search's arrays get what the
+    process does not already hold, so the search stops itself (with its statistics) before
+    the watch in :mod:`utamp.limits` must end it."""
+    if getattr(args, "memory_limit", None) is None:
+        return None
+    held = limits.rss_bytes()
+    return max(1.0, args.memory_limit - (held or 0) / 2**20)
 
 
 def _skip_scipy() -> None:
@@ -142,14 +163,14 @@ def cmd_plan(args) -> int:
         task = read_sas(args.sas)
         read_s = time.perf_counter() - t0
         res = solve_task(task, heuristic=args.heuristic, preferred=not args.no_preferred,
-                         time_limit=args.time_limit, memory_limit_mb=args.memory_limit,
+                         time_limit=_time_left(args), memory_limit_mb=_search_memory(args),
                          progress=not args.quiet)
         res.stats["parse_s"] = read_s
     else:
         domain, problem, label = _inputs(args)
         res = solve(domain, problem, heuristic=args.heuristic,
-                    preferred=not args.no_preferred, time_limit=args.time_limit,
-                    memory_limit_mb=args.memory_limit, progress=not args.quiet,
+                    preferred=not args.no_preferred, time_limit=_time_left(args),
+                    memory_limit_mb=_search_memory(args), progress=not args.quiet,
                     encoding=args.encoding)
     wall = time.perf_counter() - t0
     if res.solved and args.plan_file:
@@ -212,7 +233,14 @@ def cmd_translate(args) -> int:
     from .search.pddl import load
     t0 = time.perf_counter()
     dom, prob = load(Path(args.domain), Path(args.problem))
-    task = translate(dom, ground_actions(dom, prob))
+    deadline = None if args.time_limit is None else _STARTED["at"] + args.time_limit
+    try:
+        task = translate(dom, ground_actions(dom, prob, deadline), deadline=deadline)
+        E.check_deadline(deadline, "translating")
+    except E.OutOfTime as exc:
+        print(f"utamp: out of time: --time-limit {args.time_limit:g} s reached while "
+              f"{exc.stage}", file=sys.stderr)
+        return E.EXIT_OUT_OF_TIME
     _write_atomic(args.output, task.sas_text())
     st = task.stats
     print(f"wrote {args.output}: {task.n_vars} variables, {sum(task.ranges)} values, "
@@ -253,7 +281,7 @@ def cmd_solve(args) -> int:
     from .execution import solve_scene
     t0 = time.perf_counter()
     scene, sol = _with_scene(args.scene, lambda sc: solve_scene(
-        sc, time_limit=args.time_limit, progress=not args.quiet))
+        sc, time_limit=_time_left(args), progress=not args.quiet))
     wall = time.perf_counter() - t0
     if sol.solved:
         sys.stdout.write("\n".join([*sol.plan, f"; cost = {len(sol.plan)} (unit cost)"]) +
@@ -265,17 +293,20 @@ def cmd_solve(args) -> int:
     if not args.quiet:
         s = sol.stats
         moves = sum(a.kind in ("moveF", "moveH") for a in sol.actions)
-        print("\n".join([
-            f"scene: {scene.name} ({scene.task.mode}): {scene.description}",
-            f"status: {sol.status}" + (f" ({s['reason']})" if "reason" in s else ""),
-            "plan (paper notation): " + " ".join(sol.paper_plan()),
-            f"plan length: {len(sol.plan)}; TAMP actions: {len(sol.actions)} "
-            f"({moves} spline trajectories)",
-            f"ground: {s['facts']} facts, {s['ground_actions']} actions",
-            f"time: perceive+PDDL {s['perceive_s']:.3f}s, parse {s['parse_s']:.3f}s, ground "
-            f"{s['ground_s']:.3f}s, search {s.get('search_s', 0.0):.3f}s, motion "
-            f"{s['execution_s']:.3f}s, numba load {s.get('jit_s', 0.0):.3f}s, "
-            f"total {wall:.3f}s"]), file=sys.stderr)
+        lines = [f"scene: {scene.name} ({scene.task.mode}): {scene.description}",
+                 f"status: {sol.status}" + (f" ({s['reason']})" if "reason" in s else "")]
+        if sol.solved:
+            lines += ["plan (paper notation): " + " ".join(sol.paper_plan()),
+                      f"plan length: {len(sol.plan)}; TAMP actions: {len(sol.actions)} "
+                      f"({moves} spline trajectories)"]
+        if "facts" in s:      # absent when the run stopped before the task was ground
+            lines.append(f"ground: {s['facts']} facts, {s['ground_actions']} actions")
+        lines.append(f"time: perceive+PDDL {s.get('perceive_s', 0.0):.3f}s, parse "
+                     f"{s.get('parse_s', 0.0):.3f}s, ground {s.get('ground_s', 0.0):.3f}s, "
+                     f"search {s.get('search_s', 0.0):.3f}s, motion "
+                     f"{s.get('execution_s', 0.0):.3f}s, numba load {s.get('jit_s', 0.0):.3f}s, "
+                     f"total {wall:.3f}s")
+        print("\n".join(lines), file=sys.stderr)
     return STATUS_EXIT[sol.status]
 
 
@@ -288,7 +319,7 @@ def cmd_simulate(args) -> int:
     _claim_outputs("simulate", {f"--{o}": getattr(args, o) for o in ("png", "gif", "glb",
                                                                        "json")})
     scene, sol = _with_scene(args.scene,
-                             lambda sc: solve_scene(sc, time_limit=args.time_limit))
+                             lambda sc: solve_scene(sc, time_limit=_time_left(args)))
     if not sol.solved:
         print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
         return STATUS_EXIT[sol.status]
@@ -352,6 +383,13 @@ def cmd_export(args) -> int:
     return 0
 
 
+def _limit_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--time-limit", type=_seconds, metavar="S",
+                   help="seconds for the whole run, start-up included (exit 23 when hit)")
+    p.add_argument("--memory-limit", type=_megabytes, metavar="MB",
+                   help="resident memory of the whole run in MiB (exit 22 when hit)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from .search.registry import REGISTRY as HEURISTIC_REGISTRY
     ap = argparse.ArgumentParser(prog="utamp", description="Unified task and motion planning.")
@@ -370,10 +408,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="task the search runs on: finite-domain variables as Fast Downward's "
                         "translator builds them (default), or STRIPS with complement facts")
     p.add_argument("--no-preferred", action="store_true", help="do not use preferred operators")
-    p.add_argument("--time-limit", type=_seconds, metavar="S",
-                   help="seconds (exit 23 when hit)")
-    p.add_argument("--memory-limit", type=_megabytes, metavar="MB",
-                   help="search memory in MiB (exit 22 when hit)")
+    _limit_options(p)
     p.add_argument("--quiet", action="store_true", help="no progress or summary on stderr")
     p.add_argument("--json", action="store_true", help="print status, plan and statistics "
                                                        "as one JSON object")
@@ -383,6 +418,7 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("domain")
     tr.add_argument("problem")
     tr.add_argument("-o", "--output", default="output.sas", metavar="FILE")
+    _limit_options(tr)
     tr.set_defaults(func=cmd_translate)
     v = sub.add_parser("validate", help="check a plan by replaying it on the lifted actions")
     v.add_argument("domain")
@@ -392,12 +428,12 @@ def build_parser() -> argparse.ArgumentParser:
     so = sub.add_parser("solve", help="perceive a scene, plan its task (U-TAMP)")
     so.add_argument("scene", help="a scene file (.toml) or a shipped scene's name")
     so.add_argument("--json", metavar="FILE", help="write plan and statistics as JSON")
-    so.add_argument("--time-limit", type=_seconds, metavar="S")
+    _limit_options(so)
     so.add_argument("--quiet", action="store_true")
     so.set_defaults(func=cmd_solve)
     de = sub.add_parser("demo", help="solve the paper's Task 1 (green-blocks) end to end")
     de.add_argument("--json", metavar="FILE", help="write plan, TAMP actions, trajectories")
-    de.add_argument("--time-limit", type=_seconds, metavar="S")
+    _limit_options(de)
     de.add_argument("--quiet", action="store_true")
     de.set_defaults(func=cmd_demo)
     si = sub.add_parser("simulate", help="solve a scene, execute and verify the solution")
@@ -412,7 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--seed", type=int, default=0, help="seed of the disturbances")
     si.add_argument("--replan-limit", type=_seconds, default=10.0, metavar="S",
                     help="search time limit of each replan (default 10)")
-    si.add_argument("--time-limit", type=_seconds, metavar="S")
+    _limit_options(si)
     si.add_argument("--quiet", action="store_true", help="no progress on stderr")
     si.set_defaults(func=cmd_simulate)
     ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
@@ -422,10 +458,17 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
-def main(argv: list[str] | None = None) -> int:
+_OUTPUT_OPTIONS = ("plan_file", "output", "json", "png", "gif", "glb")
+
+
+def _guarded(work) -> int:
+    """``work()``'s exit code, with every user-facing failure turned into one line on
+    stderr and its documented code."""
     try:
-        args = build_parser().parse_args(argv)
-        return args.func(args)
+        code = work()
+        if limits.was_interrupted():   # the KeyboardInterrupt was swallowed on its way
+            raise KeyboardInterrupt
+        return code
     except E.PlanningError as exc:
         print(f"utamp: error: {exc.format()}", file=sys.stderr)
         return exc.exit_code
@@ -437,10 +480,70 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("utamp: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:    # a bug of ours: one line, never a traceback
+        if limits.was_interrupted():
+            print("utamp: interrupted", file=sys.stderr)
+            return 130
+        if os.environ.get("UTAMP_TRACEBACK"):
+            raise
+        where = _origin(exc)
+        print(f"utamp: internal error: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+              f" ({where}); please report it with the command and its input "
+              "(UTAMP_TRACEBACK=1 prints the traceback)", file=sys.stderr)
+        return E.EXIT_CRITICAL
+
+
+def _origin(exc: BaseException) -> str:
+    """Where an exception was raised: the innermost frame's file:line."""
+    tb = exc.__traceback__
+    while tb is not None and tb.tb_next is not None:
+        tb = tb.tb_next
+    if tb is None:
+        return "unknown place"
+    return f"{Path(tb.tb_frame.f_code.co_filename).name}:{tb.tb_lineno}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """The command. In its own process (:func:`run`) a run with ``--time-limit`` or
+    ``--memory-limit`` is watched by a parent process (:mod:`utamp.limits`), so the limits
+    bind start-up, parsing, scene loading and compiled code too; called from Python, the
+    limits are the planner's own checks."""
+    if not _OWN_PROCESS["yes"]:
+        _STARTED["at"] = time.perf_counter()
+    parsed: list = []
+
+    def parse() -> int:
+        parsed.append(build_parser().parse_args(argv))
+        return 0
+
+    code = _guarded(parse)
+    if not parsed:
+        return code
+    args = parsed[0]
+    time_limit = getattr(args, "time_limit", None)
+    memory_limit = getattr(args, "memory_limit", None)
+    if _OWN_PROCESS["yes"] and (time_limit or memory_limit) and limits.can_supervise():
+        outputs = [v for o in _OUTPUT_OPTIONS if isinstance(v := getattr(args, o, None), str)]
+        return limits.supervised(lambda: _guarded(lambda: args.func(args)),
+                                 started=_STARTED["at"], time_limit=time_limit,
+                                 memory_mb=memory_limit, outputs=outputs)
+    return _guarded(lambda: args.func(args))
+
+
+def _quiet_interrupts(unraisable) -> None:
+    """A Ctrl-C that lands in a callback from C (llvmlite's cache hooks) cannot propagate;
+    Python would print its traceback. The interrupt is noted (``limits.was_interrupted``)
+    and reported once, as every interrupt is."""
+    if isinstance(unraisable.exc_value, KeyboardInterrupt):
+        return
+    sys.__unraisablehook__(unraisable)
 
 
 def run() -> None:
     """The console script: ``main`` in a process of its own."""
+    _STARTED["at"] = limits.process_start()
+    signal.signal(signal.SIGINT, limits.interrupt_once)
+    sys.unraisablehook = _quiet_interrupts
     _OWN_PROCESS["yes"] = True
     sys.exit(main())
 

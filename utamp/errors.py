@@ -3,7 +3,7 @@
 One module for the planner, the scene loader and the CLI (``utamp.search.errors`` re-exports
 it). Exit codes (docs/cli.md): 0 plan found, 1 plan invalid or a failed check, 2 usage,
 11 unsolvable, 12 search incomplete, 22 out of memory, 23 out of time, 31 bad input, 34 an
-unsupported PDDL feature.
+unsupported PDDL feature, 35 an internal error (a bug).
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ EXIT_OUT_OF_MEMORY = 22
 EXIT_OUT_OF_TIME = 23
 EXIT_INPUT_ERROR = 31
 EXIT_UNSUPPORTED = 34
+EXIT_CRITICAL = 35      # a bug of utamp's, never the input's fault (FD: driver critical error)
 
 
 class PlanningError(Exception):

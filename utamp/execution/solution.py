@@ -67,12 +67,19 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     per motion). ``goal_atoms``, ``hand``, ``retreat`` and ``known`` continue from an
     executed state: the goal of the first plan, the hand where it is, the pre-pose to back
     off through, and the facts perception cannot see (``utamp_task``). ``encoding`` is the
-    planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default."""
+    planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default.
+    ``time_limit`` counts from the call: perception and the search share it."""
     t0 = time.perf_counter()
     task = utamp_task(scene, goal_atoms, known)
     t1 = time.perf_counter()
-    res = solve(task.domain, task.problem, time_limit=time_limit, progress=progress,
-                encoding=encoding)
+    if time_limit is not None and t1 - t0 >= time_limit:   # the limit covers perception
+        out = plan_solution(scene, task, None, status="timeout")
+        out.stats.update(reason="the time limit was reached while perceiving",
+                         perceive_s=t1 - t0, plan_length=0)
+        return out
+    res = solve(task.domain, task.problem,
+                time_limit=None if time_limit is None else time_limit - (t1 - t0),
+                progress=progress, encoding=encoding)
     t2 = time.perf_counter()
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status)
