@@ -26,13 +26,23 @@ def read_sas(path: str | Path) -> GroundTask:
     """Parse ``path``; a malformed file raises PDDLError naming the line (exit 31)."""
     path = Path(path)
     try:
+        data = path.read_bytes()
         if path.suffix == ".gz":
             import gzip
-            lines = gzip.decompress(path.read_bytes()).decode().splitlines()
-        else:
-            lines = path.read_text().splitlines()
-    except (OSError, UnicodeDecodeError, EOFError) as exc:
-        raise PDDLError(f"cannot read SAS file: {exc}", str(path)) from None
+            import zlib
+            try:
+                data = gzip.decompress(data)
+            except (OSError, EOFError, zlib.error) as exc:
+                raise PDDLError(f"cannot read SAS file: not gzip data ({exc})",
+                                str(path)) from None
+        lines = data.decode("utf-8").splitlines()
+    except OSError as exc:
+        raise PDDLError(f"cannot read SAS file: {exc.strerror or exc}", str(path)) from None
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise PDDLError(f"not SAS text: byte 0x{data[exc.start]:02x} is not UTF-8",
+                        str(path), line, col) from None
     where = [0]  # the line being read, for the error message
     try:
         return _parse(lines, str(path), where)
@@ -77,10 +87,14 @@ def _parse(lines: list[str], path: str, where: list[int]) -> GroundTask:
         return var(v), value(v, x)
 
     expect("begin_version")
-    nxt()
+    version = nxt()
+    if version != "3":
+        raise ValueError(f"SAS version {version!r}: only version 3 (FD's translator since "
+                         "2014) is read")
     expect("end_version")
     expect("begin_metric")
-    nxt()
+    if nxt() not in ("0", "1"):
+        raise ValueError("the metric line must be 0 (unit cost) or 1 (action costs)")
     expect("end_metric")
     nvars = count("variable")
     offset, names = [], []
