@@ -53,20 +53,27 @@ def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
     for opt, path in outputs.items():
         if not path:
             continue
-        p = Path(path)
-        _OLD_MODES.pop(str(p), None)   # nothing from an earlier call in this process
-        parent = p.parent if str(p.parent) else Path(".")
-        if not parent.is_dir():
-            raise SystemExit(f"utamp {verb}: {opt} {path}: no such directory {str(parent)!r}")
-        if p.is_dir():
-            raise SystemExit(f"utamp {verb}: {opt} {path}: is a directory, not a file")
-        if p.exists() or p.is_symlink():
-            try:
-                _OLD_MODES[str(p)] = p.stat().st_mode & 0o7777
-                p.unlink()
-            except OSError as exc:
-                raise SystemExit(f"utamp {verb}: {opt} {path}: cannot replace it: "
-                                 f"{exc.strerror}") from None
+        try:
+            _claim(verb, opt, Path(path))
+        except OSError as exc:     # a name too long, a folder we may not search
+            raise SystemExit(f"utamp {verb}: {opt} {path}: {exc.strerror or exc}") from None
+
+
+def _claim(verb: str, opt: str, p: Path) -> None:
+    path = str(p)
+    _OLD_MODES.pop(path, None)   # nothing from an earlier call in this process
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise SystemExit(f"utamp {verb}: {opt} {path}: no such directory {str(parent)!r}")
+    if p.is_dir():
+        raise SystemExit(f"utamp {verb}: {opt} {path}: is a directory, not a file")
+    if p.exists() or p.is_symlink():
+        try:
+            _OLD_MODES[path] = p.stat().st_mode & 0o7777
+            p.unlink()
+        except OSError as exc:
+            raise SystemExit(f"utamp {verb}: {opt} {path}: cannot replace it: "
+                             f"{exc.strerror}") from None
 
 
 def _seconds(text: str) -> float:
@@ -370,8 +377,11 @@ def cmd_demo(args) -> int:
 def cmd_export(args) -> int:
     from .domains.problem import utamp_task
     out = Path(args.output)
-    if out.exists() and not out.is_dir():
-        raise SystemExit(f"utamp export-pddl: -o {out}: is a file, not a directory")
+    try:
+        if out.exists() and not out.is_dir():
+            raise SystemExit(f"utamp export-pddl: -o {out}: is a file, not a directory")
+    except OSError as exc:
+        raise SystemExit(f"utamp export-pddl: -o {out}: {exc.strerror or exc}") from None
     if out.is_dir():
         for name in ("domain.pddl", "problem.pddl"):
             _claim_outputs("export-pddl", {"-o": str(out / name)})
@@ -487,9 +497,11 @@ def _guarded(work) -> int:
         if os.environ.get("UTAMP_TRACEBACK"):
             raise
         where = _origin(exc)
-        print(f"utamp: internal error: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
-              f" ({where}); please report it with the command and its input "
-              "(UTAMP_TRACEBACK=1 prints the traceback)", file=sys.stderr)
+        text = (str(exc).splitlines() or [""])[0]
+        text = text if len(text) <= 200 else text[:200] + "..."
+        print(f"utamp: internal error: {type(exc).__name__}: {text} ({where}); please report "
+              "it with the command and its input (UTAMP_TRACEBACK=1 prints the traceback)",
+              file=sys.stderr)
         return E.EXIT_CRITICAL
 
 

@@ -18,8 +18,11 @@ def shipped_scenes() -> list[str]:
 def scene_path(name_or_path: str) -> Path:
     """A shipped scene's file by name, or the path itself when it is a file."""
     p = Path(name_or_path)
-    if p.suffix == ".toml" or p.exists():
-        return p
+    try:
+        if p.suffix == ".toml" or p.exists():
+            return p
+    except OSError as exc:         # a name too long for the file system, say
+        raise SceneError(name_or_path, "", f"cannot read scene file: {exc.strerror}") from None
     if name_or_path in shipped_scenes():
         return Path(str(resources.files("utamp.scene").joinpath("scenes",
                                                                  f"{name_or_path}.toml")))
