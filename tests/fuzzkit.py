@@ -346,7 +346,8 @@ def judge(o: Outcome, folder: Path, val: str | None) -> str | None:
     if kind == "cli":
         return None
     if o.code in (31, 34):
-        lines = [x for x in o.err.splitlines() if x.strip()]
+        # warnings (a requirement not declared, as FD warns) may come first
+        lines = [x for x in o.err.splitlines() if x.strip() and ": warning: " not in x]
         if len(lines) != 1:
             return f"{len(lines)} lines for one input error"
         msg = lines[0]
