@@ -73,6 +73,7 @@ def disturbances(name: str, seeds: int, n: int, limit: float) -> dict:
                      "replan_s": [r.seconds for r in rep.replans],
                      "replan_lengths": [r.length for r in rep.replans],
                      "kept_previous": sum(r.source != "search" for r in rep.replans),
+                     "hand_full": sum(bool(d.holding) for d in rep.disturbances),
                      "failure": str(f) if f else "", "wall_s": wall})
         print(f"  {name} seed {seed}: {kind} ({len(rep.disturbances)} disturbances, "
               f"{wall:.2f}s)", file=sys.stderr, flush=True)
@@ -101,10 +102,11 @@ def report(data: dict) -> str:
               f"{'met' if met else 'not met'} on this run.", "",
               f"### Disturbances: `--disturb {n}` over {seeds} seeds", "",
               "Each disturbance pushes an object not in the hand (shift ≤ 5 cm, yaw ≤ 30°) "
-              "after a release; the scene is perceived again and a plan made to the same "
-              "goal atoms (search limit 10 s).", "",
-              "| task | goal reached | outcomes | disturbances | replans: median / max time "
-              "| kept the previous plan |", "|---|---|---|---|---|---|"]
+              "after a release (the hand empty) or a grasp (the hand holding an object); the "
+              "scene is perceived again and a plan made to the same goal atoms, from the "
+              "grasp when the hand is full (search limit 10 s).", "",
+              "| task | goal reached | outcomes | disturbances (the hand full) | replans: "
+              "median / max time | kept the previous plan |", "|---|---|---|---|---|---|"]
     for d in di:
         runs = d["runs"]
         ok = sum(r["goal_reached"] for r in runs)
@@ -112,7 +114,8 @@ def report(data: dict) -> str:
         times = [t for r in runs for t in r["replan_s"]]
         lines.append(f"| {d['task']} | {ok} / {len(runs)} | "
                      + ", ".join(f"{k}: {v}" for k, v in sorted(outcomes.items())) + " | "
-                     f"{sum(r['disturbances'] for r in runs)} | "
+                     f"{sum(r['disturbances'] for r in runs)} "
+                     f"({sum(r.get('hand_full', 0) for r in runs)}) | "
                      + (f"{statistics.median(times):.3f} s / {max(times):.3f} s" if times
                         else "—") + f" | {sum(r['kept_previous'] for r in runs)} |")
     lines.append("")
@@ -122,14 +125,11 @@ def report(data: dict) -> str:
         ok = sum(r["goal_reached"] for r in runs)
         lines.append(f"- {d['task']}: {ok} of the {len(runs) - proved} runs not proved "
                      f"unsolvable after a push reach the goal (target: all).")
-    lines += ["", "Why the others did not (docs/sim.md, \"Disturbances\"): a block pushed "
-              "into a hand-room cell (`room*`) cannot be picked from it (room cells have no "
-              "`(force s in)`, which `pick-space` needs), so the planner proves the goal "
-              "unreachable; a pushed object left "
-              "straddling a support set into the table (the dishwasher, a glass's place) "
-              "is perceived on a new tabletop part that overlaps that support, and a later "
-              "place onto the support runs into it: the abstraction relates objects by "
-              "their centroids and cannot see the overlap.", "",
+    lines += ["", "How pushes are perceived (docs/sim.md, \"Disturbances\"): resting contact "
+              "is mutual (a yawed object on a glass is still on it); an object pushed "
+              "partly over a support set into the table rests on it by footprint, askew, "
+              "and blocks it; an object pushed into a hand-room cell can be picked from it.",
+              "",
               "Runs that did not reach the goal:", ""]
     for d in di:
         for r in d["runs"]:

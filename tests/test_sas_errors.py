@@ -76,3 +76,18 @@ def test_a_goal_outside_the_variables_names_its_line(tmp_path, sas_lines, line):
     with pytest.raises(PlanningError, match="out of range") as exc:
         read_sas(path)
     assert exc.value.line == i + 1
+
+
+@pytest.mark.parametrize("name, line", [("sas-effect-twice.sas.gz", 459),
+                                        ("sas-effect-twice-2.sas.gz", 1348)])
+def test_an_operator_setting_a_variable_twice_is_refused(capsys, name, line):
+    """Found by bench/fuzz.py: swapped effect lines gave an operator two effects on one
+    variable; the old reader kept one, the plan it found was not the file's (an independent
+    replay applying the effects in order refused it)."""
+    from pathlib import Path
+
+    from utamp.cli import main
+    path = Path(__file__).parent / "data" / "regressions" / name
+    assert main(["plan", "--sas", str(path), "--quiet"]) == 31
+    err = capsys.readouterr().err
+    assert f"{name}:{line}:1:" in err and "sets variable" in err and err.count("\n") == 1

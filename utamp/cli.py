@@ -23,12 +23,21 @@ def _write_atomic(path: str, text: str) -> None:
     """Write all of ``text`` or nothing: a temporary file renamed into place. The file gets
     the mode an earlier file of that name had (:func:`_claim_outputs` noted it), else the
     mode a new file gets under the umask."""
+    def write(tmp: str) -> None:
+        with open(tmp, "w") as fh:
+            fh.write(text)
+    _produce_atomic(path, write)
+
+
+def _produce_atomic(path: str, write) -> None:
+    """``write(tmp)`` makes the file at a temporary path beside ``path``, which is then
+    renamed into place (pictures and glTF too: a run stopped half-way leaves nothing)."""
     target = Path(path)
     fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
                                prefix=limits.temp_name(target), suffix=".tmp")
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
+        write(tmp)
         os.chmod(tmp, _OLD_MODES.get(str(target), _new_file_mode()))
         os.replace(tmp, target)
     except BaseException:
@@ -348,15 +357,17 @@ def cmd_simulate(args) -> int:
     from .sim import render
     try:
         if args.png:
-            render.draw_png(scene, report, args.png)
+            _produce_atomic(args.png, lambda tmp: render.draw_png(scene, report, tmp))
             print(f"wrote {args.png}")
         if args.gif:
             if not args.quiet:
                 print(f"drawing {args.gif} ...", file=sys.stderr, flush=True)
-            n = render.draw_gif(scene, report, args.gif)
-            print(f"wrote {args.gif} ({n} frames)")
+            frames = []
+            _produce_atomic(args.gif, lambda tmp: frames.append(
+                render.draw_gif(scene, report, tmp)))
+            print(f"wrote {args.gif} ({frames[0]} frames)")
         if args.glb:
-            render.export_glb(scene, report, args.glb)
+            _produce_atomic(args.glb, lambda tmp: render.export_glb(scene, report, tmp))
             print(f"wrote {args.glb}")
     except RuntimeError as exc:   # matplotlib missing
         print(f"utamp simulate: {exc}", file=sys.stderr)

@@ -39,21 +39,30 @@ def goal_facts(goal: Goal, percept: Percept) -> list[V.Fact]:
     return list(V.rests_on(s, under[0]))
 
 
+def held_facts(obj: str, grasp: tuple[str, str, str]) -> list[V.Fact]:
+    """The state of an object in the hand, as Pick leaves it: the hand holds it, its grasp
+    sides touch the hand, its other sides face air, and it has no force or base side (it
+    takes any orientation until placed)."""
+    return [V.holding(obj), *(V.oc(p, obj, V.HAND) for p in grasp),
+            *(V.oc(p, obj, V.AIR) for p in V.SIDES if p not in grasp)]
+
+
 def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
-               known: tuple[str, ...] = ()) -> UTampTask:
+               known: tuple[str, ...] = (),
+               held: tuple[str, tuple[str, str, str]] | None = None) -> UTampTask:
     """The scene's task as PDDL (domain and problem text) with what perception saw.
 
     ``goal_atoms`` replaces the scene's goal (replanning after a disturbance keeps the
     atoms of the first plan, since "at start" then means the first start); ``known``
     atoms join the initial state: what the executor did that no camera sees
-    (``(cleaned o)``, ``(cooked o)``)."""
-    percept = perceive(scene)
+    (``(cleaned o)``, ``(cooked o)``). ``held`` (object, grasp sides): the hand holds that
+    object, which perception then leaves out (:func:`held_facts`)."""
+    percept = perceive(scene, exclude=(held[0],) if held else ())
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
-    # spaces tagged "room" only give the hand room: nothing may be placed in them
-    no_force = {str(V.force(i.name, V.IN)) for i in scene.items
-                if i.kind == "space" and V.ROOM_TAG in i.tags}
-    init = [str(V.hand_empty()), *(f for f in percept.pddl() if f not in no_force)]
+    # spaces tagged "room" only give the hand room: (room s) keeps Place-space out of them
+    hand = held_facts(*held) if held else [V.hand_empty()]
+    init = [*map(str, hand), *percept.pddl()]
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)

@@ -10,6 +10,11 @@
 ;;                                       ?o1-force is a function of ?o1-o2, not a free choice
 ;;   (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3) the three sides a grasp leaves free, one fact per
 ;;                                       grasp instead of 3! orderings checked by isequal
+;; and two facts perception computes from geometry, for the closed loop (docs/sim.md):
+;;   (room ?s)   a space that gives the hand room: Place-space never fills it (an object
+;;               pushed into it can still be picked from it)
+;;   (askew ?o)  o was pushed partly over a second region and rests on it by footprint:
+;;               no clean or cook until a Pick (which clears it) and a Place
 ;; Every parameter and precondition of the literal actions is kept, so a plan of this domain
 ;; is, action for action, a plan of the literal one (tests check this with VAL).
 ;;
@@ -31,6 +36,8 @@
     (allowed-placement ?o1o2 ?o2o1 - part)
     (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3 - part)
     (dishwasher ?s - thing) (microwave ?s - thing)
+    (room ?s - thing)                        ; a space for the hand only: nothing placed in it
+    (askew ?o - thing)                       ; o stands partly over another region (a push)
     (cleaned ?o - thing) (cooked ?o - thing))
 
   ;; === pick
@@ -53,7 +60,8 @@
       (not (oc ?o1-h-p ?o1 air)) (not (oc ?o1-h-f1 ?o1 air)) (not (oc ?o1-h-f2 ?o1 air))
       (not (oc ?o1-o2 ?o1 ?o2)) (not (oc ?o2-o1 ?o2 ?o1))  ; leaves the support
       (oc ?o1-o2 ?o1 air) (oc ?o2-o1 ?o2 air)
-      (not (force ?o1 ?o1-force)) (not (base ?o1 ?o1-base))))  ; o1 takes any orientation
+      (not (force ?o1 ?o1-force)) (not (base ?o1 ?o1-base))   ; o1 takes any orientation
+      (not (askew ?o1))))                                 ; it will stand where it is put
   ;; === end
 
   ;; === place
@@ -108,6 +116,7 @@
       (oc in hand ?o1)
       (oc ?o1-h-p ?o1 hand) (oc ?o1-h-f1 ?o1 hand) (oc ?o1-h-f2 ?o1 hand)
       (oc in ?o2 air) (force ?o2 in)                      ; StablePlace: an empty space
+      (not (room ?o2))                                    ; not one the hand needs
       (isgrasp ?o1-h-p ?o1-h-f1 ?o1-h-f2)                 ; StableGrasp: legal grasp
       (oc ?o1-h-p ?o2 ?o2-h-p) (oc ?o1-h-f1 ?o2 ?o2-h-f1) (oc ?o1-h-f2 ?o2 ?o2-h-f2)
       (oc in ?o2-h-p air) (oc in ?o2-h-f1 air) (oc in ?o2-h-f2 air)  ; StableGrasp: room
@@ -123,14 +132,15 @@
   ;; === clean
   (:action clean                                          ; FFRob's dinner domain
     :parameters (?o ?s - thing ?p - part)
-    :precondition (and (dishwasher ?s) (force ?s ?p) (oc ?p ?s ?o))
+    :precondition (and (dishwasher ?s) (force ?s ?p) (oc ?p ?s ?o) (not (askew ?o)))
     :effect (cleaned ?o))
   ;; === end
 
   ;; === cook
   (:action cook
     :parameters (?o ?s - thing ?p - part)
-    :precondition (and (microwave ?s) (force ?s ?p) (oc ?p ?s ?o) (cleaned ?o))
+    :precondition (and (microwave ?s) (force ?s ?p) (oc ?p ?s ?o) (cleaned ?o)
+                       (not (askew ?o)))
     :effect (and (cooked ?o) (not (cleaned ?o))))
   ;; === end
 )

@@ -20,6 +20,7 @@ from functools import cache
 SIDES: tuple[str, ...] = ("on", "under", "left", "right", "front", "back")
 PARTS: tuple[str, ...] = (*SIDES, "in")      # the domain's constants of type part
 IN = "in"                                    # the part of a space that holds an object
+ON, UNDER = "on", "under"                    # the sides of resting contact
 HAND, AIR = "hand", "air"                    # constants of type thing
 RESERVED = (HAND, AIR)                       # names no scene box may take
 
@@ -112,6 +113,19 @@ def microwave(space: str) -> Fact:
     return Fact("microwave", space)
 
 
+def room(space: str) -> Fact:
+    """The space gives the hand room and holds nothing: no Place-space into it (an object
+    pushed into it may still be picked from it)."""
+    return Fact("room", space)
+
+
+def askew(obj: str) -> Fact:
+    """``obj`` stands off its support's centre, partly over another region (perceived by
+    footprint after a push): it blocks that support, and no process runs on it until it is
+    picked and placed again."""
+    return Fact("askew", obj)
+
+
 def cleaned(obj: str) -> Fact:
     return Fact("cleaned", obj)
 
@@ -123,7 +137,7 @@ def cooked(obj: str) -> Fact:
 PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "isopposite": 2,
                               "isequal": 2, "base2base": 4, "allowed-placement": 2,
                               "grasp-free": 6, "dishwasher": 1, "microwave": 1,
-                              "cleaned": 1, "cooked": 1}
+                              "room": 1, "askew": 1, "cleaned": 1, "cooked": 1}
 
 # ---------------------------------------------------------------------------- compounds
 
@@ -147,6 +161,11 @@ def inside(obj: str, space: str) -> Fact:
     return oc(IN, space, obj)
 
 
+def relations(facts, part: str) -> dict[str, str]:
+    """The ``oc`` facts of side ``part`` among ``facts``, as o1 -> o2."""
+    return {f[2]: f[3] for f in facts if f[0] == "oc" and f[1] == part}
+
+
 def supports_of(facts, obj: str) -> list[str]:
     """What ``obj`` stands on, read from the ``oc under`` facts among ``facts``."""
     return sorted(f[3] for f in facts if f[:3] == ("oc", "under", obj) and f[3] != AIR)
@@ -154,11 +173,11 @@ def supports_of(facts, obj: str) -> list[str]:
 
 # scene tags that become static facts of the tagged item
 DISHWASHER_TAG, MICROWAVE_TAG = "dishwasher", "microwave"
-TAG_FACTS = {DISHWASHER_TAG: dishwasher, MICROWAVE_TAG: microwave}
+# a space tagged "room" gives the hand room but holds nothing (``room``)
+ROOM_TAG = "room"
+TAG_FACTS = {DISHWASHER_TAG: dishwasher, MICROWAVE_TAG: microwave, ROOM_TAG: room}
 # scene goals ``cleaned A`` / ``cooked A`` and the facts they ask for
 PROCESS_GOALS = {"cleaned": cleaned, "cooked": cooked}
-# a space tagged "room" gives the hand room but holds nothing: its ``force s in`` is dropped
-ROOM_TAG = "room"
 
 # ---------------------------------------------------------------------------- actions
 

@@ -51,26 +51,28 @@ class Solution:
 
 
 # The scene pipeline plans on STRIPS by default although "fdr" searches far less (FD's
-# counts; docs/benchmarks.md): measured with 20 pushed runs each, the plans "fdr" finds for
-# dinner-for-two pick a cabbage next to the turnips' place, and a push of the turnips then
-# leaves them where perception (centroids in cells) cannot see them block a finger; the
-# "strips" plans reached the goal on 18 of 20 seeds, the "fdr" ones on none of 8 tried.
-# Until perception sees footprint overlaps, the closed loop keeps the plans that survive.
+# counts; docs/benchmarks.md): measured with 20 pushed runs each (bench/run_sim.py), the
+# plans "fdr" finds for dinner-for-two pick a cabbage next to the turnips' cells, and a push
+# that leaves a turnip sticking into the cell beside it, which perception (spaces relate by
+# centroid) still reads as free, puts a finger into it: 2 of 20 runs reached the goal; the
+# "strips" plans reached it on 20 of 20. See docs/sim.md, "Disturbances".
 SCENE_ENCODING = "strips"
 
 
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
                 progress: bool = False, goal_atoms: tuple[str, ...] | None = None,
                 hand: Pose | None = None, retreat: Pose | None = None,
-                known: tuple[str, ...] = (), encoding: str = SCENE_ENCODING) -> Solution:
+                known: tuple[str, ...] = (), encoding: str = SCENE_ENCODING,
+                held: tuple[str, tuple[str, str, str]] | None = None) -> Solution:
     """Perceive, plan, and turn the plan into TAMP actions and trajectories (``samples``
     per motion). ``goal_atoms``, ``hand``, ``retreat`` and ``known`` continue from an
     executed state: the goal of the first plan, the hand where it is, the pre-pose to back
-    off through, and the facts perception cannot see (``utamp_task``). ``encoding`` is the
+    off through, the facts perception cannot see (``utamp_task``), and ``held``: the
+    object in the hand and its grasp sides. ``encoding`` is the
     planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default.
     ``time_limit`` counts from the call: perception and the search share it."""
     t0 = time.perf_counter()
-    task = utamp_task(scene, goal_atoms, known)
+    task = utamp_task(scene, goal_atoms, known, held)
     t1 = time.perf_counter()
     if time_limit is not None and t1 - t0 >= time_limit:   # the limit covers perception
         out = plan_solution(scene, task, None, status="timeout")
@@ -82,7 +84,7 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
                 progress=progress, encoding=encoding)
     t2 = time.perf_counter()
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
-                        retreat=retreat, samples=samples, status=res.status)
+                        retreat=retreat, samples=samples, status=res.status, held=held)
     out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
                      plan_length=len(res.plan))
     return out
@@ -90,11 +92,12 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
 
 def plan_solution(scene: Scene, task: UTampTask, plan: list | None, *,
                   hand: Pose | None = None, retreat: Pose | None = None, samples: int = 50,
-                  status: str = "solved") -> Solution:
+                  status: str = "solved",
+                  held: tuple[str, tuple[str, str, str]] | None = None) -> Solution:
     """A Solution for a plan already known to reach ``task``'s goal (None: not solved):
     its TAMP actions and trajectories. ``plan``: steps, or IPC lines."""
     plan = as_steps(plan or [])
-    actions, final = (tamp_actions(scene, plan, hand, retreat) if status == "solved"
+    actions, final = (tamp_actions(scene, plan, hand, retreat, held) if status == "solved"
                       else ([], {}))
     trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
              else None for a in actions]

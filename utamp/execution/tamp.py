@@ -87,10 +87,13 @@ def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose
 
 
 def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
-                 retreat: Pose | None = None) -> tuple[list[TampAction], dict[str, Pose]]:
+                 retreat: Pose | None = None,
+                 held: tuple[str, tuple[str, str, str]] | None = None,
+                 ) -> tuple[list[TampAction], dict[str, Pose]]:
     """The TAMP actions of ``plan`` and the object poses at its end. The hand starts at
     ``hand`` (default: ``home_pose``), backing off through ``retreat`` first if given (when
-    a plan continues from where another one left the hand)."""
+    a plan continues from where another one left the hand), holding ``held`` (object,
+    grasp sides) if given."""
     boxes = {b.name: b for b in scene.boxes}
     world = {n: b.pose for n, b in boxes.items()}
     size = {n: b.size for n, b in boxes.items()}
@@ -98,7 +101,6 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
     height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
                  for b in boxes.values()) + SAFE_CLEARANCE
     height = max(height, float(hand.position[2]))
-    held: tuple[str, tuple[str, str, str]] | None = None
     out: list[TampAction] = []
     for k, step in enumerate(plan):
         name, a = _args(step)

@@ -9,6 +9,8 @@
 - ``(base o p)``: the side whose centroid is nearest the robot base's centre.
 - ``(force o p)``: the side whose world normal points up (parallel to the reference support
   normal, same direction). Spaces get ``(force s in)``.
+- A scene's ``leaning`` objects (pushed partly over a support, ``Scene.leaning``) are
+  related by footprint instead: ``(oc under o s)``, ``(oc on s o)`` and ``(askew o)``.
 
 Objects may be rotated about z by any angle and tilted by multiples of π/2. A box tilted any
 other way has no side facing up: that is an explicit GeometryError naming the box, never a
@@ -21,7 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..domains.vocabulary import AIR, IN, RESERVED, Fact, base, force, oc
+from ..domains.vocabulary import (AIR, IN, ON, RESERVED, UNDER, Fact, askew, base, force, oc, relations,
+                                  rests_on)
 from .errors import GeometryError
 from .parts import SIDES, adjacent_space_center, centroid, check_size, normal
 from .pose import Pose, check_vector
@@ -92,6 +95,25 @@ def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str
     return out
 
 
+def _mutual_rest(facts: set) -> None:
+    """Resting contact is mutual: when one box's adjacent space holds the other's centroid
+    but not the reverse (a yawed or shifted box on a smaller or larger one: a push leaves
+    them so), the free side is completed, ``(oc on s o)`` with ``(oc under o s)``, so the
+    object can be picked and the support is not taken for free. A side already related to
+    a third box is left as it is."""
+    on, under = relations(facts, ON), relations(facts, UNDER)
+    for s, o in on.items():
+        if o != AIR and under.get(o) == AIR:
+            facts.discard(oc(UNDER, o, AIR))
+            facts.add(oc(UNDER, o, s))
+            under[o] = s
+    for o, s in under.items():
+        if s != AIR and on.get(s) == AIR:
+            facts.discard(oc(ON, s, AIR))
+            facts.add(oc(ON, s, o))
+            on[s] = o
+
+
 def up_side_of(box: Box, up: np.ndarray, tol_deg: float) -> str:
     cos_tol = np.cos(np.radians(tol_deg))
     for p in SIDES:
@@ -111,11 +133,12 @@ def base_side_of(box: Box, robot_base: np.ndarray) -> str:
 
 
 def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
-             tilt_tolerance_deg: float = 1.0) -> Percept:
+             tilt_tolerance_deg: float = 1.0, exclude: tuple[str, ...] = ()) -> Percept:
     """The facts the scene's boxes make true (see the module docstring).
 
     ``scene`` is a list of :class:`Box` (then ``robot_base`` is required), or any object
     with ``boxes`` and ``robot_base`` attributes (and optionally ``up``), such as a scene.
+    ``exclude`` names boxes perception does not see (the object in the hand).
     """
     if hasattr(scene, "boxes"):
         boxes = list(scene.boxes)
@@ -123,6 +146,7 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         up = getattr(scene, "up", up)
     else:
         boxes = list(scene)
+    boxes = [b for b in boxes if b.name not in exclude]
     if robot_base is None:
         raise GeometryError("perceive needs the robot base's position")
     robot_base = check_vector(robot_base, "robot base")
@@ -160,4 +184,12 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         out.facts.add(base(b.name, base_side_of(b, robot_base)))
         for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
             out.facts.add(oc(p, b.name, o))
+    _mutual_rest(out.facts)
+    for obj, sup in getattr(scene, "leaning", {}).items():
+        if obj in exclude:
+            continue
+        # related by footprint, not centroid (Scene.leaning): it rests on ``sup``, askew
+        out.facts.discard(oc(UNDER, obj, relations(out.facts, UNDER).get(obj, AIR)))
+        out.facts.discard(oc(ON, sup, relations(out.facts, ON).get(sup, AIR)))
+        out.facts |= {*rests_on(obj, sup), askew(obj)}
     return out

@@ -32,6 +32,53 @@ def _footprint(box: Box) -> np.ndarray:
     return np.array([pts[:, 0].min(), pts[:, 1].min(), pts[:, 0].max(), pts[:, 1].max()])
 
 
+def footprint_polygon(box: Box) -> np.ndarray:
+    """The box's footprint on the table plane: the convex hull of its corners' (x, y),
+    counter-clockwise (a rectangle for the poses perception accepts)."""
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    pts = sorted(map(tuple, np.round(box.pose.apply(corners * box.size / 2.0)[:, :2], 12)))
+    hull: list[tuple[float, float]] = []
+    for seq in (pts, pts[::-1]):                       # monotone chain: lower, then upper
+        start = len(hull)
+        for p in seq:
+            while len(hull) >= start + 2 and _cross(hull[-2], hull[-1], p) <= 0:
+                hull.pop()
+            hull.append(p)
+        hull.pop()
+    return np.array(hull)
+
+
+def _cross(o, a, b) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def overlap_area(p: np.ndarray, q: np.ndarray) -> float:
+    """Area shared by two convex counter-clockwise polygons (clip ``p`` by each edge of
+    ``q``, then the shoelace formula)."""
+    out = [tuple(v) for v in p]
+    for i in range(len(q)):
+        a, b = q[i], q[(i + 1) % len(q)]
+        src, out = out, []
+        for j in range(len(src)):
+            cur, prev = src[j], src[j - 1]
+            cin, pin = _cross(a, b, cur) >= 0, _cross(a, b, prev) >= 0
+            if cin != pin:
+                out.append(_intersect(prev, cur, a, b))
+            if cin:
+                out.append(cur)
+        if not out:
+            return 0.0
+    xs, ys = np.array(out).T
+    return float(abs(np.dot(xs, np.roll(ys, -1)) - np.dot(ys, np.roll(xs, -1))) / 2.0)
+
+
+def _intersect(p1, p2, a, b) -> tuple[float, float]:
+    d1 = _cross(a, b, p1)
+    d2 = _cross(a, b, p2)
+    t = d1 / (d1 - d2)
+    return (p1[0] + t * (p2[0] - p1[0]), p1[1] + t * (p2[1] - p1[1]))
+
+
 def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
     return bool(a[0] < b[2] + margin and b[0] < a[2] + margin and
                 a[1] < b[3] + margin and b[1] < a[3] + margin)

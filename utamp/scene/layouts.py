@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..domains.vocabulary import DISHWASHER_TAG, MICROWAVE_TAG
+from ..domains.vocabulary import DISHWASHER_TAG, MICROWAVE_TAG, ROOM_TAG
 
 CELL = 0.1      # a space is a 10 cm cube; blocks are 5 cm cubes standing in its centre
 BLOCK = 0.05
@@ -61,9 +61,9 @@ goal = ["bgreen1 in sgreeng1", "bgreen2 in sgreeng2", "bgreen3 in sgreeng3",
         slot = c // 2 if c % 2 else None
         n1 = row1[slot] if slot is not None else None
         n2 = row2[slot] if slot is not None else None
-        parts.append(_space(n1 or f"room1-{c}", 0.1, y, None if n1 else ["room"]))
-        parts.append(_space(n2 or f"room2-{c}", 0.0, y, None if n2 else ["room"]))
-        parts.append(_space(f"room0-{c}", 0.2, y, ["room"]))
+        parts.append(_space(n1 or f"room1-{c}", 0.1, y, None if n1 else [ROOM_TAG]))
+        parts.append(_space(n2 or f"room2-{c}", 0.0, y, None if n2 else [ROOM_TAG]))
+        parts.append(_space(f"room0-{c}", 0.2, y, [ROOM_TAG]))
         for n in (n1, n2):
             if n:
                 where[n] = y
@@ -118,8 +118,8 @@ position = [0.3, 0.0, -0.025]
     for c, y in enumerate(ys):
         names = cols.get(c, (None, None, None))
         for r, n in enumerate(names):
-            parts.append(_space(n or f"room{r}-{c}", CELL * r, y, None if n else ["room"]))
-        parts.append(_space(f"room3-{c}", 0.3, y, ["room"]))
+            parts.append(_space(n or f"{ROOM_TAG}{r}-{c}", CELL * r, y, None if n else [ROOM_TAG]))
+        parts.append(_space(f"room3-{c}", 0.3, y, [ROOM_TAG]))
     for k, c in enumerate(cols, start=1):
         y = ys[c]
         parts.append(_block(f"bcabbage{k}", 0.0, y, ["green", "cabbage"]))

@@ -13,6 +13,7 @@ from functools import cached_property
 import numpy as np
 
 from ..geometry import Box, Pose, tabletop_parts
+from ..geometry.tabletop import footprint_polygon, overlap_area
 
 
 def _stands_on(o: Box, s: Box) -> bool:
@@ -21,6 +22,32 @@ def _stands_on(o: Box, s: Box) -> bool:
     bottom = o.pose.position[2] - abs(o.pose.rotation[2]) @ o.size / 2.0
     return bool(abs(top - bottom) <= 1e-4 and
                 s.contains(np.array([*o.pose.position[:2], s.pose.position[2]])))
+
+
+LEAN_AREA = 1e-6   # m²: a footprint overlap below this (1 mm × 1 mm) is touching
+
+
+def _leaning(on_table: list[Box], objects: list[Box], regions: list[Box]) -> dict[str, str]:
+    """Which objects standing on the table lean on a region (see ``Scene.leaning``)."""
+    taken = {r.name for r in regions for o in objects if _stands_on(o, r)}
+    out: dict[str, str] = {}
+    for o in sorted(on_table, key=lambda b: b.name):
+        if any(_stands_on(o, r) for r in regions):
+            continue                   # its centroid is over a pinned part: it stands there
+        bottom = o.pose.position[2] - abs(o.pose.rotation[2]) @ o.size / 2.0
+        fp = footprint_polygon(o)
+        best, area = None, LEAN_AREA
+        for r in regions:
+            top = r.pose.position[2] + abs(r.pose.rotation[2]) @ r.size / 2.0
+            if r.name in taken or abs(top - bottom) > 1e-4:
+                continue
+            a = overlap_area(fp, footprint_polygon(r))
+            if a > area:
+                best, area = r.name, a
+        if best is not None:
+            out[o.name] = best
+            taken.add(best)
+    return out
 
 
 @dataclass(frozen=True)
@@ -77,6 +104,19 @@ class Scene:
     def boxes(self) -> list[Box]:
         """Everything perception sees: objects, supports, spaces and tabletop parts (tables
         themselves are represented by their parts). Computed once per scene."""
+        return self._layout[0]
+
+    @cached_property
+    def leaning(self) -> dict[str, str]:
+        """Objects perceived by footprint (object -> support): standing on a table with
+        their centroid over no support, but partly over a support set into the table or a
+        pinned part that nothing else stands on (a push leaves them so). They rest on that
+        support, the one they overlap most, and get no tabletop part of their own, so no
+        place can run into them (docs/sim.md, "Disturbances")."""
+        return self._layout[1]
+
+    @cached_property
+    def _layout(self) -> tuple[list[Box], dict[str, str]]:
         out = [i.box() for i in self.items if i.kind != "table"]
         spaces = [i.box() for i in self.items if i.kind == "space"]
         # objects inside a container space belong to it, not to a tabletop part
@@ -86,13 +126,17 @@ class Scene:
         supports = [i.box() for i in self.items if i.kind == "support"]
         on_table = [o for o in objects if not any(_stands_on(o, s) for s in supports)]
         tables = self.of_kind("table")
+        leaning: dict[str, str] = {}
         for t in tables:
             prefix = self.tabletop_prefix if len(tables) == 1 else f"{t.name}-part"
             fixed = [p for p in self.pinned_parts if p.name[len(prefix):].isdigit()
                      and p.name.startswith(prefix)]
+            leaning.update(_leaning(on_table, objects, supports + fixed))
             if objects or fixed:
-                out.extend(tabletop_parts(t.box(), on_table, prefix=prefix,
+                out.extend(tabletop_parts(t.box(), [o for o in on_table
+                                                    if o.name not in leaning],
+                                          prefix=prefix,
                                           free_room=self.free_tabletop_parts, fixed=fixed,
                                           part_size=np.max([o.size for o in objects], axis=0)
                                           if objects else fixed[0].size))
-        return out
+        return out, leaning

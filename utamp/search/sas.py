@@ -125,13 +125,16 @@ def _parse(lines: list[str], path: str, where: list[int]) -> GroundTask:
         expect("begin_operator")
         op_names.append(nxt())
         cond = [pair() for _ in range(count("prevail condition"))]
-        add, dele = [], []
+        add, dele, set_vars = [], [], set()
         for _ in range(count("effect")):
             parts = list(map(int, nxt().split()))
             if parts[0] != 0:
                 raise UnsupportedFeature("unsupported SAS feature: conditional effects",
                                          path, pos, 1)
             v, pre, post = parts[1:]
+            if v in set_vars:   # which value would win is not defined: FD's translator
+                raise ValueError(f"operator {op_names[-1]!r} sets variable {v} twice")
+            set_vars.add(v)
             value(v, pre, any_ok=True)
             value(v, post)
             if pre != -1:

@@ -1,5 +1,6 @@
 """Disturbances: an object not in the hand is pushed to a random nearby pose, and the scene
-as it now is becomes a new scene to perceive and plan in.
+as it now is becomes a new scene to perceive and plan in (the hand empty after a release,
+or holding an object after a grasp).
 
 A displacement is a shift of at most ``SHIFT`` metres (uniform over the disc) and a yaw of at
 most ``YAW`` degrees, seeded. It is kept only where the object still stands supported at its
@@ -42,6 +43,7 @@ class Disturbance:
     yaw: float                   # degrees
     replan: Replan | None = None
     at: tuple[float, float] = (0.0, 0.0)   # where the push left the object's centre (x, y)
+    holding: str = ""            # the object in the hand during the push ("" : hand empty)
 
     def __str__(self) -> str:
         if not self.obj:
@@ -49,7 +51,8 @@ class Disturbance:
                     f"{self.after_action} of plan {self.plan}")
         s = (f"disturbance {self.number}: {self.obj} pushed by ({self.shift[0]:+.3f}, "
              f"{self.shift[1]:+.3f}) m, yaw {self.yaw:+.1f} deg after action "
-             f"{self.after_action} of plan {self.plan}")
+             f"{self.after_action} of plan {self.plan}"
+             + (f" (the hand holding {self.holding})" if self.holding else ""))
         if self.replan is not None:
             r = self.replan
             s += (f"; replanned in {r.seconds:.3f}s: {r.status}" +

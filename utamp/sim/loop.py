@@ -63,7 +63,10 @@ class ClosedLoop:
             done.append(sol)
             st.start_plan(len(done) - 1, sol.steps)
             releases = [k for k, a in enumerate(sol.actions) if a.kind == "release"]
-            chances = releases[:-1]          # between actions: never after the last place
+            grasps = [k for k, a in enumerate(sol.actions) if a.kind == "grasp"]
+            # between actions: after a grasp (the hand full) or a release (empty), never
+            # after the last place
+            chances = sorted(releases[:-1] + grasps)
             restart = False
             for i, (a, traj) in enumerate(zip(sol.actions, sol.trajectories, strict=True)):
                 f, hand = CHECKS[V.PRIMITIVE_CHECKS[a.kind]](st, i, a, traj, hand)
@@ -75,7 +78,7 @@ class ClosedLoop:
                 if self.progress is not None:
                     self.progress(executed, total)
                 left = disturb - len(disturbances)
-                if a.kind == "release" and i in chances and left > 0:
+                if i in chances and left > 0:
                     k = len([c for c in chances if c >= i])
                     if rng.uniform() < left / k:
                         d, new = self._disturb(i, hand, last_pre, rng, time_limit,
@@ -98,26 +101,33 @@ class ClosedLoop:
     def _disturb(self, i, hand, last_pre, rng, time_limit, number, remainder):
         st = self.state
         hand_boxes = [(hand @ p.offset, p.size) for p in hand_parts(*st.opening)]
+        held = None
+        if st.held is not None:          # the object in the hand is not pushed, nor hit
+            obj = st.held[0]
+            hand_boxes.append((hand @ st.held[1], st.world.size[st.world.index[obj]]))
+            held = (obj, st.opening[0])
         got = displace(st.world, hand_boxes, rng)
         if got is None:
-            return Disturbance(number, st.plan_no, i, "", (0.0, 0.0), 0.0), None
+            return Disturbance(number, st.plan_no, i, "", (0.0, 0.0), 0.0,
+                               holding=held[0] if held else ""), None
         obj, shift, yaw = got
         st.snapshot = st._snapshot()
         t0 = time.perf_counter()
         now = self.current_scene()
         new = solve_scene(now, goal_atoms=self.goal, hand=hand, retreat=last_pre,
-                          time_limit=time_limit, known=tuple(sorted(st.facts)))
+                          time_limit=time_limit, known=tuple(sorted(st.facts)), held=held)
         source = "search"
         if not new.solved and new.status != "unsolvable" and remainder:
             # the search gave up: the rest of the plan being executed may still hold
             if plan_holds(new.task, remainder):
-                new = plan_solution(now, new.task, remainder, hand=hand, retreat=last_pre)
+                new = plan_solution(now, new.task, remainder, hand=hand, retreat=last_pre,
+                                    held=held)
                 source = "previous plan"
         st._regions(now)
         rp = Replan(new.status, time.perf_counter() - t0, len(new.steps), source)
         at = st.world.poses[obj].position
         return Disturbance(number, st.plan_no, i, obj, shift, yaw, rp,
-                           (float(at[0]), float(at[1]))), new
+                           (float(at[0]), float(at[1])), held[0] if held else ""), new
 
     def goal_check(self, sol: Solution) -> Failure | None:
         st = self.state

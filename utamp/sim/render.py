@@ -13,6 +13,7 @@ import re
 
 import numpy as np
 
+from ..domains.vocabulary import ROOM_TAG
 from ..geometry import Pose
 from ..scene.model import Scene
 from .hand import hand_parts
@@ -71,7 +72,7 @@ class _View:
                 ax.add_patch(Polygon(_corners(b.pose, b.size), closed=True,
                                      fc=_KIND["table"], ec="#bbbbbb", lw=1, zorder=0))
         for s in scene.of_kind("space"):
-            if "room" in s.tags:
+            if ROOM_TAG in s.tags:
                 continue
             c = s.pose.position
             ax.add_patch(Polygon(_corners(s.pose, s.size), closed=True, fc="none",
@@ -203,7 +204,7 @@ def draw_png(scene: Scene, report: Report, path: str) -> None:
     axes[0][1].set_title(f"{scene.name}: end ({verdict}{dist})", fontsize=10)
     _legend(fig)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, format="png")   # the option names the format, not the suffix
     plt.close(fig)
 
 
@@ -261,7 +262,7 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
                                "RGBA", 0, 1)
         images.append(img.convert("RGB").convert("P", palette=Image.Palette.ADAPTIVE))
     plt.close(fig)
-    images[0].save(path, save_all=True, append_images=images[1:],
+    images[0].save(path, format="GIF", save_all=True, append_images=images[1:],
                    duration=int(1000 / fps), loop=0)
     return len(images)
 
