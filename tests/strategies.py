@@ -10,6 +10,7 @@ from collections import deque
 from dataclasses import dataclass
 from itertools import product
 
+from hypothesis import reject
 from hypothesis import strategies as st
 
 
@@ -123,7 +124,9 @@ def bfs(task: RandomTask, limit: int = 20000) -> tuple[bool, list[frozenset]]:
         for _, t in successors(task, s):
             if t not in seen:
                 if len(seen) >= limit:
-                    raise RuntimeError("state space too large for the brute-force oracle")
+                    # too large for the brute-force oracle: not a case these tests can
+                    # judge (hypothesis draws another; it once drew 3 objects, 15 facts)
+                    reject()
                 seen.add(t)
                 order.append(t)
                 queue.append(t)

@@ -100,10 +100,10 @@ def test_a_bug_is_one_line_and_exit_35(monkeypatch, capsys):
 
 
 def test_process_start_is_before_now():
-    age = time.perf_counter() - limits.process_start()
-    assert 0.0 <= age < 3600.0
-    if os.path.exists("/proc/self/stat"):
-        assert age > 0.0                    # pytest has run for a while
+    start = limits.process_start()
+    # at most a minute back (a process older than that counts from now: the guard against
+    # a clock that /proc and this one disagree on)
+    assert 0.0 <= time.perf_counter() - start <= 60.0 + 1.0
 
 
 def test_scene_time_limit_covers_perception_in_process(capsys):
