@@ -28,6 +28,9 @@ def compact_problem(name: str) -> str:
     grasps = [tuple(m) for m in re.findall(r"\(isgrasp (\S+) (\S+) (\S+)\)", text)]
     extra = [f for f in static_facts(grasps, legal_placements())
              if f.startswith(("(allowed-placement", "(grasp-free"))]
+    # sizes are not in the literal reading: every thing may hold every other
+    objects = re.search(r"\(:objects(.*?)- thing", text, re.S).group(1).split()
+    extra += [f"(can-support {a} {b})" for a in objects for b in objects if a != b]
     return text.replace("(:init", "(:init\n    " + "\n    ".join(extra), 1)
 
 

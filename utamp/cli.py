@@ -283,9 +283,9 @@ def _with_scene(name: str, work):
     """Load a scene and run ``work(scene)``; what perception cannot read (say, a tilted
     box) is an input error naming the scene file, like any other bad scene."""
     from .geometry import GeometryError
-    from .scene import SceneError, load_scene, scene_path
-    path = scene_path(name)
-    scene = load_scene(path)
+    from .scene import SceneError, open_scene
+    scene = open_scene(name)
+    path = scene.path
     try:
         return scene, work(scene)
     except GeometryError as exc:

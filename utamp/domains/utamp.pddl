@@ -10,7 +10,10 @@
 ;;                                       ?o1-force is a function of ?o1-o2, not a free choice
 ;;   (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3) the three sides a grasp leaves free, one fact per
 ;;                                       grasp instead of 3! orderings checked by isequal
-;; and two facts perception computes from geometry, for the closed loop (docs/sim.md):
+;; and facts perception computes from geometry:
+;;   (can-support ?o2 ?o1) o2's top face is at least as large as o1's footprint: Place puts
+;;               o1 only there (Towers of Hanoi: a disc only on a larger one)
+;; and, for the closed loop (docs/sim.md):
 ;;   (room ?s)   a space that gives the hand room: Place-space never fills it (an object
 ;;               pushed into it can still be picked from it)
 ;;   (askew ?o)  o was pushed partly over a second region and rests on it by footprint:
@@ -35,6 +38,7 @@
     (base2base ?o2base ?o2o1 ?o1o2 ?o1base - part)
     (allowed-placement ?o1o2 ?o2o1 - part)
     (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3 - part)
+    (can-support ?o2 ?o1 - thing)            ; ?o2's top can hold ?o1's footprint
     (dishwasher ?s - thing) (microwave ?s - thing)
     (room ?s - thing)                        ; a space for the hand only: nothing placed in it
     (askew ?o - thing)                       ; o stands partly over another region (a push)
@@ -75,6 +79,7 @@
       (allowed-placement ?o1-o2 ?o2-o1)                   ; StablePlace: task whitelist
       (oc ?o1-o2 ?o1 air) (oc ?o2-o1 ?o2 air)             ; StablePlace: contact parts clear
       (force ?o2 ?o2-o1)                                  ; StablePlace: o2 can support
+      (can-support ?o2 ?o1)                               ; ... and is large enough
       (base ?o2 ?o2-base) (base2base ?o2-base ?o2-o1 ?o1-o2 ?o1-base)  ; Kin after placing
       (not (isopposite ?o1-base ?o1-h-p))
       (isopposite ?o1-force ?o1-o2))                      ; force propagation

@@ -113,6 +113,12 @@ def microwave(space: str) -> Fact:
     return Fact("microwave", space)
 
 
+def can_support(o2: str, o1: str) -> Fact:
+    """``o2``'s top face is at least as large as ``o1``'s footprint, side by side (static,
+    from geometry): Place puts ``o1`` on ``o2`` only then (a disc on a larger disc)."""
+    return Fact("can-support", o2, o1)
+
+
 def room(space: str) -> Fact:
     """The space gives the hand room and holds nothing: no Place-space into it (an object
     pushed into it may still be picked from it)."""
@@ -136,7 +142,8 @@ def cooked(obj: str) -> Fact:
 
 PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "isopposite": 2,
                               "isequal": 2, "base2base": 4, "allowed-placement": 2,
-                              "grasp-free": 6, "dishwasher": 1, "microwave": 1,
+                              "grasp-free": 6, "can-support": 2, "dishwasher": 1,
+                              "microwave": 1,
                               "room": 1, "askew": 1, "cleaned": 1, "cooked": 1}
 
 # ---------------------------------------------------------------------------- compounds

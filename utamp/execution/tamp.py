@@ -129,6 +129,10 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
             out.append(TampAction("release", k, o1, o2, end, end, None, (), target, g, pl))
             world[o1] = target
             hand, held, retreat = end, None, pre
+            # a stack built by the plan may rise above every box of the start: travel
+            # above it from now on (a 10-block tower in blocks-world)
+            top = float(target.position[2] + np.abs(target.rotation[2]) @ size[o1] / 2)
+            height = max(height, top + SAFE_CLEARANCE)
         else:  # clean, cook: a process on an object where it stands
             out.append(TampAction("process", k, o1, o2, hand, hand, None, (), world[o1]))
     return out, {n: world[n] for n in world if boxes[n].kind == "object"}

@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..domains.vocabulary import (AIR, IN, ON, RESERVED, UNDER, Fact, askew, base, force, oc, relations,
+from ..domains.vocabulary import (AIR, IN, ON, RESERVED, UNDER, Fact, askew, base,
+                                  can_support, force, oc, relations,
                                   rests_on)
 from .errors import GeometryError
 from .parts import SIDES, adjacent_space_center, centroid, check_size, normal
@@ -93,6 +94,24 @@ def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str
             best = min(idx, key=lambda i, k=k: (float(dist[k, i]), names[i]))
             out.append(names[best])
     return out
+
+
+def _flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
+    """The box's two extents across ``up`` (its top face and footprint), sorted."""
+    k = int(np.argmax(np.abs(box.pose.rotation.T @ up)))
+    return np.sort(np.delete(box.size, k))
+
+
+def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
+    """``(can-support s o)`` for every object o and box s (not o) whose top face is at least
+    as large as o's footprint, side by side."""
+    dims = {b.name: _flat_dims(b, up) for b in things}
+    for o in things:
+        if o.kind != "object":
+            continue
+        for s in things:
+            if s.name != o.name and np.all(dims[s.name] >= dims[o.name] - 1e-9):
+                facts.add(can_support(s.name, o.name))
 
 
 def _mutual_rest(facts: set) -> None:
@@ -185,6 +204,7 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
             out.facts.add(oc(p, b.name, o))
     _mutual_rest(out.facts)
+    _support_sizes(out.facts, things, up)
     for obj, sup in getattr(scene, "leaning", {}).items():
         if obj in exclude:
             continue

@@ -149,8 +149,8 @@ def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> 
     return goal
 
 
-def load_scene(source: str | Path) -> Scene:
-    """Parse and validate a scene file (or TOML text)."""
+def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
+    """Parse and validate a scene file (or TOML text, named ``label`` in messages)."""
     if isinstance(source, Path) or "\n" not in str(source):
         path = str(source)
         try:
@@ -162,7 +162,7 @@ def load_scene(source: str | Path) -> Scene:
         except UnicodeDecodeError:
             raise SceneError(path, "", "not a TOML text file (not UTF-8)") from None
     else:
-        path, text = "<scene>", str(source)
+        path, text = label, str(source)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
@@ -170,7 +170,8 @@ def load_scene(source: str | Path) -> Scene:
     _check_keys(path, "", data, {"scene", "task", *KINDS}, {"scene", "task"})
     sc = _table(path, "scene", data["scene"])
     _check_keys(path, "scene", sc, {"name", "description", "robot_base", "up",
-                                    "tabletop_prefix", "free_tabletop_parts"},
+                                    "tabletop_prefix", "free_tabletop_parts",
+                                    "tabletop_margin"},
                 {"name", "robot_base"})
     items: list[Item] = []
     for kind in KINDS:
@@ -216,6 +217,11 @@ def load_scene(source: str | Path) -> Scene:
     if not isinstance(free, bool):
         raise SceneError(path, "scene.free_tabletop_parts", f"expected true or false, got "
                                                             f"{_short(free)}")
+    margin = sc.get("tabletop_margin", 0.0)
+    if isinstance(margin, bool) or not isinstance(margin, (int, float)) or \
+            not 0.0 <= margin <= 1.0:
+        raise SceneError(path, "scene.tabletop_margin", f"expected metres from 0 to 1, got "
+                                                        f"{_short(margin)}")
     description = sc.get("description", "")
     if not isinstance(description, str):
         raise SceneError(path, "scene.description", f"expected a string, got "
@@ -225,7 +231,8 @@ def load_scene(source: str | Path) -> Scene:
                      robot_base=_vec(path, "scene.robot_base", sc["robot_base"]),
                      items=tuple(items), task=task, description=description,
                      up=_vec(path, "scene.up", sc.get("up", [0, 0, 1])),
-                     tabletop_prefix=prefix, free_tabletop_parts=free)
+                     tabletop_prefix=prefix, free_tabletop_parts=free,
+                     tabletop_margin=float(margin))
     except GeometryError as exc:
         raise SceneError(path, "scene", str(exc)) from None
 

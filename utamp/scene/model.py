@@ -94,6 +94,9 @@ class Scene:
     up: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
     tabletop_prefix: str = "table"
     free_tabletop_parts: bool = False
+    # the gap between free tabletop parts and around objects (room for the fingers: Place
+    # does not check the hand's room at the target, so free parts must leave it)
+    tabletop_margin: float = 0.0
     # tabletop parts kept by name when the scene changes (those the goal mentions)
     pinned_parts: tuple[Box, ...] = ()
 
@@ -137,6 +140,7 @@ class Scene:
                                                     if o.name not in leaning],
                                           prefix=prefix,
                                           free_room=self.free_tabletop_parts, fixed=fixed,
+                                          margin=self.tabletop_margin,
                                           part_size=np.max([o.size for o in objects], axis=0)
                                           if objects else fixed[0].size))
         return out, leaning

@@ -89,6 +89,11 @@ class Checks:
                              "the hand is"), hand
         w = self.world
         size = w.size[w.index[a.obj]] if a.obj in w.index else np.full(3, 0.08)
+        if self.held is None:
+            # an empty hand keeps the fingers as wide as the last release left them, and
+            # opens them to the next object's width before it sets off: never narrower
+            # than what it let go of (a smaller object next to a larger one, Hanoi)
+            size = np.maximum(size, self.opening[1])
         grasp = self.opening[0] if self.held else a.grasp
         parts = hand_parts(grasp, size)
         offsets = [(p.offset, p.size, f"hand {p.name}") for p in parts]
