@@ -111,7 +111,8 @@ def sas_seeds() -> list[tuple[str, bytes]]:
 def scene_seeds() -> list[tuple[str, bytes]]:
     from utamp.scene import scene_path
     return [(n, Path(scene_path(n)).read_bytes())
-            for n in ("stack", "mixed", "shelf", "green-blocks", "dinner-for-two")]
+            for n in ("stack", "mixed", "shelf", "green-blocks", "dinner-for-two", "hanoi",
+                      "non-monotonic")]
 
 
 @dataclass
