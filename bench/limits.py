@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import shutil
 import subprocess
 import sys
@@ -41,7 +40,7 @@ def _utamp() -> list[str]:
 
 def _scene_file(tmp: str) -> str:
     sys.path.insert(0, os.path.dirname(__file__))
-    from scene_scale import grid_scene   # noqa: E402  (bench/ is not a package)
+    from scene_scale import grid_scene  # noqa: E402  (bench/ is not a package)
     path = os.path.join(tmp, "grid1000.toml")
     with open(path, "w") as fh:
         fh.write(grid_scene(1000))

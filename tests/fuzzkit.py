@@ -25,6 +25,7 @@ import io
 import os
 import random
 import re
+import stat
 import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -280,7 +281,8 @@ _VALUES = ["nan", "inf", "-1", "0", "1e400", "0.5", "3", "1", "-", "", "\xe9", "
            "missing/dir/out", "d.pddl", "p.pddl", "t.sas", "s.toml", ".", "..", "sub",
            "out.plan", "blocksworld:3", "gripper:0", "visitall:2:5", "logistics:-2",
            "blocksworld:x", "nosuch", "ff", "add", "blind", "strips", "fdr", "stack",
-           "green-blocks", "mixed", "/dev/null", "gripper:10001", "1e-9", "0x10"]
+           "green-blocks", "mixed", "devnull", "gripper:10001", "1e-9", "0x10",
+           "hanoi:3", "kitchen:0", "agnostic", "--method"]
 
 
 def _cli_case(rng: random.Random, seeds: Seeds) -> Case:
@@ -294,7 +296,7 @@ def _cli_case(rng: random.Random, seeds: Seeds) -> Case:
     if argv and argv[0] in ("plan", "translate", "solve", "simulate", "demo") and \
             "--time-limit" not in argv and not any(a.startswith("--time-limit=") for a in argv):
         argv += ["--time-limit", LIMIT]       # the campaign must not stall
-    files = {"d.pddl": s.domain, "p.pddl": s.problem, "sub/": b"",
+    files = {"d.pddl": s.domain, "p.pddl": s.problem, "sub/": b"", "devnull@": b"/dev/null",
              "t.sas": seeds.sas[0][1], "s.toml": seeds.scenes[0][1]}
     return Case("cli", argv, files, "argv")
 
@@ -305,6 +307,10 @@ def write_files(case: Case, folder: Path) -> None:
     for name, data in case.files.items():
         if name.endswith("/"):
             (folder / name).mkdir(exist_ok=True)
+        elif name.endswith("@"):                 # a symbolic link to a device
+            link = folder / name[:-1]
+            if not link.is_symlink():
+                link.symlink_to(data.decode())
         else:
             (folder / name).write_bytes(data)
 
@@ -329,6 +335,8 @@ def run_case(case: Case, folder: Path, val: str | None) -> Outcome:
         os.chdir(here)
     o = Outcome(case, code, out.getvalue(), err.getvalue(), None)
     o.problem = judge(o, folder, val)
+    if not stat.S_ISCHR(os.stat("/dev/null").st_mode):
+        o.problem = "/dev/null is no longer a device"     # an output removed it (once did)
     return o
 
 
@@ -352,7 +360,7 @@ def judge(o: Outcome, folder: Path, val: str | None) -> str | None:
         if len(lines) != 1:
             return f"{len(lines)} lines for one input error"
         msg = lines[0]
-        names = [n for n in c.files if not n.endswith("/")]
+        names = [n for n in c.files if not n.endswith(("/", "@"))]
         if kind == "scene":
             if not re.match(r"utamp: error: s\.toml: ", msg):
                 return "scene error not naming the file"
@@ -425,6 +433,7 @@ def _check_validate(o: Outcome, folder: Path, val: str | None) -> str | None:
 
 def _check_scene_plan(o: Outcome, folder: Path, val: str | None) -> str | None:
     import json
+
     from utamp.domains.problem import utamp_task
     from utamp.scene import load_scene
     rep = folder / "out.json"

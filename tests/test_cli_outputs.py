@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import stat
+from pathlib import Path
 
 import pytest
 
@@ -121,3 +122,18 @@ def test_a_mode_is_not_carried_to_a_later_run(tmp_path, capsys):
     finally:
         os.umask(umask)
     assert stat.S_IMODE(out.stat().st_mode) == 0o644
+
+
+def test_an_output_onto_a_device_is_written_through_never_removed(tmp_path):
+    """Found by the fuzzer, as root: --plan-file /dev/null removed /dev/null as a stale
+    output and left a regular file in its place. A device or a pipe is written through."""
+    null = Path("/dev/null")
+    if not stat.S_ISCHR(null.stat().st_mode):
+        pytest.skip("/dev/null is not a character device here")
+    link = tmp_path / "devnull"
+    link.symlink_to(null)
+    d, p = _task(tmp_path)
+    for target in (str(null), str(link)):
+        assert main(["plan", d, p, "--quiet", "--plan-file", target]) == 0
+        assert stat.S_ISCHR(null.stat().st_mode)
+    assert link.is_symlink()

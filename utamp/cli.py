@@ -33,6 +33,9 @@ def _produce_atomic(path: str, write) -> None:
     """``write(tmp)`` makes the file at a temporary path beside ``path``, which is then
     renamed into place (pictures and glTF too: a run stopped half-way leaves nothing)."""
     target = Path(path)
+    if str(target) in _SPECIAL:       # /dev/null, a terminal, a pipe: written through
+        write(str(target))
+        return
     fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
                                prefix=limits.temp_name(target), suffix=".tmp")
     os.close(fd)
@@ -46,6 +49,7 @@ def _produce_atomic(path: str, write) -> None:
 
 
 _OLD_MODES: dict[str, int] = {}   # output path -> the mode of the file it replaces
+_SPECIAL: set[str] = set()        # output paths that name a device or a pipe, not a file
 
 
 def _new_file_mode() -> int:
@@ -71,6 +75,13 @@ def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
 def _claim(verb: str, opt: str, p: Path) -> None:
     path = str(p)
     _OLD_MODES.pop(path, None)   # nothing from an earlier call in this process
+    _SPECIAL.discard(path)
+    if p.exists() and not p.is_dir() and not p.resolve().is_file():
+        # a device or a pipe (/dev/null, /dev/stdout): never removed, written through
+        if not os.access(p, os.W_OK):
+            raise SystemExit(f"utamp {verb}: {opt} {path}: not writable")
+        _SPECIAL.add(path)
+        return
     parent = p.parent if str(p.parent) else Path(".")
     if not parent.is_dir():
         raise SystemExit(f"utamp {verb}: {opt} {path}: no such directory {str(parent)!r}")
@@ -297,7 +308,8 @@ def cmd_solve(args) -> int:
     from .execution import solve_scene
     t0 = time.perf_counter()
     scene, sol = _with_scene(args.scene, lambda sc: solve_scene(
-        sc, time_limit=_time_left(args), progress=not args.quiet))
+        sc, time_limit=_time_left(args), progress=not args.quiet,
+        method=getattr(args, "method", "utamp")))
     wall = time.perf_counter() - t0
     if sol.solved:
         sys.stdout.write("\n".join([*sol.plan, f"; cost = {len(sol.plan)} (unit cost)"]) +
@@ -317,6 +329,11 @@ def cmd_solve(args) -> int:
                       f"({moves} spline trajectories)"]
         if "facts" in s:      # absent when the run stopped before the task was ground
             lines.append(f"ground: {s['facts']} facts, {s['ground_actions']} actions")
+        if s.get("method") == "agnostic":
+            lines.append(f"agnostic: {s['rounds']} rounds of plan, refine and learn, "
+                         f"{s['candidates']} candidate actions checked in the simulator, "
+                         f"{s['learned']} facts learned; search {s['search_s']:.3f}s, "
+                         f"refinement {s['refine_s']:.3f}s")
         lines.append(f"time: perceive+PDDL {s.get('perceive_s', 0.0):.3f}s, parse "
                      f"{s.get('parse_s', 0.0):.3f}s, ground {s.get('ground_s', 0.0):.3f}s, "
                      f"search {s.get('search_s', 0.0):.3f}s, motion "
@@ -332,10 +349,15 @@ def cmd_simulate(args) -> int:
     if args.disturb < 0:
         print("utamp simulate: --disturb must be at least 0", file=sys.stderr)
         return E.EXIT_USAGE
+    if args.disturb and args.method != "utamp":
+        print("utamp simulate: --disturb replans with U-TAMP; it needs --method utamp",
+              file=sys.stderr)
+        return E.EXIT_USAGE
     _claim_outputs("simulate", {f"--{o}": getattr(args, o) for o in ("png", "gif", "glb",
                                                                        "json")})
     scene, sol = _with_scene(args.scene,
-                             lambda sc: solve_scene(sc, time_limit=_time_left(args)))
+                             lambda sc: solve_scene(sc, time_limit=_time_left(args),
+                                                    method=args.method))
     if not sol.solved:
         print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
         return STATUS_EXIT[sol.status]
@@ -404,6 +426,13 @@ def cmd_export(args) -> int:
     return 0
 
 
+def _method_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--method", choices=["utamp", "agnostic"], default="utamp",
+                   help="utamp: motion constraints as symbols (the paper's method); "
+                        "agnostic: plan without them, refine in the simulator, learn what "
+                        "failed and replan (the baseline; docs/benchmarks-tamp.md)")
+
+
 def _limit_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--time-limit", type=_seconds, metavar="S",
                    help="seconds for the whole run, start-up included (exit 23 when hit)")
@@ -449,6 +478,7 @@ def build_parser() -> argparse.ArgumentParser:
     so = sub.add_parser("solve", help="perceive a scene, plan its task (U-TAMP)")
     so.add_argument("scene", help="a scene file (.toml) or a shipped scene's name")
     so.add_argument("--json", metavar="FILE", help="write plan and statistics as JSON")
+    _method_option(so)
     _limit_options(so)
     so.add_argument("--quiet", action="store_true")
     so.set_defaults(func=cmd_solve)
@@ -471,6 +501,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="search time limit of each replan (default 10)")
     _limit_options(si)
     si.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    _method_option(si)
     si.set_defaults(func=cmd_simulate)
     ex = sub.add_parser("export-pddl", help="write a scene's task as domain.pddl/problem.pddl")
     ex.add_argument("scene")

@@ -186,6 +186,8 @@ def _end(pid: int, outputs: list[str]) -> None:
         target = Path(out)
         folder = target.parent if str(target.parent) else Path(".")
         try:
+            if target.exists() and not target.resolve().is_file():
+                continue                  # a device or a pipe (/dev/null): never removed
             target.unlink(missing_ok=True)
             for tmp in folder.glob(f".{target.name}.{pid}.*.tmp"):
                 tmp.unlink(missing_ok=True)

@@ -57,20 +57,34 @@ class Solution:
 # centroid) still reads as free, puts a finger into it: 2 of 20 runs reached the goal; the
 # "strips" plans reached it on 20 of 20. See docs/sim.md, "Disturbances".
 SCENE_ENCODING = "strips"
+METHODS = ("utamp", "agnostic")
 
 
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
                 progress: bool = False, goal_atoms: tuple[str, ...] | None = None,
                 hand: Pose | None = None, retreat: Pose | None = None,
                 known: tuple[str, ...] = (), encoding: str = SCENE_ENCODING,
-                held: tuple[str, tuple[str, str, str]] | None = None) -> Solution:
+                held: tuple[str, tuple[str, str, str]] | None = None,
+                method: str = "utamp") -> Solution:
     """Perceive, plan, and turn the plan into TAMP actions and trajectories (``samples``
     per motion). ``goal_atoms``, ``hand``, ``retreat`` and ``known`` continue from an
     executed state: the goal of the first plan, the hand where it is, the pre-pose to back
     off through, the facts perception cannot see (``utamp_task``), and ``held``: the
     object in the hand and its grasp sides. ``encoding`` is the
     planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default.
-    ``time_limit`` counts from the call: perception and the search share it."""
+    ``time_limit`` counts from the call: perception and the search share it.
+
+    ``method="agnostic"`` plans without the motion-constraint predicates and refines the
+    plan in the simulator instead (:mod:`utamp.execution.agnostic`, the baseline the paper
+    compares with); it starts from the scene as it is, so it takes none of the
+    continuation arguments."""
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
+    if method == "agnostic":
+        if goal_atoms is not None or hand is not None or held is not None or known:
+            raise ValueError("method='agnostic' plans from the scene's own start only")
+        from .agnostic import solve_agnostic
+        return solve_agnostic(scene, time_limit=time_limit, progress=progress)
     t0 = time.perf_counter()
     task = utamp_task(scene, goal_atoms, known, held)
     t1 = time.perf_counter()

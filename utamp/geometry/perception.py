@@ -23,9 +23,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..domains.vocabulary import (AIR, IN, ON, RESERVED, UNDER, Fact, askew, base,
-                                  can_support, force, oc, relations,
-                                  rests_on)
+from ..domains.vocabulary import (
+    AIR,
+    IN,
+    ON,
+    RESERVED,
+    UNDER,
+    Fact,
+    askew,
+    base,
+    can_support,
+    force,
+    oc,
+    relations,
+    rests_on,
+)
 from .errors import GeometryError
 from .parts import SIDES, adjacent_space_center, centroid, check_size, normal
 from .pose import Pose, check_vector

@@ -54,7 +54,8 @@ def _header(name: str, description: str, mode: str, goal: list[str], *,
 
 # ------------------------------------------------------------------------- P1 Hanoi
 
-DISC_H = 0.035   # taller than the palm (3 cm): a grasp of a disc stays clear of the larger one below
+# taller than the palm (3 cm): a grasp of a disc stays clear of the larger one below
+DISC_H = 0.035
 
 
 def hanoi(n: int = 6) -> str:
@@ -150,7 +151,7 @@ def non_monotonic(n: int = 3) -> str:
 LETTERS = "abcdefghij"
 
 
-def blocks_world(n: int = 8) -> str:
+def blocks_world(n: int = 8, seed: int = 0) -> str:
     """P2, blocks world: ``n`` lettered blocks stand in two stacks on two trays (letters
     dealt alternately from a seeded shuffle); they go into one stack on the second tray in
     alphabetical order, ``a`` at the bottom. Blocks may be put down anywhere on the table
@@ -158,7 +159,7 @@ def blocks_world(n: int = 8) -> str:
     allows stacks of at most two there, is not modelled (docs/benchmarks-tamp.md)."""
     names = list(LETTERS[:n])
     order = names[:]
-    random.Random(f"blocks-{n}").shuffle(order)
+    random.Random(f"blocks-{n}" + (f"-{seed}" if seed else "")).shuffle(order)
     stacks = [order[0::2], order[1::2]]
     goal = ["a on tray2"] + [f"{names[i + 1]} on {names[i]}" for i in range(n - 1)]
     goal.append("hand empty")
@@ -206,14 +207,14 @@ def _cell_rows(out: list[str], table: str, x_back: float, y0: float, names: list
     return where
 
 
-def sort_clutter(n: int = 7) -> str:
+def sort_clutter(n: int = 7, seed: int = 0) -> str:
     """P3, sort clutter: ``n`` blue and ``n`` green sticks (4 x 4 x 20 cm, upright, at a
     seeded random yaw) stand among ``2n`` red ones on two tables, two rows on each, the
     colours dealt by a seeded shuffle; the blue ones go to places on a third table, the
     green ones to places on a fourth. Grasps from the front or the sides, never the top.
     Container mode, as the paper's Task 1: the hand needs the cells beside and in front of
     a stick empty, so a red stick in front of a blue one must be moved first."""
-    rng = random.Random(f"clutter-{n}")
+    rng = random.Random(f"clutter-{n}" + (f"-{seed}" if seed else ""))
     colours = ["blue"] * n + ["green"] * n + ["red"] * (2 * n)
     rng.shuffle(colours)
     count = {"blue": 0, "green": 0, "red": 0}
@@ -323,38 +324,46 @@ def kitchen(k: int = 2) -> str:
 
 @dataclass(frozen=True)
 class Benchmark:
-    make: Callable[[int], str]
+    make: Callable[..., str]
     default: int            # the reference size
     sizes: tuple[int, int]  # what the generator accepts, inclusive
     what: str               # what the size counts
+    seeded: bool = False    # a random layout: NAME:SIZE:SEED picks another
 
 
 BENCHMARKS: dict[str, Benchmark] = {
     "hanoi": Benchmark(hanoi, 6, (1, 9), "discs"),
     "non-monotonic": Benchmark(non_monotonic, 3, (1, 8), "green blocks"),
     "kitchen": Benchmark(kitchen, 2, (1, 6), "glasses and cabbages"),
-    "blocks-world": Benchmark(blocks_world, 8, (2, 10), "blocks"),
-    "sort-clutter": Benchmark(sort_clutter, 7, (1, 10), "blue (and green) sticks"),
+    "blocks-world": Benchmark(blocks_world, 8, (2, 10), "blocks", seeded=True),
+    "sort-clutter": Benchmark(sort_clutter, 7, (1, 10), "blue (and green) sticks",
+                              seeded=True),
 }
 
 
 def benchmark_scene(spec: str) -> str | None:
-    """The TOML text of ``NAME[:SIZE]`` when NAME is a benchmark, else None. A size outside
-    the generator's range raises ValueError naming it."""
-    name, _, size = spec.partition(":")
+    """The TOML text of ``NAME[:SIZE[:SEED]]`` when NAME is a benchmark, else None (SEED:
+    another random layout, for the problems that have one). A size or seed out of range
+    raises ValueError naming it."""
+    name, _, rest = spec.partition(":")
     if name not in BENCHMARKS:
         return None
     b = BENCHMARKS[name]
-    if not size:
-        return b.make(b.default)
+    size, _, seed = rest.partition(":")
     try:
-        n = int(size)
+        n = int(size) if size else b.default
+        k = int(seed) if seed else 0
     except ValueError:
-        raise ValueError(f"the size must be a whole number of {b.what}") from None
+        raise ValueError(f"the size must be a whole number of {b.what}"
+                         + (" and the seed a whole number" if b.seeded else "")) from None
     lo, hi = b.sizes
     if not lo <= n <= hi:
         raise ValueError(f"{name} takes {lo} to {hi} {b.what}")
-    return b.make(n)
+    if seed and not b.seeded:
+        raise ValueError(f"{name} has no random layout to seed")
+    if not 0 <= k < 2**31:
+        raise ValueError("the seed must be from 0 to 2^31 - 1")
+    return b.make(n, k) if b.seeded else b.make(n)
 
 
 def write_all(directory: Path | None = None) -> list[Path]:

@@ -70,7 +70,8 @@ class Report:
                 "disturbances": [{
                     "number": d.number, "plan": d.plan, "after_action": d.after_action,
                     "object": d.obj, "shift": list(d.shift), "yaw_deg": d.yaw,
-                    "at": list(d.at), "holding": d.holding or None, "replan": None if d.replan is None else {
+                    "at": list(d.at), "holding": d.holding or None,
+                    "replan": None if d.replan is None else {
                         "status": d.replan.status, "seconds": d.replan.seconds,
                         "length": d.replan.length, "source": d.replan.source}}
                     for d in self.disturbances],
