@@ -1,5 +1,5 @@
 """The TAMP benchmark problems (utamp.scene.benchmarks): U-TAMP against Fast Downward on the
-same PDDL, and against the constraint-agnostic baseline (utamp.execution.agnostic).
+same PDDL, and against the constraint-agnostic baseline (utamp.baselines.agnostic).
 
     python3 bench/run_tamp.py [--repeats 5] [--sizes ref|all] [--no-pictures]
         -> docs/benchmarks-tamp.json, the tables of docs/benchmarks-tamp.md (between its
@@ -33,8 +33,8 @@ sys.path.insert(0, str(HERE))
 
 import contenders as C  # noqa: E402
 
+from utamp.baselines.agnostic import solve_agnostic  # noqa: E402
 from utamp.execution import plan_solution, solve_scene  # noqa: E402
-from utamp.execution.agnostic import solve_agnostic  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.scene.benchmarks import BENCHMARKS  # noqa: E402
 from utamp.search import solve  # noqa: E402

@@ -1,14 +1,14 @@
-"""The constraint-agnostic baseline (utamp.execution.agnostic): plans the simulator accepts,
+"""The constraint-agnostic baseline (utamp.baselines.agnostic): plans the simulator accepts,
 found by planning without motion constraints, refining and learning what failed."""
 
 from __future__ import annotations
 
 import pytest
 
+from utamp.baselines.agnostic import Learned, Settings, abstract_problem, solve_agnostic
 from utamp.cli import main
 from utamp.domains.problem import utamp_task
 from utamp.execution import solve_scene
-from utamp.execution.agnostic import Learned, Settings, abstract_problem, solve_agnostic
 from utamp.scene import open_scene
 from utamp.search import solve
 from utamp.sim import execute

@@ -75,7 +75,7 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     ``time_limit`` counts from the call: perception and the search share it.
 
     ``method="agnostic"`` plans without the motion-constraint predicates and refines the
-    plan in the simulator instead (:mod:`utamp.execution.agnostic`, the baseline the paper
+    plan in the simulator instead (:mod:`utamp.baselines.agnostic`, the baseline the paper
     compares with); it starts from the scene as it is, so it takes none of the
     continuation arguments."""
     if method not in METHODS:
@@ -83,7 +83,8 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if method == "agnostic":
         if goal_atoms is not None or hand is not None or held is not None or known:
             raise ValueError("method='agnostic' plans from the scene's own start only")
-        from .agnostic import solve_agnostic
+        from ..baselines.agnostic import solve_agnostic  # the one upward reach: it
+        #                                                  refines in the simulator
         return solve_agnostic(scene, time_limit=time_limit, progress=progress)
     t0 = time.perf_counter()
     task = utamp_task(scene, goal_atoms, known, held)

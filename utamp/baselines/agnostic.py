@@ -38,14 +38,15 @@ from dataclasses import dataclass, field
 
 from ..domains import vocabulary as V
 from ..domains.problem import UTampTask, utamp_task
+from ..execution.solution import SCENE_ENCODING, Solution, plan_solution
+from ..execution.tamp import tamp_actions
+from ..execution.trajectory import spline_trajectory
 from ..geometry import legal_grasps
 from ..geometry.perception import base_side_of
 from ..scene.model import Scene
 from ..search import solve
 from ..search.plan import Step
 from ..sim.checks import CHECKS, Checks
-from .solution import SCENE_ENCODING, Solution, plan_solution
-from .tamp import tamp_actions
 
 AGNOSTIC_DOMAIN = """(define (domain agnostic)
   (:requirements :strips :negative-preconditions)CONSTANTS
@@ -281,7 +282,6 @@ class _Refiner:
         self.state.start_plan(0, self.steps)
         actions, _ = tamp_actions(self.scene, self.steps)
         hand = self.hand if self.hand is not None else actions[0].hand_start
-        from .trajectory import spline_trajectory
         k = next(i for i, a in enumerate(actions) if a.step == len(self.steps) - 1)
         for a in actions[k:]:
             traj = spline_trajectory(list(a.via), 50) if a.kind in ("moveF", "moveH") \
