@@ -52,9 +52,9 @@ def test_hanoi_is_not_solved_by_a_plan_that_breaks_the_size_rule(tmp_path):
             assert width[step.args[1]] > width[step.args[0]], step
 
 
-@pytest.mark.parametrize("spec, says", [("hanoi:0", "takes 1 to 9 discs"),
+@pytest.mark.parametrize("spec, says", [("hanoi:0", "takes 1 to 12 discs"),
                                         ("hanoi:x", "whole number"),
-                                        ("kitchen:99", "takes 1 to 6")])
+                                        ("kitchen:99", "takes 1 to 30")])
 def test_a_size_out_of_range_is_a_scene_error(spec, says):
     with pytest.raises(SceneError, match=says):
         open_scene(spec)
@@ -64,7 +64,7 @@ def test_the_cli_takes_name_and_size(capsys):
     assert main(["solve", "non-monotonic:1", "--quiet"]) == 0
     assert "(pick-space g1 " in capsys.readouterr().out
     assert main(["solve", "hanoi:0", "--quiet"]) == 31
-    assert "hanoi:0: hanoi takes 1 to 9 discs" in capsys.readouterr().err
+    assert "hanoi:0: hanoi takes 1 to 12 discs" in capsys.readouterr().err
 
 
 def test_tabletop_margin_is_checked(tmp_path):

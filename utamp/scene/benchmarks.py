@@ -332,11 +332,11 @@ class Benchmark:
 
 
 BENCHMARKS: dict[str, Benchmark] = {
-    "hanoi": Benchmark(hanoi, 6, (1, 9), "discs"),
-    "non-monotonic": Benchmark(non_monotonic, 3, (1, 8), "green blocks"),
-    "kitchen": Benchmark(kitchen, 2, (1, 6), "glasses and cabbages"),
+    "hanoi": Benchmark(hanoi, 6, (1, 12), "discs"),
+    "non-monotonic": Benchmark(non_monotonic, 3, (1, 40), "green blocks"),
+    "kitchen": Benchmark(kitchen, 2, (1, 30), "glasses and cabbages"),
     "blocks-world": Benchmark(blocks_world, 8, (2, 10), "blocks", seeded=True),
-    "sort-clutter": Benchmark(sort_clutter, 7, (1, 10), "blue (and green) sticks",
+    "sort-clutter": Benchmark(sort_clutter, 7, (1, 30), "blue (and green) sticks",
                               seeded=True),
 }
 

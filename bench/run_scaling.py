@@ -1,0 +1,191 @@
+"""How time grows with the number of objects: the benchmark families, utamp beside FD.
+
+    python3 bench/run_scaling.py [--limit 60] [--repeats 1]
+        -> docs/benchmarks-scaling.md, .json and .png (log-log)
+
+Each family is a generator of utamp.scene.benchmarks grown by its size: non-monotonic (the
+paper's Task 1 with k green blocks and 2k blockers), kitchen (dinner for k: k glasses, k
+cabbages, 2k radishes), sort-clutter (4N sticks, random colours and yaws) and Towers of
+Hanoi. For every size: utamp's planning (parse, ground, search of the exported PDDL, in
+this warm process) with the finite-domain encoding and with the STRIPS encoding the scene
+pipeline uses, and Fast Downward's whole process on the same PDDL; ground actions and
+expansions; a family grows until FD or both utamp encodings pass ``--limit`` seconds. The
+exponent is the slope of log time against log objects, least squares over the sizes where
+the time was at least 0.05 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+import contenders as C  # noqa: E402
+
+from utamp.domains.problem import utamp_task  # noqa: E402
+from utamp.scene import open_scene  # noqa: E402
+from utamp.search import solve  # noqa: E402
+from utamp.search.lazy_search import warm_up  # noqa: E402
+
+FAMILIES = {"non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
+            "kitchen": [1, 2, 4, 6, 8, 12, 16],
+            "sort-clutter": [1, 2, 4, 8, 12, 16, 24],
+            "hanoi": [3, 4, 5, 6, 7, 8, 9, 10]}
+
+
+def objects(scene) -> int:
+    return sum(i.kind == "object" for i in scene.items)
+
+
+def point(spec: str, limit: float, repeats: int, run_fd: bool, run_utamp: dict) -> dict:
+    scene = open_scene(spec)
+    task = utamp_task(scene)
+    row = {"spec": spec, "objects": objects(scene)}
+    with tempfile.TemporaryDirectory() as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(task.domain)
+        p.write_text(task.problem)
+        for enc in ("fdr", "strips"):
+            if not run_utamp[enc]:
+                continue
+            times = []
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                res = solve(d, p, encoding=enc, time_limit=limit)
+                times.append(time.perf_counter() - t0)
+            row[enc] = {"status": res.status, "s": statistics.median(times),
+                        "ground": res.stats.get("ground_actions"),
+                        "expanded": res.stats.get("expanded"), "length": len(res.plan),
+                        "valid": res.solved and C.val_check(str(d), str(p), res.plan)}
+        if run_fd:
+            f = C.run_fd(str(d), str(p), limit)
+            row["fd"] = {"status": f["status"], "s": f["wall_s"],
+                         "ground": f.get("ground_actions"), "expanded": f.get("expanded"),
+                         "length": len(f["plan"])}
+    print(f"  {spec} ({row['objects']} objects): "
+          + ", ".join(f"{k} {v['status']} {v['s']:.2f}s" for k, v in row.items()
+                      if isinstance(v, dict)), file=sys.stderr, flush=True)
+    return row
+
+
+def exponent(rows: list[dict], key: str) -> float | None:
+    pts = [(r["objects"], r[key]["s"]) for r in rows
+           if key in r and r[key]["status"] == "solved" and r[key]["s"] >= 0.05]
+    if len(pts) < 2:
+        return None
+    x, y = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def plot(data: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fams = list(data["families"])
+    fig, axes = plt.subplots(1, len(fams), figsize=(4.2 * len(fams), 4), squeeze=False)
+    style = {"fdr": ("utamp (finite-domain)", "tab:blue", "o-"),
+             "strips": ("utamp (STRIPS, scene default)", "tab:cyan", "s--"),
+             "fd": ("Fast Downward (whole process)", "tab:red", "^-")}
+    for ax, fam in zip(axes[0], fams, strict=True):
+        rows = data["families"][fam]
+        for key, (label, colour, mark) in style.items():
+            pts = [(r["objects"], r[key]["s"]) for r in rows
+                   if key in r and r[key]["status"] == "solved"]
+            if pts:
+                e = exponent(rows, key)
+                ax.plot(*zip(*pts, strict=True), mark, color=colour,
+                        label=label + (f", slope {e:.1f}" if e is not None else ""))
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(fam)
+        ax.set_xlabel("objects")
+        ax.set_ylabel("seconds to a plan")
+        ax.axhline(data["limit"], color="grey", lw=0.8, ls=":")
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def report(data: dict) -> str:
+    L = ["# Benchmarks: scaling with the number of objects", "",
+         f"Measured {data['when']} by `python3 bench/run_scaling.py --limit {data['limit']:g}`"
+         " (numba warm, one run per point). *utamp fdr* / *utamp strips*: parse, ground and "
+         "search of the exported PDDL in utamp's process, finite-domain and STRIPS encodings; "
+         "*FD*: Fast Downward's whole process on the same PDDL (lazy GBFS, h_FF, preferred "
+         "operators). Plans checked by VAL.", "", "![time against objects, log-log]"
+         "(benchmarks-scaling.png)", "",
+         "| family | exponent utamp fdr | exponent utamp strips | exponent FD |",
+         "|---|---|---|---|"]
+    for fam, rows in data["families"].items():
+        ex = [exponent(rows, k) for k in ("fdr", "strips", "fd")]
+        L.append(f"| {fam} | " + " | ".join("—" if e is None else f"{e:.2f}" for e in ex)
+                 + " |")
+    L += ["", "The exponent is the slope of log time against log objects (least squares over "
+          "the sizes that took at least 0.05 s): time grows about as objects^slope.", ""]
+    for fam, rows in data["families"].items():
+        L += [f"## {fam}", "", "| size | objects | utamp fdr s | utamp strips s | FD s | ground "
+              "actions utamp / FD | expanded fdr / strips / FD | plan steps fdr / strips / FD |",
+              "|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            def cell(k, f, r=r):
+                v = r.get(k)
+                if v is None:
+                    return "—"
+                if v["status"] != "solved":
+                    return v["status"]
+                return f.format(v=v)
+            L.append(f"| {r['spec']} | {r['objects']} | {cell('fdr', '{v[s]:.3f}')} | "
+                     f"{cell('strips', '{v[s]:.3f}')} | {cell('fd', '{v[s]:.3f}')} | "
+                     f"{cell('fdr', '{v[ground]:,}')} / {cell('fd', '{v[ground]}')} | "
+                     f"{cell('fdr', '{v[expanded]:,}')} / {cell('strips', '{v[expanded]:,}')}"
+                     f" / {cell('fd', '{v[expanded]}')} | {cell('fdr', '{v[length]}')} / "
+                     f"{cell('strips', '{v[length]}')} / {cell('fd', '{v[length]}')} |")
+        L.append("")
+    return "\n".join(L) + "\n"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--limit", type=float, default=60.0)
+    ap.add_argument("--repeats", type=int, default=1)
+    ap.add_argument("--families", nargs="*", default=list(FAMILIES))
+    args = ap.parse_args()
+    warm_up()
+    data = {"when": time.strftime("%Y-%m-%d"), "limit": args.limit, "families": {}}
+    for fam in args.families:
+        rows = []
+        go = {"fdr": True, "strips": True}
+        fd_on = True
+        for size in FAMILIES[fam]:
+            row = point(f"{fam}:{size}", args.limit, args.repeats, fd_on, go)
+            rows.append(row)
+            for k in go:
+                if k in row and (row[k]["status"] != "solved" or row[k]["s"] > args.limit):
+                    go[k] = False
+            if "fd" in row and (row["fd"]["status"] != "solved" or
+                                row["fd"]["s"] > args.limit):
+                fd_on = False
+            if not (fd_on or any(go.values())):
+                break
+        data["families"][fam] = rows
+    out = ROOT / "docs" / "benchmarks-scaling.md"
+    out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
+    plot(data, out.with_suffix(".png"))
+    out.write_text(report(data))
+    print(report(data))
+
+
+if __name__ == "__main__":
+    main()
