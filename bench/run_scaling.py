@@ -11,7 +11,8 @@ this warm process) with the finite-domain encoding and with the STRIPS encoding 
 pipeline uses, and Fast Downward's whole process on the same PDDL; ground actions and
 expansions; a family grows until FD or both utamp encodings pass ``--limit`` seconds. The
 exponent is the slope of log time against log objects, least squares over the sizes where
-the time was at least 0.05 s.
+the time was at least 0.5 s (above FD's start-up of about 0.25 s, which would flatten its
+slope, and above utamp's millisecond noise).
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ from utamp.scene import open_scene  # noqa: E402
 from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
 
+FIT_FLOOR_S = 0.5
 FAMILIES = {"non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
             "kitchen": [1, 2, 4, 6, 8, 12, 16],
             "sort-clutter": [1, 2, 4, 8, 12, 16, 24],
@@ -78,13 +80,24 @@ def point(spec: str, limit: float, repeats: int, run_fd: bool, run_utamp: dict) 
     return row
 
 
+def _fit_points(rows: list[dict], key: str) -> list[tuple[int, float]]:
+    return [(r["objects"], r[key]["s"]) for r in rows
+            if key in r and r[key]["status"] == "solved" and r[key]["s"] >= FIT_FLOOR_S]
+
+
 def exponent(rows: list[dict], key: str) -> float | None:
-    pts = [(r["objects"], r[key]["s"]) for r in rows
-           if key in r and r[key]["status"] == "solved" and r[key]["s"] >= 0.05]
+    pts = _fit_points(rows, key)
     if len(pts) < 2:
         return None
     x, y = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
     return float(np.polyfit(x, y, 1)[0])
+
+
+def _exponent_cell(rows: list[dict], key: str) -> str:
+    e, pts = exponent(rows, key), _fit_points(rows, key)
+    if e is None:
+        return "—"
+    return f"{e:.2f} ({len(pts)} sizes, {pts[0][0]}–{pts[-1][0]} objects)"
 
 
 def plot(data: dict, path: Path) -> None:
@@ -107,6 +120,9 @@ def plot(data: dict, path: Path) -> None:
                         label=label + (f", slope {e:.1f}" if e is not None else ""))
         ax.set_xscale("log")
         ax.set_yscale("log")
+        from matplotlib.ticker import NullFormatter, ScalarFormatter
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_title(fam)
         ax.set_xlabel("objects")
         ax.set_ylabel("seconds to a plan")
@@ -128,11 +144,17 @@ def report(data: dict) -> str:
          "| family | exponent utamp fdr | exponent utamp strips | exponent FD |",
          "|---|---|---|---|"]
     for fam, rows in data["families"].items():
-        ex = [exponent(rows, k) for k in ("fdr", "strips", "fd")]
-        L.append(f"| {fam} | " + " | ".join("—" if e is None else f"{e:.2f}" for e in ex)
-                 + " |")
+        L.append(f"| {fam} | " + " | ".join(_exponent_cell(rows, k)
+                                            for k in ("fdr", "strips", "fd")) + " |")
     L += ["", "The exponent is the slope of log time against log objects (least squares over "
-          "the sizes that took at least 0.05 s): time grows about as objects^slope.", ""]
+          f"the sizes that took at least {FIT_FLOOR_S:g} s, above FD's start-up of about 0.25 s"
+          "): time grows about as objects^slope. Hanoi's objects grow by one a disc while its "
+          "plans double, so its slopes are steep. The fits cover different sizes where one "
+          "planner stopped at the limit before the other (the ranges are given): a slope "
+          "fitted to larger sizes comes out steeper, so compare the curves in the plot, not "
+          "the slopes alone. Where FD and utamp's finite-domain search both solved, they "
+          "expanded exactly the same states (the last-but-one column): the difference in "
+          "time is per state and in grounding and translation, not in the search.", ""]
     for fam, rows in data["families"].items():
         L += [f"## {fam}", "", "| size | objects | utamp fdr s | utamp strips s | FD s | ground "
               "actions utamp / FD | expanded fdr / strips / FD | plan steps fdr / strips / FD |",
@@ -161,7 +183,15 @@ def main() -> None:
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--families", nargs="*", default=list(FAMILIES))
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite the page and the plot from the .json of an earlier run")
     args = ap.parse_args()
+    out = ROOT / "docs" / "benchmarks-scaling.md"
+    if args.report_only:
+        data = json.loads(out.with_suffix(".json").read_text())
+        plot(data, out.with_suffix(".png"))
+        out.write_text(report(data))
+        return
     warm_up()
     data = {"when": time.strftime("%Y-%m-%d"), "limit": args.limit, "families": {}}
     for fam in args.families:
@@ -180,7 +210,6 @@ def main() -> None:
             if not (fd_on or any(go.values())):
                 break
         data["families"][fam] = rows
-    out = ROOT / "docs" / "benchmarks-scaling.md"
     out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
     plot(data, out.with_suffix(".png"))
     out.write_text(report(data))

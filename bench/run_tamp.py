@@ -45,7 +45,7 @@ ALL_SIZES = {"hanoi": [3, 4, 5, 6, 7], "blocks-world": [4, 6, 8, 10],
              "sort-clutter": [1, 3, 5, 7], "non-monotonic": [1, 3, 5], "kitchen": [1, 2, 3]}
 BEGIN, END = "<!-- tamp:begin -->", "<!-- tamp:end -->"
 AGNOSTIC_LIMIT = 120.0
-SEEDED = ["sort-clutter:5", "blocks-world:8"]
+SEEDED = ["blocks-world:8", "sort-clutter:5", "kitchen:2"]   # support, container, hybrid
 
 
 def measure(spec: str, repeats: int, fd_limit: float) -> dict:

@@ -263,12 +263,13 @@ def sort_clutter(n: int = 7, seed: int = 0) -> str:
 # ------------------------------------------------------------------------- P5 kitchen
 
 
-def kitchen(k: int = 2) -> str:
+def kitchen(k: int = 2, seed: int = 0) -> str:
     """P5, kitchen: clean ``k`` glasses and set them at their places; clean ``k`` cabbages,
     cook them (clean before cook) and put them on plates; two radishes stand in front of
     each cabbage in the vegetable bed and must be put back. Hybrid mode: the bed is
     container spaces, the rest supports set into the table (the paper's Task 2 is this
-    problem for k = 2 with a third glass)."""
+    problem for k = 2 with a third glass). ``seed`` > 0 deals the glasses' starting spots
+    at random among a grid of spots on the table."""
     bed_cols = 2 * k + 1                       # hand room, a cabbage column, hand room, ...
     y0 = 0.3 + CELL * (bed_cols - 1)
     ys = [y0 - CELL * i for i in range(bed_cols)]
@@ -309,12 +310,18 @@ def kitchen(k: int = 2) -> str:
                       (DISHWASHER_TAG, "blue")))
     out.append(_entry("support", "microw", (BLOCK,) * 3, (0.5, 0.2, sunk),
                       (MICROWAVE_TAG, "yellow")))
+    spots = [(0.2, -0.1 - 0.2 * (i - 1)) for i in range(1, k + 1)]
+    if seed:
+        # 20 cm apart towards the robot: a glass 10 cm in front of another would stand in
+        # the hand's approach, which the object-sized adjacent space does not cover
+        grid = [(x, -0.1 - 0.1 * j) for x in (0.0, 0.2) for j in range(2 * k)]
+        spots = random.Random(f"kitchen-{k}-{seed}").sample(grid, k)
     for i in range(1, k + 1):
         y = -0.1 - 0.2 * (i - 1)
         out.append(_entry("support", f"plate{i}", (BLOCK,) * 3, (0.6, y - 0.2, sunk),
                           ("orange",)))
         out.append(_entry("support", f"place{i}", (BLOCK,) * 3, (0.4, y - 0.2, sunk)))
-        out.append(_entry("object", f"glass{i}", (BLOCK,) * 3, (0.2, y, BLOCK / 2),
+        out.append(_entry("object", f"glass{i}", (BLOCK,) * 3, (*spots[i - 1], BLOCK / 2),
                           ("blue", "glass")))
     return "\n".join(out)
 
@@ -334,7 +341,7 @@ class Benchmark:
 BENCHMARKS: dict[str, Benchmark] = {
     "hanoi": Benchmark(hanoi, 6, (1, 12), "discs"),
     "non-monotonic": Benchmark(non_monotonic, 3, (1, 40), "green blocks"),
-    "kitchen": Benchmark(kitchen, 2, (1, 30), "glasses and cabbages"),
+    "kitchen": Benchmark(kitchen, 2, (1, 30), "glasses and cabbages", seeded=True),
     "blocks-world": Benchmark(blocks_world, 8, (2, 10), "blocks", seeded=True),
     "sort-clutter": Benchmark(sort_clutter, 7, (1, 30), "blue (and green) sticks",
                               seeded=True),
