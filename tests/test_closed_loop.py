@@ -100,3 +100,15 @@ def test_a_push_with_the_hand_full_replans_from_the_grasp():
     init = new.task.problem.split("(:init", 1)[1].split("(:goal", 1)[0]
     assert "(oc in hand bgreen1)" in init and "(oc in hand air)" not in init
     assert new.steps[0].args[0] == "bgreen1" and new.actions[0].kind == "moveH"
+
+
+def test_the_held_object_keeps_its_size_facts(dinner):
+    """Perception leaves the held object out, but not its sizes: without (can-support s o)
+    for it, no Place could put it down, and 15 of 20 pushed dinner runs ended unsolvable
+    once the size rule came in."""
+    task = utamp_task(dinner, held=("bglass1", ("front", "left", "right")))
+    init = task.problem.split("(:init", 1)[1].split("(:goal", 1)[0]
+    assert "(can-support dishw bglass1)" in init and "(oc in hand bglass1)" in init
+    r = execute(dinner, solve_scene(dinner), disturb=3, seed=0)   # a push with bglass1 held
+    assert any(d.holding == "bglass1" for d in r.disturbances)
+    assert r.ok and r.goal_reached, str(r.failure)

@@ -177,6 +177,7 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         up = getattr(scene, "up", up)
     else:
         boxes = list(scene)
+    every = [b for b in boxes if b.kind != "space"]      # sizes: the held object's too
     boxes = [b for b in boxes if b.name not in exclude]
     if robot_base is None:
         raise GeometryError("perceive needs the robot base's position")
@@ -216,7 +217,7 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
             out.facts.add(oc(p, b.name, o))
     _mutual_rest(out.facts)
-    _support_sizes(out.facts, things, up)
+    _support_sizes(out.facts, every, up)
     for obj, sup in getattr(scene, "leaning", {}).items():
         if obj in exclude:
             continue
