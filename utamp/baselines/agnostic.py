@@ -6,7 +6,7 @@ far faster than planning without them and repairing the plan afterwards. This mo
 through an extensible planner-independent interface layer", ICRA), built from utamp's own
 parts so that only the method differs.
 
-1. **Plan** on a domain of objects and supports alone (``AGNOSTIC_DOMAIN``): pick an object
+1. **Plan** on a domain of objects and supports alone (``_domain_text()``): pick an object
    off what it stands on or out of a space, put it on a support or into an empty space,
    clean and cook; the task's size rule (``can-support``) and hand-room cells (``room``)
    stay, since they are rules of the task, not motion constraints. The planner is utamp's
@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from importlib import resources
 
 from ..domains import vocabulary as V
 from ..domains.problem import UTampTask, utamp_task
@@ -48,33 +49,11 @@ from ..search import solve
 from ..search.plan import Step
 from ..sim.checks import CHECKS, Checks
 
-AGNOSTIC_DOMAIN = """(define (domain agnostic)
-  (:requirements :strips :negative-preconditions)CONSTANTS
-  (:predicates (on ?o ?s) (in ?o ?s) (clear ?x) (empty ?s) (holding ?o) (handempty)
-               (movable ?o) (space ?s) (room ?s) (can-support ?s ?o)
-               (dishwasher ?s) (microwave ?s) (cleaned ?o) (cooked ?o)
-               (guarded ?o ?s) (plain-at ?s) GUARD_PREDICATES)
-  (:action pick :parameters (?o ?s)
-    :precondition (and (handempty) (on ?o ?s) (clear ?o) (not (guarded ?o ?s)))
-    :effect (and (holding ?o) (clear ?s) (not (on ?o ?s)) (not (handempty))))
-  (:action pick-space :parameters (?o ?s)
-    :precondition (and (handempty) (in ?o ?s) (clear ?o) (not (guarded ?o ?s)))
-    :effect (and (holding ?o) (empty ?s) (not (in ?o ?s)) (not (handempty))))
-  (:action place :parameters (?o ?s)
-    :precondition (and (holding ?o) (plain-at ?s) (clear ?s) (not (space ?s))
-                       (can-support ?s ?o))
-    :effect (and (on ?o ?s) (handempty) (not (clear ?s)) (not (holding ?o))))
-  (:action place-space :parameters (?o ?s)
-    :precondition (and (holding ?o) (plain-at ?s) (space ?s) (empty ?s) (not (room ?s)))
-    :effect (and (in ?o ?s) (handempty) (not (empty ?s)) (not (holding ?o))))
-  (:action clean :parameters (?o ?s)
-    :precondition (and (dishwasher ?s) (on ?o ?s))
-    :effect (cleaned ?o))
-  (:action cook :parameters (?o ?s)
-    :precondition (and (microwave ?s) (on ?o ?s) (cleaned ?o))
-    :effect (and (cooked ?o) (not (cleaned ?o))))
-BLOCKER_ACTIONS)
-"""
+
+def _domain_text() -> str:
+    """The abstract domain (``agnostic.pddl``): ``CONSTANTS`` and ``BLOCKER_ACTIONS`` are
+    filled in per round."""
+    return resources.files("utamp.baselines").joinpath("agnostic.pddl").read_text()
 
 # an object or a support something was found in the way of: its own actions, which need
 # the places found in the way free (their ``clear``/``empty``: no new fluent to keep right)
@@ -87,11 +66,11 @@ _GUARDED_PICK_SPACE = """  (:action pick-space-guard{n} :parameters (?o ?s)
     :effect (and (holding ?o) (empty ?s) (not (in ?o ?s)) (not (handempty))))
 """
 _GUARDED_PLACE = """  (:action place-guard{n} :parameters (?o ?s)
-    :precondition (and (holding ?o) (guard{n} ?o ?s) (clear ?s) (can-support ?s ?o) {free})
+    :precondition (and (holding ?o) (guard{n} ?o ?s) (clear ?s) {fits} {free})
     :effect (and (on ?o ?s) (handempty) (not (clear ?s)) (not (holding ?o))))
 """
 _GUARDED_PLACE_SPACE = """  (:action place-space-guard{n} :parameters (?o ?s)
-    :precondition (and (holding ?o) (guard{n} ?o ?s) (empty ?s) (not (room ?s)) {free})
+    :precondition (and (holding ?o) (guard{n} ?o ?s) (empty ?s) (not {room}) {free})
     :effect (and (in ?o ?s) (handempty) (not (empty ?s)) (not (holding ?o))))
 """
 
@@ -147,35 +126,31 @@ def abstract_problem(scene: Scene, task: UTampTask, learned: Learned) -> tuple[s
     init += [f"(movable {o})" for o in movable]
     init += [f"(guarded {o} {x})" for o, x in learned.pick]
     init += [f"(plain-at {x})" for x in objects if x not in learned.place]
-    carrying = {f[2] for f in facts if f[0] == "oc" and f[1] == V.ON and f[3] in movable}
+    on, under, inside = (V.relations(facts, p) for p in (V.ON, V.UNDER, V.IN))
+    carrying = {s for s, o in on.items() if o in movable}
     init += [f"(clear {o})" for o in movable if o not in carrying]
     init += [f"(space {s})" for s in sorted(spaces)]
-    for f in facts:
-        if f[0] == "oc" and f[1] == V.UNDER and f[3] != V.AIR and f[2] in movable:
-            init.append(f"(on {f[2]} {f[3]})")
-        elif f[0] == "oc" and f[1] == V.IN and f[2] in spaces:
-            init.append(f"(empty {f[2]})" if f[3] == V.AIR else f"(in {f[3]} {f[2]})")
-        elif f[0] == "oc" and f[1] == V.ON and f[3] == V.AIR and f[2] not in spaces:
-            init.append(f"(clear {f[2]})")
-        elif f[0] == "can-support":
-            init.append(f"(can-support {f[1]} {f[2]})")
+    init += [f"(on {o} {s})" for o, s in under.items() if s != V.AIR and o in movable]
+    init += [f"(empty {s})" if o == V.AIR else f"(in {o} {s})"
+             for s, o in inside.items() if s in spaces]
+    init += [f"(clear {s})" for s, o in on.items() if o == V.AIR and s not in spaces]
+    init += [str(f) for f in facts if len(f) == 3 and f == V.can_support(f[1], f[2])]
     for name, t in tags.items():
-        if V.ROOM_TAG in t:
-            init.append(f"(room {name})")
-        if V.DISHWASHER_TAG in t:
-            init.append(f"(dishwasher {name})")
-        if V.MICROWAVE_TAG in t:
-            init.append(f"(microwave {name})")
+        init += [str(build(name)) for tag, build in ((V.ROOM_TAG, V.room),
+                                                     (V.DISHWASHER_TAG, V.dishwasher),
+                                                     (V.MICROWAVE_TAG, V.microwave))
+                 if tag in t]
     goal = []
     for a in task.goal_atoms:
-        w = a.strip("()").split()
-        if w[0] == "oc" and w[1] == V.UNDER:
-            goal.append(f"(on {w[2]} {w[3]})")
-        elif w[0] == "oc" and w[1] == V.IN and w[2] == V.HAND:
+        fact = V.Fact.parse(a)
+        rest, held = V.relations([fact], V.UNDER), V.relations([fact], V.IN)
+        if rest:
+            goal += [f"(on {o} {s})" for o, s in rest.items()]
+        elif held.get(V.HAND) == V.AIR:
             goal.append("(handempty)")
-        elif w[0] == "oc" and w[1] == V.IN:
-            goal.append(f"(in {w[3]} {w[2]})")
-        elif w[0] in V.PROCESS_GOALS:
+        elif held:
+            goal += [f"(in {o} {s})" for s, o in held.items()]
+        elif fact.pred in V.PROCESS_GOALS:
             goal.append(a)
     def free(places) -> str:
         return " ".join(f"(empty {x})" if x in spaces else f"(clear {x})"
@@ -191,13 +166,13 @@ def abstract_problem(scene: Scene, task: UTampTask, learned: Learned) -> tuple[s
         if places:
             guards += [f"(guard{n} {o} {x})" for o in movable]
             acts += (_GUARDED_PLACE_SPACE if x in spaces else _GUARDED_PLACE).format(
-                n=n, free=free(places))
+                n=n, free=free(places), fits=V.can_support("?s", "?o"), room=V.room("?s"))
     init += guards
     preds = " ".join(f"(guard{n} ?o ?s)" for n in range(m + len(learned.place)))
     named = sorted({p for v in (*learned.pick.values(), *learned.place.values()) for p in v})
-    domain = _for_mode(AGNOSTIC_DOMAIN, scene.task.mode).replace("BLOCKER_ACTIONS", acts) \
+    domain = _for_mode(_domain_text(), scene.task.mode).replace("BLOCKER_ACTIONS", acts) \
         .replace("GUARD_PREDICATES", preds).replace(
-            "CONSTANTS", f"\n  (:constants {' '.join(named)})" if named else "")
+            "CONSTANTS", f"  (:constants {' '.join(named)})" if named else "")
     rest = [o for o in objects if o not in set(named)]
     problem = (f"(define (problem {scene.name}-agnostic) (:domain agnostic)\n"
                f"  (:objects {' '.join(rest)})\n  (:init {' '.join(sorted(set(init)))})\n"
@@ -255,8 +230,8 @@ class _Refiner:
         self.grasps = list(scene.task.grasps or legal_grasps())
         self.placed: dict[str, str] = {}      # object -> where this refinement put it
         facts = utamp_task(scene).percept
-        self.start_place = {f[2]: f[3] for f in facts.facts
-                            if f[0] == "oc" and f[1] == V.UNDER and f[3] != V.AIR}
+        self.start_place = {o: s for o, s in V.relations(facts.facts, V.UNDER).items()
+                            if s != V.AIR}
         self.start_place.update({o: s for o, s in facts.absorbed.items()})
 
     def snapshot(self):

@@ -1,0 +1,31 @@
+;; The constraint-agnostic baseline's domain (utamp/baselines/agnostic.py): objects and
+;; supports only, no grasp, placement or kinematic predicate. Written for utamp. Its two
+;; placeholder lines are replaced each round by what was learned.
+(define (domain agnostic)
+  (:requirements :strips :negative-preconditions)
+CONSTANTS
+  (:predicates (on ?o ?s) (in ?o ?s) (clear ?x) (empty ?s) (holding ?o) (handempty)
+               (movable ?o) (space ?s) (room ?s) (can-support ?s ?o)
+               (dishwasher ?s) (microwave ?s) (cleaned ?o) (cooked ?o)
+               (guarded ?o ?s) (plain-at ?s) GUARD_PREDICATES)
+  (:action pick :parameters (?o ?s)
+    :precondition (and (handempty) (on ?o ?s) (clear ?o) (not (guarded ?o ?s)))
+    :effect (and (holding ?o) (clear ?s) (not (on ?o ?s)) (not (handempty))))
+  (:action pick-space :parameters (?o ?s)
+    :precondition (and (handempty) (in ?o ?s) (clear ?o) (not (guarded ?o ?s)))
+    :effect (and (holding ?o) (empty ?s) (not (in ?o ?s)) (not (handempty))))
+  (:action place :parameters (?o ?s)
+    :precondition (and (holding ?o) (plain-at ?s) (clear ?s) (not (space ?s))
+                       (can-support ?s ?o))
+    :effect (and (on ?o ?s) (handempty) (not (clear ?s)) (not (holding ?o))))
+  (:action place-space :parameters (?o ?s)
+    :precondition (and (holding ?o) (plain-at ?s) (space ?s) (empty ?s) (not (room ?s)))
+    :effect (and (in ?o ?s) (handempty) (not (empty ?s)) (not (holding ?o))))
+  (:action clean :parameters (?o ?s)
+    :precondition (and (dishwasher ?s) (on ?o ?s))
+    :effect (cleaned ?o))
+  (:action cook :parameters (?o ?s)
+    :precondition (and (microwave ?s) (on ?o ?s) (cleaned ?o))
+    :effect (and (cooked ?o) (not (cleaned ?o))))
+BLOCKER_ACTIONS)
+
