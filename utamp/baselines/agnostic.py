@@ -42,7 +42,7 @@ from ..domains.problem import UTampTask, utamp_task
 from ..execution.solution import SCENE_ENCODING, Solution, plan_solution
 from ..execution.tamp import tamp_actions
 from ..execution.trajectory import spline_trajectory
-from ..geometry import legal_grasps
+from ..geometry import isopposite, legal_grasps
 from ..geometry.perception import base_side_of
 from ..scene.model import Scene
 from ..search import solve
@@ -185,11 +185,9 @@ def abstract_problem(scene: Scene, task: UTampTask, learned: Learned) -> tuple[s
 
 def _utamp_step(name: str, **roles) -> Step:
     """A U-TAMP step from roles; the parameters no geometry reads are filled in."""
-    params = V._parameters()[name]
+    params = V.parameters(name)
     value = {p: V.AIR for p in params}
-    value.update({"?o1-force": V.ON, "?o1-base": V.ON, "?o2-base": V.ON})
-    value.update({k.replace("_", "-") if k.startswith("?") else k: v
-                  for k, v in roles.items()})
+    value.update({"?o1-force": V.ON, "?o1-base": V.ON, "?o2-base": V.ON}, **roles)
     return Step(name, tuple(value[p] for p in params))
 
 
@@ -212,14 +210,13 @@ def _place_step(kind: str, obj: str, support: str, grasp, placement) -> Step:
                                    "?o1-h-f1": grasp[1], "?o1-h-f2": grasp[2]})
 
 
-_OPPOSITE = {"on": "under", "under": "on", "left": "right", "right": "left",
-             "front": "back", "back": "front"}
+_OPPOSITE = dict(isopposite())
 
 
 class _Refiner:
     """Runs candidate actions through the simulator's checks from the refined prefix."""
 
-    def __init__(self, scene: Scene, settings: Settings):
+    def __init__(self, scene: Scene, percept, settings: Settings):
         self.scene = scene
         self.state = Checks(scene, 0.004, False)
         self.steps: list[Step] = []
@@ -229,10 +226,9 @@ class _Refiner:
         self.boxes = {b.name: b for b in scene.boxes}
         self.grasps = list(scene.task.grasps or legal_grasps())
         self.placed: dict[str, str] = {}      # object -> where this refinement put it
-        facts = utamp_task(scene).percept
-        self.start_place = {o: s for o, s in V.relations(facts.facts, V.UNDER).items()
+        self.start_place = {o: s for o, s in V.relations(percept.facts, V.UNDER).items()
                             if s != V.AIR}
-        self.start_place.update({o: s for o, s in facts.absorbed.items()})
+        self.start_place.update(percept.absorbed)
 
     def snapshot(self):
         st, w = self.state, self.state.world
@@ -310,7 +306,7 @@ def solve_agnostic(scene: Scene, *, time_limit: float | None = 60.0,
                       "facts")
             break
         tr = time.perf_counter()
-        steps, failure = _refine(scene, res.steps, learned, settings, stats)
+        steps, failure = _refine(scene, task.percept, res.steps, learned, settings, stats)
         stats["refine_s"] += time.perf_counter() - tr
         if steps is not None:
             status, reason = "solved", ""
@@ -332,10 +328,10 @@ def solve_agnostic(scene: Scene, *, time_limit: float | None = 60.0,
     return out
 
 
-def _refine(scene: Scene, plan: list[Step], learned: Learned, settings: Settings,
+def _refine(scene: Scene, percept, plan: list[Step], learned: Learned, settings: Settings,
             stats: dict) -> tuple[list[Step] | None, str]:
     """Refine the abstract ``plan`` into U-TAMP steps, or learn why not."""
-    r = _Refiner(scene, settings)
+    r = _Refiner(scene, percept, settings)
     held: tuple[str, tuple] | None = None
     pick_choices: list | None = None     # (snapshot, remaining grasps, kind, obj, support)
     k = 0

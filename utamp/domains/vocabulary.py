@@ -245,6 +245,13 @@ def _parameters() -> dict[str, tuple[str, ...]]:
     return {name: tuple(a.params) for name, a in _actions().items()}
 
 
+def parameters(name: str) -> tuple[str, ...]:
+    """The parameter names of the U-TAMP action ``name``, in the domain's order."""
+    if name not in _parameters():
+        raise ValueError(f"{name!r} is not an action of the U-TAMP domain")
+    return _parameters()[name]
+
+
 def effects(name: str, args: tuple[str, ...] | list[str]) -> tuple[list[Fact], list[Fact]]:
     """The ground (adds, deletes) of the step ``(name args...)``, as utamp.pddl defines
     them; the simulator applies a process's effects from here."""
