@@ -49,14 +49,18 @@ def test_a_replaced_plan_file_keeps_its_mode(tmp_path, capsys):
     assert out.read_text().startswith("(") and "(an old plan)" not in out.read_text()
 
 
+def _plan_under_umask_022(d, p, out) -> int:
+    umask = os.umask(0o022)
+    try:
+        return main(["plan", d, p, "--quiet", "--plan-file", str(out)])
+    finally:
+        os.umask(umask)
+
+
 def test_a_new_file_gets_the_umask_mode(tmp_path, capsys):
     d, p = _task(tmp_path, 5)
     out = tmp_path / "new.plan"
-    umask = os.umask(0o022)
-    try:
-        assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
-    finally:
-        os.umask(umask)
+    assert _plan_under_umask_022(d, p, out) == 0
     assert stat.S_IMODE(out.stat().st_mode) == 0o644
 
 
@@ -116,11 +120,7 @@ def test_a_mode_is_not_carried_to_a_later_run(tmp_path, capsys):
     os.chmod(out, 0o600)
     assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
     out.unlink()
-    umask = os.umask(0o022)
-    try:
-        assert main(["plan", d, p, "--quiet", "--plan-file", str(out)]) == 0
-    finally:
-        os.umask(umask)
+    assert _plan_under_umask_022(d, p, out) == 0
     assert stat.S_IMODE(out.stat().st_mode) == 0o644
 
 

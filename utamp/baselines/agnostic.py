@@ -40,7 +40,7 @@ from importlib import resources
 from ..domains import vocabulary as V
 from ..domains.problem import UTampTask, utamp_task
 from ..execution.solution import SCENE_ENCODING, Solution, plan_solution
-from ..execution.tamp import tamp_actions
+from ..execution.tamp import TampCursor
 from ..execution.trajectory import spline_trajectory
 from ..geometry import isopposite, legal_grasps
 from ..geometry.perception import base_side_of
@@ -221,6 +221,8 @@ class _Refiner:
         self.state = Checks(scene, 0.004, False)
         self.steps: list[Step] = []
         self.hand = None
+        self.cursor = TampCursor(scene)       # where the refined prefix left the plan
+        self.actions = 0                      # TAMP actions in the refined prefix
         self.tried = 0
         self.settings = settings
         self.boxes = {b.name: b for b in scene.boxes}
@@ -233,12 +235,13 @@ class _Refiner:
     def snapshot(self):
         st, w = self.state, self.state.world
         return (dict(w.poses), w.active.copy(), st.held, st.opening, set(st.facts),
-                st.snapshot, list(self.steps), self.hand)
+                st.snapshot, list(self.steps), self.hand, self.cursor, self.actions)
 
     def restore(self, snap) -> None:
         st, w = self.state, self.state.world
-        poses, active, st.held, st.opening, st.facts, st.snapshot, self.steps, self.hand = \
-            snap[0], snap[1], snap[2], snap[3], set(snap[4]), snap[5], list(snap[6]), snap[7]
+        (poses, active, st.held, st.opening, facts, st.snapshot, steps, self.hand,
+         self.cursor, self.actions) = snap
+        st.facts, self.steps = set(facts), list(steps)
         for n, p in poses.items():
             if w.poses[n] is not p:
                 w.move(n, p)
@@ -251,17 +254,19 @@ class _Refiner:
         snap = self.snapshot()
         self.steps.append(step)
         self.state.start_plan(0, self.steps)
-        actions, _ = tamp_actions(self.scene, self.steps)
+        cursor = self.cursor.copy()
+        actions = cursor.advance(len(self.steps) - 1, step)
         hand = self.hand if self.hand is not None else actions[0].hand_start
-        k = next(i for i, a in enumerate(actions) if a.step == len(self.steps) - 1)
-        for a in actions[k:]:
+        for a in actions:
             traj = spline_trajectory(list(a.via), 50) if a.kind in ("moveF", "moveH") \
                 else None
-            f, hand = CHECKS[V.PRIMITIVE_CHECKS[a.kind]](self.state, k, a, traj, hand)
+            f, hand = CHECKS[V.PRIMITIVE_CHECKS[a.kind]](self.state, self.actions, a, traj,
+                                                         hand)
             if f is not None:
                 self.restore(snap)
                 return f
-        self.hand = hand
+        self.hand, self.cursor = hand, cursor
+        self.actions += len(actions)
         return None
 
     def pick_candidates(self, obj: str):

@@ -94,26 +94,52 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
     ``hand`` (default: ``home_pose``), backing off through ``retreat`` first if given (when
     a plan continues from where another one left the hand), holding ``held`` (object,
     grasp sides) if given."""
-    boxes = {b.name: b for b in scene.boxes}
-    world = {n: b.pose for n, b in boxes.items()}
-    size = {n: b.size for n, b in boxes.items()}
-    hand = home_pose(scene) if hand is None else hand
-    height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
-                 for b in boxes.values()) + SAFE_CLEARANCE
-    height = max(height, float(hand.position[2]))
-    out: list[TampAction] = []
-    for k, step in enumerate(plan):
+    cursor = TampCursor(scene, hand, retreat, held)
+    out = [a for k, step in enumerate(plan) for a in cursor.advance(k, step)]
+    return out, cursor.object_poses()
+
+
+class TampCursor:
+    """Where a plan has left the world, the hand and the travel height, one step at a
+    time: :func:`tamp_actions` runs it over a whole plan; a caller trying steps one by one
+    (the agnostic baseline's refinement) copies it instead of starting again."""
+
+    def __init__(self, scene: Scene, hand: Pose | None = None, retreat: Pose | None = None,
+                 held: tuple[str, tuple[str, str, str]] | None = None):
+        boxes = {b.name: b for b in scene.boxes}
+        self.objects = {n for n, b in boxes.items() if b.kind == "object"}
+        self.world = {n: b.pose for n, b in boxes.items()}
+        self.size = {n: b.size for n, b in boxes.items()}
+        self.hand = home_pose(scene) if hand is None else hand
+        self.retreat, self.held = retreat, held
+        height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
+                     for b in boxes.values()) + SAFE_CLEARANCE
+        self.height = max(height, float(self.hand.position[2]))
+
+    def copy(self) -> TampCursor:
+        c = object.__new__(TampCursor)
+        c.__dict__.update(self.__dict__, world=dict(self.world))
+        return c
+
+    def object_poses(self) -> dict[str, Pose]:
+        return {n: p for n, p in self.world.items() if n in self.objects}
+
+    def advance(self, k: int, step) -> list[TampAction]:
+        """The TAMP actions of ``step`` (number ``k`` of its plan), from where the cursor
+        is; the cursor moves on past it."""
+        world, size, hand, retreat, held = (self.world, self.size, self.hand, self.retreat,
+                                            self.held)
         name, a = _args(step)
         r = V.read_step(name, a)
         o1, o2, g, pl = r.obj, r.support, r.grasp, r.placement
         if r.roles.picks:
             end = hand_pose_grasping(world[o1], g, size[o1])
             pre = pre_grasp_pose(world[o1], g, size[o1])
-            via = motion_waypoints(hand, retreat, pre, end, height)
-            out.append(TampAction("moveF", k, o1, o2, hand, end, pre, via, world[o1], g, pl))
-            out.append(TampAction("grasp", k, o1, o2, end, end, None, (), world[o1], g, pl))
-            hand, held, retreat = end, (o1, g), pre
-        elif r.roles.places:
+            via = motion_waypoints(hand, retreat, pre, end, self.height)
+            self.hand, self.held, self.retreat = end, (o1, g), pre
+            return [TampAction("moveF", k, o1, o2, hand, end, pre, via, world[o1], g, pl),
+                    TampAction("grasp", k, o1, o2, end, end, None, (), world[o1], g, pl)]
+        if r.roles.places:
             if held is None or held[0] != o1:
                 raise ValueError(f"step {k + 1} {step}: places {o1}, which is not held")
             g = held[1]
@@ -124,15 +150,14 @@ def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
                 target = in_space_pose(world[o2], size[o2], size[o1])
                 pre = pre_grasp_pose(target, g, size[o1])
             end = hand_pose_grasping(target, g, size[o1])
-            via = motion_waypoints(hand, retreat, pre, end, height)
-            out.append(TampAction("moveH", k, o1, o2, hand, end, pre, via, target, g, pl))
-            out.append(TampAction("release", k, o1, o2, end, end, None, (), target, g, pl))
+            via = motion_waypoints(hand, retreat, pre, end, self.height)
             world[o1] = target
-            hand, held, retreat = end, None, pre
+            self.hand, self.held, self.retreat = end, None, pre
             # a stack built by the plan may rise above every box of the start: travel
             # above it from now on (a 10-block tower in blocks-world)
             top = float(target.position[2] + np.abs(target.rotation[2]) @ size[o1] / 2)
-            height = max(height, top + SAFE_CLEARANCE)
-        else:  # clean, cook: a process on an object where it stands
-            out.append(TampAction("process", k, o1, o2, hand, hand, None, (), world[o1]))
-    return out, {n: world[n] for n in world if boxes[n].kind == "object"}
+            self.height = max(self.height, top + SAFE_CLEARANCE)
+            return [TampAction("moveH", k, o1, o2, hand, end, pre, via, target, g, pl),
+                    TampAction("release", k, o1, o2, end, end, None, (), target, g, pl)]
+        # clean, cook: a process on an object where it stands
+        return [TampAction("process", k, o1, o2, hand, hand, None, (), world[o1])]

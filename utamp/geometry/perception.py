@@ -116,14 +116,16 @@ def _flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
 
 def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
     """``(can-support s o)`` for every object o and box s (not o) whose top face is at least
-    as large as o's footprint, side by side."""
-    dims = {b.name: _flat_dims(b, up) for b in things}
-    for o in things:
-        if o.kind != "object":
-            continue
-        for s in things:
-            if s.name != o.name and np.all(dims[s.name] >= dims[o.name] - 1e-9):
-                facts.add(can_support(s.name, o.name))
+    as large as o's footprint, side by side. One comparison over all pairs at once."""
+    if not things:
+        return
+    dims = np.array([_flat_dims(b, up) for b in things])              # (n, 2)
+    obj = np.array([b.kind == "object" for b in things])
+    fits = np.all(dims[None, :, :] >= dims[obj][:, None, :] - 1e-9, axis=2)  # (objects, n)
+    names = [b.name for b in things]
+    objects = [n for n, o in zip(names, obj, strict=True) if o]
+    facts.update(can_support(names[j], objects[i]) for i, j in zip(*np.nonzero(fits))
+                 if names[j] != objects[i])
 
 
 def _mutual_rest(facts: set) -> None:
