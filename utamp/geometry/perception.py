@@ -124,7 +124,7 @@ def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
     fits = np.all(dims[None, :, :] >= dims[obj][:, None, :] - 1e-9, axis=2)  # (objects, n)
     names = [b.name for b in things]
     objects = [n for n, o in zip(names, obj, strict=True) if o]
-    facts.update(can_support(names[j], objects[i]) for i, j in zip(*np.nonzero(fits))
+    facts.update(can_support(names[j], objects[i]) for i, j in zip(*np.nonzero(fits), strict=True)
                  if names[j] != objects[i])
 
 
