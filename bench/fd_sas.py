@@ -18,8 +18,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
-
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.search.lazy_search import lazy_gbfs  # noqa: E402
 from utamp.search.sas import read_sas  # noqa: E402
 

@@ -19,8 +19,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
-
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.errors import PlanningError  # noqa: E402
 from utamp.search.pddl import load  # noqa: E402
 

@@ -21,9 +21,9 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
 from ipc_select import domain_file, natural, problems  # noqa: E402
 
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.errors import PDDLError, UnsupportedFeature  # noqa: E402
 from utamp.search.pddl import parse_domain, parse_problem  # noqa: E402
 

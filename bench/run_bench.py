@@ -29,8 +29,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
-
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.examples import classic  # noqa: E402
 
 REFERENCE = ROOT / "tests" / "data" / "reference"

@@ -31,8 +31,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
-
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.domains.problem import utamp_task  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.search import solve  # noqa: E402

@@ -21,8 +21,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
-
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.execution import solve_scene  # noqa: E402
 from utamp.scene import load_scene, scene_path, shipped_scenes  # noqa: E402
 from utamp.search import solve  # noqa: E402

@@ -31,9 +31,8 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
-
 from utamp.baselines.agnostic import solve_agnostic  # noqa: E402
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.execution import plan_solution, solve_scene  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.scene.benchmarks import BENCHMARKS  # noqa: E402

@@ -22,9 +22,9 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-import contenders as C  # noqa: E402
 from ipc_select import domain_file, natural, problems  # noqa: E402
 
+from utamp.bench import contenders as C  # noqa: E402
 from utamp.errors import PlanningError  # noqa: E402
 from utamp.search.fdr import translate, warm_up  # noqa: E402
 from utamp.search.ground import ground_actions  # noqa: E402

@@ -507,6 +507,8 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("scene")
     ex.add_argument("-o", "--output", required=True, metavar="DIR")
     ex.set_defaults(func=cmd_export)
+    from .bench.cli import add_parser as add_bench
+    add_bench(sub)
     return ap
 
 

@@ -1,7 +1,9 @@
-"""How each planner is run and measured: utamp in-process and CLI, Fast Downward, pyperplan.
+"""How each planner is run and measured: utamp in-process and CLI, Fast Downward, pyperplan,
+pymimir. The registry :data:`CONTENDERS` is what ``utamp bench run --planners`` picks from.
 
-Every run returns a dict with ``status``, ``wall_s``, ``plan`` (list of steps) and whatever
-the planner reports (expansions, evaluations, ground actions, phase times).
+Every run returns a dict with ``status``, ``wall_s``, ``cpu_s``, ``plan`` (IPC lines) and
+whatever the planner reports (expansions, evaluations, ground actions, phase times). Other
+planners are run as programs of their own, never imported into utamp's planning.
 """
 
 from __future__ import annotations
@@ -10,15 +12,26 @@ import importlib.util
 import json
 import os
 import re
+import resource
 import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from importlib import metadata
 from pathlib import Path
 
 FD_SEARCH = "let(h, ff(), lazy_greedy([h], preferred=[h]))"
+
+
+def children_cpu() -> float:
+    """CPU seconds of this process's waited-for children (and theirs): the whole-process
+    contenders' CPU time is the difference around a run."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def run_group(cmd: list[str], timeout: float, **kw) -> subprocess.CompletedProcess:
@@ -68,9 +81,25 @@ def _read_plan(path: Path) -> list[str]:
             if ln.strip().startswith("(")]
 
 
+_WARM = {"done": False}
+
+
+def warm_in_process() -> None:
+    """Load the kernels and solve a small task once a process, outside any timer: the
+    in-process contender is utamp as a TAMP program calls it, already running."""
+    if _WARM["done"]:
+        return
+    from utamp.examples import classic
+    from utamp.search import solve
+    solve(classic.domain_text("gripper"), classic.gripper(3))
+    solve(classic.domain_text("gripper"), classic.gripper(3), encoding="strips")
+    _WARM["done"] = True
+
+
 def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
                         encoding: str = "fdr") -> dict:
     from utamp.search import solve
+    warm_in_process()
     t0 = time.perf_counter()
     res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
     wall = time.perf_counter() - t0
@@ -170,3 +199,81 @@ def run_pyperplan(domain: str, problem: str, time_limit: float) -> dict:
         status = "solved" if plan or "Plan length: 0" in log else "unsolvable"
     return dict(status=status, wall_s=wall, plan=plan,
                 expanded=_grab(r"(\d+) Nodes expanded", log, int))
+
+
+MIMIR_CONFIG = "gbfs_lazy(FFHeuristic), default options"
+
+
+def run_mimir(domain: str, problem: str, time_limit: float) -> dict:
+    """pymimir's lazy greedy best-first search with its FF heuristic, in a process of its own
+    (its grounder writes to stdout, and a timeout must end it whole)."""
+    if importlib.util.find_spec("pymimir") is None:
+        return dict(status="not installed", wall_s=None, plan=[])
+    cmd = [sys.executable, "-m", "utamp.bench.mimir_run", os.path.abspath(domain),
+           os.path.abspath(problem), str(time_limit)]
+    t0 = time.perf_counter()
+    try:
+        out = run_group(cmd, time_limit + 5)
+    except subprocess.TimeoutExpired:
+        return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
+    wall = time.perf_counter() - t0
+    line = next((ln for ln in reversed(out.stdout.splitlines())
+                 if ln.startswith('{"mimir":')), None)
+    if line is None:
+        tail = (out.stderr.strip().splitlines() or [""])[-1][:300]
+        return dict(status=f"error {out.returncode}", wall_s=wall, plan=[], error=tail)
+    obj = json.loads(line)["mimir"]
+    return dict(status=obj["status"], wall_s=wall, plan=obj["plan"],
+                search_s=obj.get("search_s"), parse_s=obj.get("parse_s"))
+
+
+def _version(pkg: str) -> str | None:
+    try:
+        return metadata.version(pkg)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+def _module(name: str) -> Callable[[], str | None]:
+    return lambda: None if importlib.util.find_spec(name) else "not installed"
+
+
+@dataclass(frozen=True)
+class Contender:
+    """A planner ``utamp bench`` can run: how, in which configuration, whether it is here."""
+
+    name: str
+    config: str
+    run: Callable[[str, str, float], dict]
+    missing: Callable[[], str | None]      # None when it can run, else what to install
+    version: Callable[[], str | None]
+    prepare: Callable[[], None] = lambda: None   # once a process, before any timer
+
+
+CONTENDERS: dict[str, Contender] = {c.name: c for c in [
+    Contender("utamp", "utamp.search.solve in the worker's process, warm (lazy GBFS, h_FF, "
+              "preferred operators, FDR)", run_utamp_inprocess, lambda: None,
+              lambda: _version("utamp"), warm_in_process),
+    Contender("utamp-cli", "a fresh `utamp plan --quiet --json` process, numba cache warm",
+              run_utamp_cli, lambda: None, lambda: _version("utamp")),
+    Contender("utamp-strips", "utamp.search.solve in-process on the STRIPS encoding",
+              run_utamp_strips, lambda: None, lambda: _version("utamp"), warm_in_process),
+    Contender("fd", f"fast-downward.py DOMAIN PROBLEM --search \"{FD_SEARCH}\"", run_fd,
+              lambda: None if fd_driver() else "pip install up-fast-downward",
+              lambda: _version("up-fast-downward")),
+    Contender("pyperplan", "pyperplan -s gbf -H hff", run_pyperplan,
+              lambda: None if shutil.which("pyperplan") else "pip install pyperplan",
+              lambda: _version("pyperplan")),
+    Contender("mimir", f"pymimir {MIMIR_CONFIG}", run_mimir,
+              lambda: None if importlib.util.find_spec("pymimir") else "pip install pymimir",
+              lambda: _version("pymimir")),
+]}
+
+
+def measured(contender: Contender, domain: str, problem: str, time_limit: float) -> dict:
+    """One run of ``contender`` with its CPU seconds (this process and its children)."""
+    contender.prepare()
+    p0, c0 = time.process_time(), children_cpu()
+    out = contender.run(domain, problem, time_limit)
+    out["cpu_s"] = (time.process_time() - p0) + (children_cpu() - c0)
+    return out

@@ -1,0 +1,133 @@
+"""``utamp bench run`` and ``utamp bench report`` (docs/bench.md)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from ..errors import PlanningError
+
+DEFAULT_STORE = "utamp-bench.sqlite"
+
+
+class BenchUsage(PlanningError):
+    """Options of ``utamp bench`` that cannot work together (exit 2)."""
+
+    exit_code = 2
+
+
+def _utamp_version() -> str:
+    from importlib import metadata
+    try:
+        return metadata.version("utamp")
+    except metadata.PackageNotFoundError:
+        from .. import __version__
+        return __version__
+
+
+def _need_dask() -> None:
+    import importlib.util
+    for mod, pkg in (("distributed", "dask[distributed]"), ("tqdm", "tqdm")):
+        if importlib.util.find_spec(mod) is None:
+            raise BenchUsage(f"utamp bench needs {pkg}: pip install 'utamp[sweep]'",
+                             "utamp bench")
+
+
+def cmd_run(args) -> int:
+    from .store import Store
+    from .suite import read_suites
+    from .sweep import SweepInterrupted, planners, run_sweep
+    _need_dask()
+    names = planners(args.planners)
+    if args.repeats < 1:
+        raise BenchUsage("--repeats must be at least 1", "--repeats")
+    if args.timeout <= 0:
+        raise BenchUsage("--timeout must be positive", "--timeout")
+    if args.workers is not None and (args.workers < 1 or args.scheduler):
+        raise BenchUsage("--workers must be at least 1, and is for the local cluster only "
+                         "(not with --scheduler)", "--workers")
+    tasks = read_suites(args.suite)
+    store = Store(args.store, _utamp_version())
+    try:
+        res = run_sweep(tasks, names, store, repeats=args.repeats, timeout=args.timeout,
+                        scheduler=args.scheduler, workers=args.workers,
+                        progress=not args.quiet and not args.verbose_only,
+                        verbose=args.verbose)
+    except SweepInterrupted as exc:
+        print(f"utamp: interrupted: {exc}", file=sys.stderr)
+        return 130
+    finally:
+        store.close()
+    if not args.quiet:
+        where = "" if not res.ran else f" in {res.wall_s:.1f} s on {res.workers} workers"
+        counts = ", ".join(f"{k} {v}" for k, v in sorted(res.statuses.items()))
+        print(f"utamp bench: {res.ran} runs done{where}, {res.skipped} were already stored"
+              + (f" ({counts})" if counts else "")
+              + f"; results in {args.store}: utamp bench report {args.store}",
+              file=sys.stderr)
+    return 0
+
+
+def cmd_report(args) -> int:
+    from .report import markdown, plot
+    from .store import Store
+    store = Store(args.store, _utamp_version(), writing=False)
+    try:
+        rows = list(store.rows())
+    finally:
+        store.close()
+    plots: list[str] = []
+    if args.output:
+        out = Path(args.output)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise BenchUsage(f"cannot make the folder: {exc.strerror}", args.output) from None
+        try:
+            plots = plot(rows, out, args.reference)
+        except ImportError:
+            print("utamp bench: matplotlib is not installed, no plots (pip install "
+                  "'utamp[sweep]')", file=sys.stderr)
+    text = markdown(rows, os.path.basename(args.store), args.reference, plots)
+    if args.output:
+        tmp = Path(args.output) / ".report.md.tmp"
+        tmp.write_text(text)
+        tmp.replace(Path(args.output) / "report.md")
+    sys.stdout.write(text)
+    return 0
+
+
+def add_parser(sub) -> None:
+    """Add ``bench`` with its verbs to the main parser's subcommands."""
+    from .contenders import CONTENDERS
+    b = sub.add_parser("bench", help="planner-comparison sweeps on Dask, into a resumable "
+                       "results store")
+    verbs = b.add_subparsers(dest="bench_verb", required=True)
+    r = verbs.add_parser("run", help="run every (task, planner, repeat) the store lacks",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    r.add_argument("suite", nargs="+", help="suite files: one task a line, 'DOMAIN PROBLEM' "
+                   "or 'PROBLEM' with domain.pddl beside it")
+    r.add_argument("--planners", default="utamp,fd",
+                   help="comma-separated: " + ", ".join(CONTENDERS)
+                   + ", or module:attribute for a plug-in Contender")
+    r.add_argument("--repeats", type=int, default=1, help="runs per task and planner")
+    r.add_argument("--timeout", type=float, default=300.0, help="seconds per run")
+    r.add_argument("--scheduler", metavar="ADDRESS",
+                   help="a running Dask scheduler (tcp://host:8786); default: a local "
+                        "cluster of one single-threaded worker per core")
+    r.add_argument("--workers", type=int, help="workers of the local cluster "
+                   f"(default: {os.cpu_count()}, the cores)")
+    r.add_argument("--store", default=DEFAULT_STORE, help="the SQLite results store")
+    r.add_argument("--verbose", action="store_true", help="a line per finished run")
+    r.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    r.set_defaults(func=cmd_run, verbose_only=False)
+    p = verbs.add_parser("report", help="markdown tables, headline ratios and plots of a "
+                         "store")
+    p.add_argument("store", help="a store written by utamp bench run")
+    p.add_argument("-o", "--output", metavar="DIR", help="also write DIR/report.md and the "
+                   "plots (times.png, coverage.png)")
+    p.add_argument("--reference", default="utamp", help="the planner the ratios divide by "
+                   "(default utamp, else the first in the store)")
+    p.set_defaults(func=cmd_report)
