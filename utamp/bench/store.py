@@ -60,10 +60,12 @@ class Store:
             raise StoreError(f"written by utamp {self.version}, this is utamp {version}: a "
                              "sweep must not mix versions; give a new --store", self.path)
 
-    def done(self) -> dict[tuple[str, str, int], str]:
-        """The finished runs: (task, planner, repeat) -> the task content's hash."""
-        return {(t, p, r): sha for t, p, r, sha in
-                self.db.execute("select task, planner, repeat, task_sha from runs")}
+    def done(self, retry: tuple[str, ...] = ()) -> dict[tuple[str, str, int], str]:
+        """The finished runs: (task, planner, repeat) -> the task content's hash; runs whose
+        status is in ``retry`` count as not run."""
+        return {(t, p, r): sha for t, p, r, sha, status in
+                self.db.execute("select task, planner, repeat, task_sha, status from runs")
+                if status not in retry}
 
     def add(self, row: dict) -> None:
         """Write one finished run now (its own transaction)."""

@@ -70,7 +70,8 @@ def planners(spec: str) -> list[str]:
     names = [n.strip() for n in spec.split(",") if n.strip()]
     if not names:
         raise PlannerError("no planner given", "--planners")
-    if len(set(names)) != len(names):
+    stored = [contender(n).name for n in names]
+    if len(set(stored)) != len(stored):
         raise PlannerError("a planner is named twice", "--planners")
     for n in names:
         why = contender(n).missing()
@@ -153,7 +154,7 @@ def run_one(task: BenchTask, planner: str, repeat: int, timeout: float) -> dict:
              and isinstance(v, (int, float, str)) and not isinstance(v, bool)}
     versions = {"planner": c.version(), "utamp": _version("utamp"),
                 "python": platform.python_version(), "numba": _version("numba")}
-    return dict(task=task.name, planner=planner, repeat=repeat, task_sha=task.sha,
+    return dict(task=task.name, planner=c.name, repeat=repeat, task_sha=task.sha,
                 domain=task.domain, problem=task.problem, status=out["status"],
                 wall_s=out.get("wall_s"), cpu_s=out.get("cpu_s"),
                 plan_length=len(plan) if out["status"] == "solved" else None,
@@ -167,8 +168,9 @@ def _crashed_row(task: BenchTask, planner: str, repeat: int, timeout: float,
                  exc: BaseException) -> dict:
     """A run Dask gave up on (its workers died each time it was tried): stored as such, so
     nothing is dropped silently; a rerun tries it again."""
-    return dict(task=task.name, planner=planner, repeat=repeat, task_sha=task.sha,
-                domain=task.domain, problem=task.problem, status="crashed", wall_s=None,
+    return dict(task=task.name, planner=contender(planner).name, repeat=repeat,
+                task_sha=task.sha, domain=task.domain, problem=task.problem,
+                status="crashed", wall_s=None,
                 cpu_s=None, plan_length=None, val=None, lifted=None, expanded=None,
                 timeout_s=timeout, worker=None, machine=None, versions={},
                 stats={"error": f"{type(exc).__name__}: {exc}"[:300]},
@@ -190,12 +192,12 @@ def pending_runs(tasks: list[BenchTask], names: list[str], repeats: int,
                  store: Store) -> tuple[list[tuple[BenchTask, str, int]], int]:
     """The runs not yet stored, interleaved: repeat by repeat, task by task, every planner
     on a task before the next task. Refuses a store whose task of that name differs."""
-    done = store.done()
+    done = store.done(retry=("crashed",))
     todo = []
     for r in range(repeats):
         for t in tasks:
             for n in names:
-                sha = done.get((t.name, n, r))
+                sha = done.get((t.name, contender(n).name, r))
                 if sha is None:
                     todo.append((t, n, r))
                 elif sha != t.sha:
@@ -208,7 +210,11 @@ def pending_runs(tasks: list[BenchTask], names: list[str], repeats: int,
 def _client(scheduler: str | None, workers: int | None):
     import logging
 
+    import dask
     from dask.distributed import Client, LocalCluster
+    # The scheduler's own complaints (a worker died, a task failed) become rows and the
+    # summary line; they are not printed as log lines.
+    logging.getLogger("distributed").setLevel(logging.CRITICAL)
     if scheduler:
         try:
             return Client(scheduler, timeout="10s"), None
@@ -217,9 +223,12 @@ def _client(scheduler: str | None, workers: int | None):
                                  scheduler) from None
         except ValueError as exc:
             raise SchedulerError(f"not a scheduler address: {exc}", scheduler) from None
+    # One run at a time on a worker: with Dask's default saturation a second run waits in a
+    # worker's queue, and is blamed (and given up on) when the first one kills the worker.
+    dask.config.set({"distributed.scheduler.worker-saturation": 1.0})
     cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
                            processes=True, dashboard_address=None,
-                           silence_logs=logging.ERROR)
+                           silence_logs=logging.CRITICAL)
     return Client(cluster), cluster
 
 
