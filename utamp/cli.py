@@ -407,6 +407,19 @@ def cmd_demo(args) -> int:
     return cmd_solve(args)
 
 
+def cmd_warm_up(args) -> int:
+    """Compile (or load) every kernel now, so the first real run starts warm."""
+    from .search import fdr, lazy_search
+    from .search.jit_notice import cache_folder
+    t0 = time.perf_counter()
+    fdr.warm_up()
+    lazy_search.warm_up()
+    if not args.quiet:
+        print(f"utamp: the planner's kernels are ready ({time.perf_counter() - t0:.1f} s); "
+              f"cached in {cache_folder()}", file=sys.stderr)
+    return 0
+
+
 def cmd_export(args) -> int:
     from .domains.problem import utamp_task
     out = Path(args.output)
@@ -507,6 +520,10 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("scene")
     ex.add_argument("-o", "--output", required=True, metavar="DIR")
     ex.set_defaults(func=cmd_export)
+    wu = sub.add_parser("warm-up", help="compile the planner's kernels now (once per "
+                        "install; a first run otherwise waits ~20 s for them)")
+    wu.add_argument("--quiet", action="store_true")
+    wu.set_defaults(func=cmd_warm_up)
     from .bench.cli import add_parser as add_bench
     add_bench(sub)
     return ap
@@ -576,6 +593,9 @@ def main(argv: list[str] | None = None) -> int:
     if not parsed:
         return code
     args = parsed[0]
+    if not getattr(args, "quiet", False):
+        from .search import jit_notice
+        jit_notice.enable()
     time_limit = getattr(args, "time_limit", None)
     memory_limit = getattr(args, "memory_limit", None)
     if _OWN_PROCESS["yes"] and (time_limit or memory_limit) and limits.can_supervise():

@@ -796,8 +796,10 @@ def warm_up() -> float:
     from .ground import ground_actions
     from .pddl import parse_domain, parse_problem
     t0 = time.perf_counter()
+    from .jit_notice import watch
     dom = parse_domain(_TINY_DOMAIN)
-    translate(dom, ground_actions(dom, parse_problem(_TINY_PROBLEM, dom))).ground_task()
+    with watch("translation"):
+        translate(dom, ground_actions(dom, parse_problem(_TINY_PROBLEM, dom))).ground_task()
     _WARM["done"] = True
     return time.perf_counter() - t0
 

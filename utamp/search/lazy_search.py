@@ -463,7 +463,9 @@ def warm_up() -> float:
                       del_ptr=np.array([0, 0], i32), del_idx=np.zeros(0, i32),
                       op_schema=np.zeros(1, i32), op_args=np.zeros((1, 0), i32),
                       schema_names=("go",), objects=())
-    lazy_gbfs(tiny)
+    from .jit_notice import watch
+    with watch("search"):
+        lazy_gbfs(tiny)
     _WARM["done"] = True
     _WARM["seconds"] = time.perf_counter() - t0
     return _WARM["seconds"]
