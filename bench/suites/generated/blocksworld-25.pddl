@@ -1,0 +1,4 @@
+(define (problem bw-25-1) (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 b20 b21 b22 b23 b24 b25)
+  (:init (ontable b11) (on b21 b11) (on b22 b21) (on b19 b22) (clear b19) (ontable b25) (on b10 b25) (on b8 b10) (clear b8) (ontable b24) (on b17 b24) (clear b17) (ontable b6) (on b23 b6) (on b16 b23) (clear b16) (ontable b14) (on b2 b14) (clear b2) (ontable b12) (on b7 b12) (clear b7) (ontable b18) (on b15 b18) (on b5 b15) (clear b5) (ontable b1) (clear b1) (ontable b13) (on b3 b13) (clear b3) (ontable b20) (on b4 b20) (clear b4) (ontable b9) (clear b9) (handempty))
+  (:goal (and (on b20 b2) (on b13 b20) (on b22 b13) (on b10 b11) (on b9 b10) (on b17 b9) (on b5 b16) (on b25 b5) (on b21 b25) (on b4 b21) (on b24 b4) (on b19 b8) (on b18 b19) (on b7 b23) (on b3 b15))))

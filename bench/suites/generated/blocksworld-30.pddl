@@ -1,0 +1,4 @@
+(define (problem bw-30-1) (:domain blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 b19 b20 b21 b22 b23 b24 b25 b26 b27 b28 b29 b30)
+  (:init (ontable b27) (on b17 b27) (on b11 b17) (on b9 b11) (clear b9) (ontable b12) (on b21 b12) (on b14 b21) (clear b14) (ontable b24) (on b8 b24) (on b25 b8) (on b5 b25) (clear b5) (ontable b2) (on b6 b2) (on b22 b6) (clear b22) (ontable b30) (on b1 b30) (clear b1) (ontable b10) (on b20 b10) (clear b20) (ontable b29) (on b13 b29) (on b3 b13) (clear b3) (ontable b18) (clear b18) (ontable b23) (on b4 b23) (clear b4) (ontable b7) (on b15 b7) (clear b15) (ontable b16) (on b26 b16) (on b19 b26) (clear b19) (ontable b28) (clear b28) (handempty))
+  (:goal (and (on b5 b18) (on b14 b5) (on b1 b14) (on b8 b21) (on b3 b8) (on b29 b3) (on b30 b29) (on b28 b30) (on b16 b28) (on b7 b22) (on b15 b7) (on b27 b15) (on b17 b27) (on b25 b11) (on b9 b25) (on b24 b9) (on b13 b24) (on b26 b2))))

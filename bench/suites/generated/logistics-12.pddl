@@ -1,0 +1,4 @@
+(define (problem logistics-4-2-12-3) (:domain logistics)
+  (:objects c1 c2 c3 c4 - city c1-l1 c1-l2 c2-l1 c2-l2 c3-l1 c3-l2 c4-l1 c4-l2 - location c1-ap c2-ap c3-ap c4-ap - airport t1 t2 t3 t4 - truck a1 a2 - airplane p1 p2 p3 p4 p5 p6 p7 p8 p9 p10 p11 p12 - package)
+  (:init (in-city c1-ap c1) (in-city c1-l1 c1) (in-city c1-l2 c1) (at t1 c1-l1) (in-city c2-ap c2) (in-city c2-l1 c2) (in-city c2-l2 c2) (at t2 c2-l1) (in-city c3-ap c3) (in-city c3-l1 c3) (in-city c3-l2 c3) (at t3 c3-l2) (in-city c4-ap c4) (in-city c4-l1 c4) (in-city c4-l2 c4) (at t4 c4-l2) (at a1 c1-ap) (at a2 c1-ap) (at p1 c3-l1) (at p2 c3-l2) (at p3 c2-ap) (at p4 c3-l1) (at p5 c3-l2) (at p6 c3-ap) (at p7 c1-l2) (at p8 c4-l1) (at p9 c3-l2) (at p10 c4-l2) (at p11 c4-l1) (at p12 c1-l2))
+  (:goal (and (at p1 c2-l1) (at p2 c2-ap) (at p3 c4-l2) (at p4 c3-l2) (at p5 c3-l1) (at p6 c4-l1) (at p7 c2-ap) (at p8 c1-l2) (at p9 c3-ap) (at p10 c1-ap) (at p11 c1-l1) (at p12 c4-ap))))
