@@ -95,6 +95,14 @@ def test_found_by_name_and_solves_a_problem_built_in_python(tmp_path):
             } <= set(problem.all_objects)
 
 
+def test_params_reach_the_planner(tmp_path):
+    problem = _switches(5)
+    with OneshotPlanner(name="utamp", params={"encoding": "strips"}) as planner:
+        result = planner.solve(problem)
+    _check(problem, result, tmp_path)
+    assert result.metrics["encoding"] == "strips"
+
+
 def test_an_unreachable_goal_is_proven_unsolvable():
     with OneshotPlanner(name="utamp") as planner:
         result = planner.solve(_switches(6, reachable=False))
@@ -174,3 +182,45 @@ def test_selected_by_problem_kind_when_preferred():
             assert planner.name == "utamp"
     finally:
         factory.preference_list = saved
+
+
+@pytest.mark.parametrize("family,args", [("blocksworld", (12, 1)), ("logistics", (4, 2, 12, 2, 3)),
+                                         ("visitall", (5, 5, 2, 0.1, 4))])
+def test_read_through_up_it_plans_exactly_as_on_the_file(family, args):
+    """The writer keeps the file's order of objects, facts and actions, so UP's problem is
+    grounded and searched as the file is: the same plan, the same expansions."""
+    from utamp.search import solve
+    domain, problem_text = classic.domain_text(family), getattr(classic, family)(*args)
+    direct = solve(domain, problem_text)
+    problem = PDDLReader().parse_problem_string(domain, problem_text)
+    with OneshotPlanner(name="utamp") as planner:
+        result = planner.solve(problem)
+    via = ["(" + " ".join([a.action.name] + [str(p) for p in a.actual_parameters]) + ")"
+           for a in result.plan.actions]
+    assert via == direct.plan
+    assert int(result.metrics["expanded"]) == direct.stats["expanded"]
+
+
+def test_names_pddl_cannot_hold_are_renamed_and_mapped_back(tmp_path):
+    """UP allows names PDDL does not (spaces, a leading digit, keywords, case variants)."""
+    thing = UserType("thing")
+    at = Fluent("at", BoolType(), x=thing)
+    go = InstantaneousAction("go now", a=thing, b=thing)
+    a, b = go.parameters
+    go.add_precondition(at(a))
+    go.add_precondition(Not(Equals(a, b)))
+    go.add_effect(at(a), False)
+    go.add_effect(at(b), True)
+    p = Problem("names")
+    p.add_fluent(at, default_initial_value=False)
+    p.add_action(go)
+    objs = [Object(n, thing) for n in ("and", "1st", "Room A", "room_a", "ROOM_A")]
+    p.add_objects(objs)
+    p.set_initial_value(at(objs[0]), True)
+    p.add_goal(at(objs[4]))
+    with OneshotPlanner(name="utamp") as planner:
+        result = planner.solve(p)
+    assert result.status == Status.SOLVED_SATISFICING
+    with PlanValidator(problem_kind=p.kind, plan_kind=result.plan.kind) as v:
+        assert v.validate(p, result.plan).status == ValidationResultStatus.VALID
+    assert result.plan.actions[-1].actual_parameters[1].object() == objs[4]

@@ -4,7 +4,9 @@ core by default (runs never share a core), or the scheduler at ``--scheduler ADD
 
 from __future__ import annotations
 
+import contextlib
 import importlib
+import io
 import os
 import platform
 import socket
@@ -138,17 +140,21 @@ def run_one(task: BenchTask, planner: str, repeat: int, timeout: float) -> dict:
         for f, text in ((d, task.domain_text), (p, task.problem_text)):
             f.parent.mkdir()
             f.write_text(text)
-        try:
-            out = measured(c, str(d), str(p), timeout)
-        except Exception as exc:  # a contender's bug is this run's result, not the sweep's
-            out = dict(status="error", wall_s=None, plan=[],
-                       error=f"{type(exc).__name__}: {exc}"[:300])
-        plan = out.pop("plan", None) or []
-        val = lifted = None
-        if out["status"] == "solved":
-            val, lifted = _val(d, p, plan), _lifted(d, p, plan)
-            if val is False or lifted is False:
-                out["status"] = "invalid plan"
+        said = io.StringIO()   # the parser's warnings: kept with the run, not on stderr
+        with contextlib.redirect_stderr(said):
+            try:
+                out = measured(c, str(d), str(p), timeout)
+            except Exception as exc:  # a contender's bug is this run's result
+                out = dict(status="error", wall_s=None, plan=[],
+                           error=f"{type(exc).__name__}: {exc}"[:300])
+            plan = out.pop("plan", None) or []
+            val = lifted = None
+            if out["status"] == "solved":
+                val, lifted = _val(d, p, plan), _lifted(d, p, plan)
+                if val is False or lifted is False:
+                    out["status"] = "invalid plan"
+        if said.getvalue().strip():
+            out["warnings"] = said.getvalue().replace(tmp, "")[:500]
     stats = {k: v for k, v in out.items()
              if k not in ("status", "wall_s", "cpu_s", "expanded")
              and isinstance(v, (int, float, str)) and not isinstance(v, bool)}

@@ -1,9 +1,10 @@
 """utamp as a unified-planning engine: ``OneshotPlanner(name="utamp")`` after ``import utamp.up``.
 
-The engine writes the UP problem as PDDL with UP's own ``PDDLWriter`` (so the names UP
-renames for PDDL map back through the writer), plans with :func:`utamp.search.solve` in
-this process, and returns a ``PlanGenerationResult`` whose ``SequentialPlan`` holds the
-problem's own actions and objects. Needs ``pip install utamp[up]``.
+The engine writes the UP problem as PDDL text (:mod:`utamp.up.pddl`, not UP's
+``PDDLWriter``, which enumerates every grounding of every fluent), plans with
+:func:`utamp.search.solve` in this process, and returns a ``PlanGenerationResult`` whose
+``SequentialPlan`` holds the problem's own actions and objects. Needs
+``pip install utamp[up]``.
 """
 
 from __future__ import annotations
@@ -19,13 +20,13 @@ try:
     from unified_planning.engines.mixins import OneshotPlannerMixin
     from unified_planning.engines.results import LogLevel, LogMessage, PlanGenerationResult
     from unified_planning.environment import get_environment
-    from unified_planning.io import PDDLWriter
     from unified_planning.model import ProblemKind
     from unified_planning.plans import ActionInstance, SequentialPlan
 except ImportError as exc:  # pragma: no cover - depends on the installed extras
     raise ImportError("utamp.up needs unified-planning: pip install 'utamp[up]'") from exc
 
-from .errors import PlanningError
+from ..errors import PlanningError
+from .pddl import write
 
 ENGINE_NAME = "utamp"
 
@@ -93,22 +94,26 @@ class UtampPlanner(OneshotPlannerMixin, Engine):
                heuristic: Callable[..., float | None] | None = None,
                timeout: float | None = None,
                output_stream: IO[str] | None = None) -> PlanGenerationResult:
-        from .search import solve
+        from ..search import solve
         logs: list[LogMessage] = []
         if heuristic is not None:
             logs.append(LogMessage(LogLevel.WARNING,
                                    "utamp ignores the heuristic argument: it searches "
                                    "with its own h_FF"))
         t0 = time.perf_counter()
-        writer = PDDLWriter(problem)
-        domain_text, problem_text = writer.get_domain(), writer.get_problem()
-        names = _pddl_names(problem, writer)
+        try:
+            written = write(problem)
+        except PlanningError as exc:
+            logs.append(LogMessage(LogLevel.ERROR, f"utamp: {exc}"))
+            return PlanGenerationResult(Status.UNSUPPORTED_PROBLEM, None, self.name,
+                                        log_messages=logs)
+        names = written.names.item
         t1 = time.perf_counter()
         try:
-            res = solve(domain_text, problem_text, time_limit=timeout,
+            res = solve(written.domain, written.problem, time_limit=timeout,
                         memory_limit_mb=self._memory_limit_mb, encoding=self._encoding)
         except PlanningError as exc:
-            # UP's writer produced something utamp's parser does not take: say what.
+            # the written PDDL is something utamp's parser does not take: say what.
             logs.append(LogMessage(LogLevel.ERROR, f"utamp: {exc}"))
             return PlanGenerationResult(Status.UNSUPPORTED_PROBLEM, None, self.name,
                                         log_messages=logs)
@@ -126,18 +131,9 @@ class UtampPlanner(OneshotPlannerMixin, Engine):
                                 f"{res.stats.get('expanded', 0)} expanded\n")
         stats = {k: str(v) for k, v in res.stats.items()
                  if isinstance(v, (int, float, str))}
-        stats.update(up_write_s=str(t1 - t0), utamp_solve_s=str(t2 - t1))
+        stats.update(write_s=str(t1 - t0), utamp_solve_s=str(t2 - t1))
         return PlanGenerationResult(status, plan, self.name, metrics=stats,
                                     log_messages=logs or None)
-
-
-def _pddl_names(problem: up.model.Problem, writer: PDDLWriter) -> dict[str, Any]:
-    """The problem's actions and objects by the (lower-case) names the PDDL text gives them:
-    utamp's parser folds case, UP's names keep it."""
-    out: dict[str, Any] = {}
-    for item in [*problem.actions, *problem.all_objects]:
-        out[writer.get_pddl_name(item).lower()] = item
-    return out
 
 
 def register() -> None:
