@@ -7,7 +7,9 @@
    alternating 1, 2, 1, 2, ... for ``--rounds`` rounds, each into a fresh store. Target:
    2 workers take at most 0.6x the wall time of 1.
 2. **Agreement.** Per task, FD ÷ utamp from the 1-worker sweeps against the same ratio in
-   docs/benchmarks.json (the bespoke runner's figures): their geometric mean and spread.
+   the docs/benchmarks.json this run starts from (the bespoke runner's figures), and from a
+   sweep in that runner's order (``--order grouped``: each planner's repeats of a task
+   back to back, medians of 3), with their geometric mean and spread.
 3. **The UP engine's overhead.** ``OneshotPlanner(name="utamp").solve`` on problems read
    by UP's PDDL reader against ``utamp.search.solve`` on the same PDDL files, interleaved,
    medians of ``--up-repeats``.
@@ -76,11 +78,27 @@ def workers_and_agreement(pairs, rounds: int, timeout: float) -> dict:
                     if u and f and u["status"] == f["status"] == "solved":
                         ratios.setdefault(display_name(suite, t.name)[0], []).append(
                             f["wall_s"] / u["wall_s"])
+    print("a grouped sweep, 3 repeats, 1 worker", file=sys.stderr, flush=True)
+    grouped: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        store = Store(Path(tmp) / "s.sqlite", "measure")
+        run_sweep(tasks, ["utamp", "fd"], store, repeats=3, timeout=timeout, workers=1,
+                  order="grouped", progress=False)
+        rows = list(store.rows())
+        store.close()
+    for suite, t in pairs:
+        med = {}
+        for planner in ("utamp", "fd"):
+            ws = [r["wall_s"] for r in rows if r["task"] == t.name
+                  and r["planner"] == planner and r["status"] == "solved"]
+            med[planner] = statistics.median(ws) if len(ws) == 3 else None
+        if med["utamp"] and med["fd"]:
+            grouped[display_name(suite, t.name)[0]] = med["fd"] / med["utamp"]
     old = json.loads((ROOT / "docs" / "benchmarks.json").read_text())
     then = {r["task"]: r["fd"]["wall_s"] / r["utamp"]["wall_s"] for r in old["results"]
             if r["fd"]["status"] == r["utamp"]["status"] == "solved"}
-    both = sorted(set(ratios) & set(then))
-    per = [(t, statistics.median(ratios[t]), then[t]) for t in both]
+    both = sorted(set(ratios) & set(then) & set(grouped))
+    per = [(t, statistics.median(ratios[t]), grouped[t], then[t]) for t in both]
     return dict(walls=walls, tasks=len(tasks), per_task=per,
                 then_date=old["machine"]["date"])
 
@@ -125,7 +143,8 @@ def up_overhead(pairs, repeats: int) -> list[tuple[str, float, float]]:
 def report(w: dict, up: list, args) -> str:
     one, two = statistics.median(w["walls"][1]), statistics.median(w["walls"][2])
     per = w["per_task"]
-    agree = [now / then for _, now, then in per]
+    agree = [now / then for _, now, _, then in per]
+    agree_g = [g / then for _, _, g, then in per]
     L = ["# utamp bench and the UP engine, measured", "",
          f"Written by `python3 bench/run_sweeps.py --rounds {args.rounds}"
          + (" --ipc DIR" if args.ipc else "") + f" --up-repeats {args.up_repeats}` on "
@@ -138,15 +157,22 @@ def report(w: dict, up: list, args) -> str:
          f"| 2 | {', '.join(f'{x:.1f}' for x in w['walls'][2])} | {two:.1f} |", "",
          f"2 workers ÷ 1 worker: **{two / one:.2f}×** (target ≤ 0.6×).", "",
          "## Agreement with docs/benchmarks.md", "",
-         f"FD ÷ utamp per task from the 1-worker sweeps (median of {args.rounds}) against "
-         f"the ratio docs/benchmarks.json holds (measured {w['then_date']}, FD and utamp "
-         f"medians of 3), on the {len(per)} tasks both solved: the sweep's ratio ÷ the "
-         f"document's has geometric mean **{_gmean(agree):.2f}×** "
-         f"(range {min(agree):.2f}×–{max(agree):.2f}×).", "",
-         "| task | FD ÷ utamp, sweep | FD ÷ utamp, docs/benchmarks.md | sweep ÷ docs |",
-         "|---|---|---|---|"]
-    for t, now, then in per:
-        L.append(f"| {t} | {now:.1f}× | {then:.1f}× | {now / then:.2f} |")
+         "FD ÷ utamp per task against the ratio the bespoke runner wrote into "
+         f"docs/benchmarks.json (measured {w['then_date']}; FD and utamp medians of 3, "
+         "each planner's three repeats back to back), on the "
+         f"{len(per)} tasks all solved:", "",
+         f"- the interleaved 1-worker sweeps above (median of {args.rounds}): sweep ÷ docs "
+         f"geometric mean **{_gmean(agree):.2f}×** (range {min(agree):.2f}×–"
+         f"{max(agree):.2f}×);",
+         "- a sweep in the runner's order (`--order grouped`, 3 repeats, 1 worker): "
+         f"**{_gmean(agree_g):.2f}×** (range {min(agree_g):.2f}×–{max(agree_g):.2f}×).",
+         "",
+         "| task | FD ÷ utamp, interleaved sweep | grouped sweep | docs/benchmarks.md "
+         "(bespoke runner) | interleaved ÷ docs | grouped ÷ docs |",
+         "|---|---|---|---|---|---|"]
+    for t, now, g, then in per:
+        L.append(f"| {t} | {now:.1f}× | {g:.1f}× | {then:.1f}× | {now / then:.2f} | "
+                 f"{g / then:.2f} |")
     if up:
         over = [v / d for _, d, v in up]
         L += ["", "## The unified-planning engine's overhead", "",
@@ -171,10 +197,20 @@ def main() -> None:
     ap.add_argument("--timeout", type=float, default=120.0)
     ap.add_argument("--up-repeats", type=int, default=3)
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--up-only", action="store_true",
+                    help="measure the UP engine again; keep the sweeps of the last run "
+                         "(the .json beside --out)")
     args = ap.parse_args()
     pairs = suites(args.ipc)
-    w = workers_and_agreement(pairs, args.rounds, args.timeout)
+    raw = Path(args.out).with_suffix(".json")
+    if args.up_only:
+        w = json.loads(raw.read_text())["workers"]
+        w["walls"] = {int(k): v for k, v in w["walls"].items()}
+        args.rounds = len(w["walls"][1])
+    else:
+        w = workers_and_agreement(pairs, args.rounds, args.timeout)
     up = up_overhead(pairs, args.up_repeats) if args.up_repeats else []
+    raw.write_text(json.dumps(dict(workers=w, up=up), indent=1))
     Path(args.out).write_text(report(w, up, args))
     print(f"wrote {args.out}", file=sys.stderr)
 

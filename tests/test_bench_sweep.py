@@ -282,3 +282,21 @@ def test_the_report_computes_medians_coverage_and_geometric_means(tmp_path):
     assert (tmp_path / "rep" / "report.md").read_text() == out.stdout
     for png in ("times.png", "coverage.png"):
         assert (tmp_path / "rep" / png).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_task_utamp_does_not_support_is_that_runs_status(tmp_path):
+    d = tmp_path / "cond"
+    d.mkdir()
+    (d / "domain.pddl").write_text(
+        "(define (domain c) (:requirements :strips :conditional-effects)\n"
+        " (:predicates (a) (b))\n"
+        " (:action go :parameters () :precondition (a) :effect (when (a) (b))))\n")
+    (d / "p.pddl").write_text("(define (problem p) (:domain c) (:init (a)) (:goal (b)))\n")
+    (tmp_path / "s.txt").write_text("cond/p.pddl\n")
+    st = Store(tmp_path / "s.sqlite", "test")
+    run_sweep(read_suite(tmp_path / "s.txt"), ["utamp", "utamp-cli"], st, timeout=60,
+              workers=1, progress=False)
+    rows = {r["planner"]: r for r in st.rows()}
+    assert rows["utamp"]["status"] == rows["utamp-cli"]["status"] == "unsupported"
+    assert "conditional-effects" in rows["utamp"]["stats"]["error"]
+    st.close()

@@ -52,6 +52,7 @@ def cmd_run(args) -> int:
     store = Store(args.store, _utamp_version())
     try:
         res = run_sweep(tasks, names, store, repeats=args.repeats, timeout=args.timeout,
+                        order=args.order,
                         scheduler=args.scheduler, workers=args.workers,
                         progress=not args.quiet and not args.verbose_only,
                         verbose=args.verbose)
@@ -114,6 +115,10 @@ def add_parser(sub) -> None:
                    + ", or module:attribute for a plug-in Contender")
     r.add_argument("--repeats", type=int, default=1, help="runs per task and planner")
     r.add_argument("--timeout", type=float, default=300.0, help="seconds per run")
+    r.add_argument("--order", choices=["interleaved", "grouped"], default="interleaved",
+                   help="interleaved: each task's planners, repeat by repeat; grouped: a "
+                        "planner's repeats of a task back to back (warm caches favour "
+                        "in-process runs: docs/bench-measured.md)")
     r.add_argument("--scheduler", metavar="ADDRESS",
                    help="a running Dask scheduler (tcp://host:8786); default: a local "
                         "cluster of one single-threaded worker per core")

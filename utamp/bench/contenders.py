@@ -98,10 +98,16 @@ def warm_in_process() -> None:
 
 def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
                         encoding: str = "fdr") -> dict:
+    from utamp.errors import PlanningError, UnsupportedFeature
     from utamp.search import solve
     warm_in_process()
     t0 = time.perf_counter()
-    res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
+    try:
+        res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
+    except PlanningError as exc:    # as the CLI's exit 34 / 31: the run's result
+        status = "unsupported" if isinstance(exc, UnsupportedFeature) else "bad input"
+        return dict(status=status, wall_s=time.perf_counter() - t0, plan=[],
+                    error=exc.format().rsplit("/", 1)[-1][:300])
     wall = time.perf_counter() - t0
     s = res.stats
     keys = ("expanded", "evaluated", "evaluations", "generated", "registered",
@@ -110,6 +116,65 @@ def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
             "encoding_note", "open_entries", "open_bytes", "registry_bytes", "state_bytes")
     return dict(status=res.status, wall_s=wall, plan=res.plan,
                 **{k: s.get(k) for k in keys})
+
+
+class WarmRunner:
+    """The sweep's in-process utamp runs, sent to one warm process of their own
+    (:mod:`utamp.bench.runner`), started on first use and again after a timeout."""
+
+    def __init__(self) -> None:
+        self.proc: subprocess.Popen | None = None
+
+    def ensure(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            return
+        self.proc = subprocess.Popen([sys.executable, "-m", "utamp.bench.runner"],
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.DEVNULL)
+        if not self._reply(600):          # a cold numba cache compiles here (~20 s)
+            raise RuntimeError("utamp's bench runner did not start")
+
+    def _reply(self, seconds: float):
+        import pickle
+        import select
+
+        from .runner import receive
+        assert self.proc is not None and self.proc.stdout is not None
+        ready, _, _ = select.select([self.proc.stdout], [], [], seconds)
+        if not ready:
+            return None
+        try:
+            return receive(self.proc.stdout)
+        except (EOFError, pickle.UnpicklingError):
+            return None
+
+    def run(self, domain: str, problem: str, time_limit: float, encoding: str) -> dict:
+        from .runner import send
+        self.ensure()
+        assert self.proc is not None and self.proc.stdin is not None
+        send(self.proc.stdin, dict(domain=domain, problem=problem, limit=time_limit,
+                                   encoding=encoding))
+        out = self._reply(time_limit + 10)
+        if out is None:
+            dead = self.proc.poll() is not None
+            self.proc.kill()
+            self.proc.wait()
+            self.proc = None
+            return dict(status="crashed" if dead else "timeout", wall_s=None, plan=[],
+                        error="the runner process died" if dead else
+                        "no answer by the limit + 10 s: the runner was ended")
+        return out
+
+
+RUNNER = WarmRunner()
+
+
+def run_utamp_warm(domain: str, problem: str, time_limit: float) -> dict:
+    return RUNNER.run(domain, problem, time_limit, "fdr")
+
+
+def run_utamp_warm_strips(domain: str, problem: str, time_limit: float) -> dict:
+    return RUNNER.run(domain, problem, time_limit, "strips")
 
 
 def run_utamp_strips(domain: str, problem: str, time_limit: float) -> dict:
@@ -139,8 +204,9 @@ def run_utamp_cli(domain: str, problem: str, time_limit: float,
     try:
         obj = json.loads(out.stdout)
     except json.JSONDecodeError:
-        return dict(status=f"error {out.returncode}", wall_s=wall, plan=[],
-                    error=out.stderr[-500:])
+        status = {34: "unsupported", 31: "bad input", 23: "timeout", 22: "memory"}.get(
+            out.returncode, f"error {out.returncode}")
+        return dict(status=status, wall_s=wall, plan=[], error=out.stderr[-500:])
     return dict(status=obj["status"], wall_s=wall, plan=obj["plan"],
                 jit_s=obj["stats"].get("jit_s"), expanded=obj["stats"].get("expanded"))
 
@@ -251,13 +317,14 @@ class Contender:
 
 
 CONTENDERS: dict[str, Contender] = {c.name: c for c in [
-    Contender("utamp", "utamp.search.solve in the worker's process, warm (lazy GBFS, h_FF, "
-              "preferred operators, FDR)", run_utamp_inprocess, lambda: None,
-              lambda: _version("utamp"), warm_in_process),
+    Contender("utamp", "utamp.search.solve in a warm process of the worker's (lazy GBFS, "
+              "h_FF, preferred operators, FDR)", run_utamp_warm, lambda: None,
+              lambda: _version("utamp"), RUNNER.ensure),
     Contender("utamp-cli", "a fresh `utamp plan --quiet --json` process, numba cache warm",
               run_utamp_cli, lambda: None, lambda: _version("utamp")),
-    Contender("utamp-strips", "utamp.search.solve in-process on the STRIPS encoding",
-              run_utamp_strips, lambda: None, lambda: _version("utamp"), warm_in_process),
+    Contender("utamp-strips", "utamp.search.solve in a warm process on the STRIPS "
+              "encoding", run_utamp_warm_strips, lambda: None, lambda: _version("utamp"),
+              RUNNER.ensure),
     Contender("fd", f"fast-downward.py DOMAIN PROBLEM --search \"{FD_SEARCH}\"", run_fd,
               lambda: None if fd_driver() else "pip install up-fast-downward",
               lambda: _version("up-fast-downward")),
@@ -275,5 +342,6 @@ def measured(contender: Contender, domain: str, problem: str, time_limit: float)
     contender.prepare()
     p0, c0 = time.process_time(), children_cpu()
     out = contender.run(domain, problem, time_limit)
-    out["cpu_s"] = (time.process_time() - p0) + (children_cpu() - c0)
+    if "cpu_s" not in out:    # a warm runner reports its own; others: this process + children
+        out["cpu_s"] = (time.process_time() - p0) + (children_cpu() - c0)
     return out

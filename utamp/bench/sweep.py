@@ -194,22 +194,30 @@ class SweepResult:
     statuses: dict[str, int] = field(default_factory=dict)
 
 
+ORDERS = ("interleaved", "grouped")
+
+
+def _order(tasks, names, repeats, order):
+    if order == "grouped":       # a planner's repeats back to back, as run_bench once did
+        return [(t, n, r) for t in tasks for n in names for r in range(repeats)]
+    return [(t, n, r) for r in range(repeats) for t in tasks for n in names]
+
+
 def pending_runs(tasks: list[BenchTask], names: list[str], repeats: int,
-                 store: Store) -> tuple[list[tuple[BenchTask, str, int]], int]:
-    """The runs not yet stored, interleaved: repeat by repeat, task by task, every planner
-    on a task before the next task. Refuses a store whose task of that name differs."""
+                 store: Store, order: str = "interleaved"
+                 ) -> tuple[list[tuple[BenchTask, str, int]], int]:
+    """The runs not yet stored, ``interleaved`` (repeat by repeat, task by task, every
+    planner on a task before the next task) or ``grouped`` (each planner's repeats of a
+    task back to back). Refuses a store whose task of that name differs."""
     done = store.done(retry=("crashed",))
     todo = []
-    for r in range(repeats):
-        for t in tasks:
-            for n in names:
-                sha = done.get((t.name, contender(n).name, r))
-                if sha is None:
-                    todo.append((t, n, r))
-                elif sha != t.sha:
-                    raise StoreError(f"task {t.name} in the store is not the task of that "
-                                     "name now (its files changed): give a new --store",
-                                     store.path)
+    for t, n, r in _order(tasks, names, repeats, order):
+        sha = done.get((t.name, contender(n).name, r))
+        if sha is None:
+            todo.append((t, n, r))
+        elif sha != t.sha:
+            raise StoreError(f"task {t.name} in the store is not the task of that name now "
+                             "(its files changed): give a new --store", store.path)
     return todo, repeats * len(tasks) * len(names) - len(todo)
 
 
@@ -239,12 +247,13 @@ def _client(scheduler: str | None, workers: int | None):
 
 
 def run_sweep(tasks: list[BenchTask], names: list[str], store: Store, *, repeats: int = 1,
-              timeout: float = 300.0, scheduler: str | None = None,
+              timeout: float = 300.0, order: str = "interleaved",
+              scheduler: str | None = None,
               workers: int | None = None, progress: bool = True,
               verbose: bool = False,
               on_row: Callable[[dict], None] | None = None) -> SweepResult:
     """Run what the store lacks; every row is in the store before the next is awaited."""
-    todo, skipped = pending_runs(tasks, names, repeats, store)
+    todo, skipped = pending_runs(tasks, names, repeats, store, order)
     res = SweepResult(total=len(todo) + skipped, skipped=skipped)
     if not todo:
         return res
