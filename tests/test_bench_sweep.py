@@ -300,3 +300,41 @@ def test_a_task_utamp_does_not_support_is_that_runs_status(tmp_path):
     assert rows["utamp"]["status"] == rows["utamp-cli"]["status"] == "unsupported"
     assert "conditional-effects" in rows["utamp"]["stats"]["error"]
     st.close()
+
+
+def test_a_sweep_on_a_running_scheduler_and_its_workers(tmp_path):
+    """--scheduler ADDRESS: a real `dask scheduler` and `dask worker` on this machine."""
+    dask_cli = Path(sys.executable).parent / "dask"
+    if not dask_cli.exists():
+        pytest.skip("the dask command is not installed beside this Python")
+    info = tmp_path / "scheduler.json"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    procs = [subprocess.Popen([str(dask_cli), "scheduler", "--port", "0",
+                               "--dashboard-address", ":0", "--scheduler-file", str(info)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env,
+                              start_new_session=True)]
+    try:
+        deadline = time.monotonic() + 60
+        while not info.exists() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        import json
+        time.sleep(0.5)
+        address = json.loads(info.read_text())["address"]
+        s = _suite(tmp_path, sizes=(3, 4))
+        lonely = _bench("run", str(s), "--scheduler", address, "--store", "s.sqlite",
+                        cwd=tmp_path, env_extra={"UTAMP_BENCH_WORKER_WAIT": "2"})
+        _one_line_error(lonely, 40, address, "has no workers (waited 2 s)")
+        procs.append(subprocess.Popen([str(dask_cli), "worker", address, "--nthreads", "1",
+                                       "--no-dashboard"], stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.DEVNULL, env=env,
+                                      start_new_session=True))
+        out = _bench("run", str(s), "--planners", "utamp,utamp-strips", "--scheduler",
+                     address, "--store", "s.sqlite", cwd=tmp_path)
+        assert out.returncode == 0, out.stderr
+        assert "4 runs done" in out.stderr and "on 1 workers" in out.stderr
+        rows = list(Store(tmp_path / "s.sqlite", "x", writing=False).rows())
+        assert {r["status"] for r in rows} == {"solved"} and len(rows) == 4
+    finally:
+        for p in procs:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()

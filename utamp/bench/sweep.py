@@ -231,12 +231,21 @@ def _client(scheduler: str | None, workers: int | None):
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
     if scheduler:
         try:
-            return Client(scheduler, timeout="10s"), None
+            client = Client(scheduler, timeout="10s")
         except (OSError, TimeoutError) as exc:
             raise SchedulerError(f"the Dask scheduler did not answer: {exc}",
                                  scheduler) from None
         except ValueError as exc:
             raise SchedulerError(f"not a scheduler address: {exc}", scheduler) from None
+        wait = float(os.environ.get("UTAMP_BENCH_WORKER_WAIT", "60"))
+        try:
+            client.wait_for_workers(1, timeout=wait)
+        except (TimeoutError, OSError):
+            client.close()
+            raise SchedulerError(f"the scheduler has no workers (waited {wait:g} s): start "
+                                 "some with `dask worker ADDRESS --nthreads 1`",
+                                 scheduler) from None
+        return client, None
     # One run at a time on a worker: with Dask's default saturation a second run waits in a
     # worker's queue, and is blamed (and given up on) when the first one kills the worker.
     dask.config.set({"distributed.scheduler.worker-saturation": 1.0})
