@@ -26,6 +26,8 @@ POSITION_TOL = 1e-3                 # a pose counts as reached within 1 mm ...
 ANGLE_TOL = np.deg2rad(1.0)         # ... and 1 degree
 REST = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])   # Franka's "ready" pose
 ARM_JOINTS = 7
+SHOULDER_HEIGHT = 0.333        # joint 2 above the base (Franka's datasheet)
+REACH = 0.855 + 0.107          # shoulder to flange at full stretch, plus flange to pads
 TARGET_LINK = "panda_grasptarget"
 
 
@@ -110,7 +112,40 @@ class Panda:
         """Forward kinematics in utamp's hand frame."""
         return self.target_pose(q) @ HAND_TO_TARGET.inverse()
 
-    def ik(self, hand: Pose, seed: np.ndarray | None = None, restarts: int = 3) -> IKResult:
+    def _error(self, q: np.ndarray, goal: Pose) -> np.ndarray:
+        """Position and rotation-vector error (world frame) of the target at ``q``."""
+        from scipy.spatial.transform import Rotation
+        got = self.target_pose(q)
+        return np.concatenate([goal.position - got.position,
+                               Rotation.from_matrix(goal.rotation @ got.rotation.T)
+                               .as_rotvec()])
+
+    def _refine(self, q: np.ndarray, goal: Pose, steps: int = 25) -> np.ndarray:
+        """Damped least-squares steps on a finite-difference Jacobian, inside the joint
+        limits, each kept only if it lowers the error: pybullet's own solver stops a few
+        millimetres short near the limits."""
+        e = self._error(q, goal)
+        for _ in range(steps):
+            if np.linalg.norm(e[:3]) < 1e-5 and np.linalg.norm(e[3:]) < 1e-5:
+                break
+            J = np.empty((6, ARM_JOINTS))
+            h = 1e-6
+            for i in range(ARM_JOINTS):
+                dq = np.zeros(ARM_JOINTS)
+                dq[i] = h
+                J[:, i] = (e - self._error(q + dq, goal)) / h
+            step = J.T @ np.linalg.solve(J @ J.T + 1e-6 * np.eye(6), e)
+            norm = np.linalg.norm(step)
+            if norm > 0.2:
+                step *= 0.2 / norm
+            q2 = np.clip(q + step, self.lower, self.upper)
+            e2 = self._error(q2, goal)
+            if np.linalg.norm(e2) >= np.linalg.norm(e):
+                break
+            q, e = q2, e2
+        return q
+
+    def ik(self, hand: Pose, seed: np.ndarray | None = None, restarts: int = 12) -> IKResult:
         """A configuration putting utamp's hand at ``hand`` (world frame), within the joint
         limits, checked by forward kinematics to 1 mm and 1 degree. pybullet's damped
         least squares, started from ``seed`` (continuity along a trajectory), then from
@@ -139,10 +174,10 @@ class Panda:
                 q = np.array(sol[:ARM_JOINTS])
                 inside = bool(np.all(q >= self.lower - 1e-6) and
                               np.all(q <= self.upper + 1e-6))
-                q = np.clip(q, self.lower, self.upper)
-                got = self.target_pose(q)
-                pe = float(np.linalg.norm(got.position - goal.position))
-                ae = angle_between(got.rotation, goal.rotation)
+                q = self._refine(np.clip(q, self.lower, self.upper), goal)
+                got = self.target_pose(q) @ HAND_TO_TARGET.inverse()
+                pe = float(np.linalg.norm(got.position - hand.position))
+                ae = angle_between(got.rotation, hand.rotation)
                 ok = pe <= POSITION_TOL and ae <= ANGLE_TOL
                 res = IKResult(q, ok, pe, ae, inside, "" if ok else
                                f"{pe * 100:.1f} cm, {np.rad2deg(ae):.1f} deg from the pose")
@@ -152,9 +187,10 @@ class Panda:
                     best.position_error, best.angle_error):
                 best = res
         assert best is not None
-        reach = float(np.linalg.norm(goal.position - self.base.position))
-        if reach > 0.855 + 0.107:   # the Panda's reach (0.855 m) plus its hand
+        shoulder = self.base @ Pose(np.array([0.0, 0.0, SHOULDER_HEIGHT]), np.eye(3))
+        reach = float(np.linalg.norm(goal.position - shoulder.position))
+        if reach > REACH:
             return IKResult(best.q, False, best.position_error, best.angle_error,
-                            best.within_limits, f"not reachable, {reach - 0.962:.2f} m "
+                            best.within_limits, f"not reachable, {reach - REACH:.2f} m "
                             "beyond the arm's reach")
         return best
