@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import platform
 import statistics
@@ -32,6 +31,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 from utamp.bench import contenders as C  # noqa: E402
+from utamp.bench.report import gmean  # noqa: E402
 from utamp.examples import classic  # noqa: E402
 
 SUITES = HERE / "suites"
@@ -203,11 +203,6 @@ def _ratio(a, b):
     return a / b
 
 
-def _gmean(xs):
-    xs = [x for x in xs if x]
-    return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else None
-
-
 def report(data: dict) -> str:
     m, st, rows = data["machine"], data["startup"], data["results"]
     L = ["# Benchmarks", "",
@@ -305,8 +300,8 @@ def report(data: dict) -> str:
     L.append(f"- Coverage (solved or proved unsolvable, plan valid) of {len(rows)} tasks: "
              f"utamp {cov['utamp']}, CLI {cov['utamp_cli']}, FD {cov['fd']}, "
              f"pyperplan {cov['pyperplan']}.")
-    g_in = _gmean([_ratio(r["fd"]["wall_s"], r["utamp"]["wall_s"]) for r in both])
-    g_cli = _gmean([_ratio(r["fd"]["wall_s"], r["utamp_cli"]["wall_s"]) for r in both])
+    g_in = gmean([_ratio(r["fd"]["wall_s"], r["utamp"]["wall_s"]) for r in both])
+    g_cli = gmean([_ratio(r["fd"]["wall_s"], r["utamp_cli"]["wall_s"]) for r in both])
     L.append(f"- In-process utamp faster than FD's whole process on {len(faster)} of "
              f"{len(both)} tasks both finished ({100 * len(faster) / max(1, len(both)):.0f}%; "
              f"target ≥ 90%). Geometric mean FD ÷ utamp: {_f(g_in, '{:.1f}×')}; "
@@ -323,7 +318,7 @@ def report(data: dict) -> str:
     L.append(f"- FF evaluations per second at least FD's: {len(ge)} of {len(eps)} tasks "
              "(counted where FD's search took ≥ 5 ms; its timer is too coarse below). "
              "Geometric mean utamp ÷ FD: "
-             f"{_f(_gmean([a / b for _, a, b in eps if b]), '{:.2f}×')}.")
+             f"{_f(gmean([a / b for _, a, b in eps if b]), '{:.2f}×')}.")
     slow_pp = [r for r in rows if r["pyperplan"]["status"] == "solved"
                and r["pyperplan"]["wall_s"] > 1 and r["utamp"]["status"] == "solved"]
     pp20 = [r for r in slow_pp if r["pyperplan"]["wall_s"] / r["utamp"]["wall_s"] >= 20]
@@ -359,8 +354,8 @@ def report(data: dict) -> str:
              + f"; geometric mean {_f(g_in, '{:.1f}×')} (target ≥ 5×).")
     ipc = [r for r in both if r["family"].startswith("ipc")]
     if ipc:
-        g_ipc = _gmean([_ratio(r["fd"]["wall_s"], r["utamp"]["wall_s"]) for r in ipc])
-        g_ipc_cli = _gmean([_ratio(r["fd"]["wall_s"], r["utamp_cli"]["wall_s"]) for r in ipc])
+        g_ipc = gmean([_ratio(r["fd"]["wall_s"], r["utamp"]["wall_s"]) for r in ipc])
+        g_ipc_cli = gmean([_ratio(r["fd"]["wall_s"], r["utamp_cli"]["wall_s"]) for r in ipc])
         L.append(f"- On the {len(ipc)} IPC tasks ({len({r['family'] for r in ipc})} domains) "
                  f"alone: geometric mean FD ÷ utamp {_f(g_ipc, '{:.1f}×')}, FD ÷ CLI "
                  f"{_f(g_ipc_cli, '{:.1f}×')}.")

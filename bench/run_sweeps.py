@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import statistics
 import sys
@@ -33,16 +32,12 @@ sys.path.insert(0, str(HERE))
 
 from run_bench import display_name  # noqa: E402
 
+from utamp.bench.report import gmean  # noqa: E402
 from utamp.bench.store import Store  # noqa: E402
 from utamp.bench.suite import read_suite  # noqa: E402
 from utamp.bench.sweep import run_sweep  # noqa: E402
 
 OUT = ROOT / "docs" / "bench-measured.md"
-
-
-def _gmean(xs):
-    xs = [x for x in xs if x and x > 0]
-    return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else None
 
 
 def suites(ipc: str | None) -> list[tuple[str, object]]:
@@ -162,10 +157,10 @@ def report(w: dict, up: list, args) -> str:
          "each planner's three repeats back to back), on the "
          f"{len(per)} tasks all solved:", "",
          f"- the interleaved 1-worker sweeps above (median of {args.rounds}): sweep ÷ docs "
-         f"geometric mean **{_gmean(agree):.2f}×** (range {min(agree):.2f}×–"
+         f"geometric mean **{gmean(agree):.2f}×** (range {min(agree):.2f}×–"
          f"{max(agree):.2f}×);",
          "- a sweep in the runner's order (`--order grouped`, 3 repeats, 1 worker): "
-         f"**{_gmean(agree_g):.2f}×** (range {min(agree_g):.2f}×–{max(agree_g):.2f}×).",
+         f"**{gmean(agree_g):.2f}×** (range {min(agree_g):.2f}×–{max(agree_g):.2f}×).",
          "",
          "| task | FD ÷ utamp, interleaved sweep | grouped sweep | docs/benchmarks.md "
          "(bespoke runner) | interleaved ÷ docs | grouped ÷ docs |",
@@ -180,7 +175,7 @@ def report(w: dict, up: list, args) -> str:
               "reader made, against `utamp.search.solve(domain, problem)` on the files, in "
               f"one warm process, interleaved, medians of {args.up_repeats}. The difference "
               "is UP's PDDL writer and the plan's conversion back.", "",
-              f"Through UP ÷ direct: geometric mean **{_gmean(over):.2f}×** (range "
+              f"Through UP ÷ direct: geometric mean **{gmean(over):.2f}×** (range "
               f"{min(over):.2f}×–{max(over):.2f}×); added seconds: median "
               f"{statistics.median([v - d for _, d, v in up]):.3f} s.", "",
               "| task | direct s | through UP s | ratio |", "|---|---|---|---|"]

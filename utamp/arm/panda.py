@@ -33,13 +33,13 @@ TARGET_LINK = "panda_grasptarget"
 
 @dataclass(frozen=True)
 class IKResult:
-    """A configuration for a hand pose, and whether it reproduces the pose."""
+    """A configuration for a hand pose (always within the joint limits), and whether it
+    reproduces the pose."""
 
     q: np.ndarray                   # 7 joint angles
     reached: bool
     position_error: float           # metres
     angle_error: float              # radians
-    within_limits: bool
     reason: str                     # "" when reached, else why not
 
 
@@ -78,21 +78,20 @@ class Panda:
                                  _quat_xyzw(self.base.rotation), useFixedBase=True,
                                  physicsClientId=self.client)
         self.joints: list[int] = []
+        self.movable: list[int] = []        # every joint pybullet's IK solves for
         lower, upper = [], []
         self.target = -1
         for j in range(pb.getNumJoints(self.robot, physicsClientId=self.client)):
             info = pb.getJointInfo(self.robot, j, physicsClientId=self.client)
             if info[12].decode() == TARGET_LINK:
                 self.target = j
+            if info[2] != pb.JOINT_FIXED:
+                self.movable.append(j)
             if info[2] == pb.JOINT_REVOLUTE and len(self.joints) < ARM_JOINTS:
                 self.joints.append(j)
                 lower.append(info[8])
                 upper.append(info[9])
         self.lower, self.upper = np.array(lower), np.array(upper)
-        self.movable = [j for j in range(pb.getNumJoints(self.robot,
-                                                         physicsClientId=self.client))
-                        if pb.getJointInfo(self.robot, j, physicsClientId=self.client)[2]
-                        != pb.JOINT_FIXED]
 
     def close(self) -> None:
         self.pb.disconnect(self.client)
@@ -171,15 +170,12 @@ class Panda:
                     jointRanges=ranges, restPoses=list(q) + tail,
                     maxNumIterations=200, residualThreshold=1e-7,
                     physicsClientId=self.client)
-                q = np.array(sol[:ARM_JOINTS])
-                inside = bool(np.all(q >= self.lower - 1e-6) and
-                              np.all(q <= self.upper + 1e-6))
-                q = self._refine(np.clip(q, self.lower, self.upper), goal)
-                got = self.target_pose(q) @ HAND_TO_TARGET.inverse()
+                q = self._refine(np.clip(sol[:ARM_JOINTS], self.lower, self.upper), goal)
+                got = self.hand_pose(q)
                 pe = float(np.linalg.norm(got.position - hand.position))
                 ae = angle_between(got.rotation, hand.rotation)
                 ok = pe <= POSITION_TOL and ae <= ANGLE_TOL
-                res = IKResult(q, ok, pe, ae, inside, "" if ok else
+                res = IKResult(q, ok, pe, ae, "" if ok else
                                f"{pe * 100:.1f} cm, {np.rad2deg(ae):.1f} deg from the pose")
                 if ok:
                     return res
@@ -191,6 +187,5 @@ class Panda:
         reach = float(np.linalg.norm(goal.position - shoulder.position))
         if reach > REACH:
             return IKResult(best.q, False, best.position_error, best.angle_error,
-                            best.within_limits, f"not reachable, {reach - REACH:.2f} m "
-                            "beyond the arm's reach")
+                            f"not reachable, {reach - REACH:.2f} m beyond the arm's reach")
         return best

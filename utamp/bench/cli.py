@@ -19,12 +19,9 @@ class BenchUsage(PlanningError):
 
 
 def _utamp_version() -> str:
-    from importlib import metadata
-    try:
-        return metadata.version("utamp")
-    except metadata.PackageNotFoundError:
-        from .. import __version__
-        return __version__
+    from .. import __version__
+    from .contenders import package_version
+    return package_version("utamp") or __version__
 
 
 def _need_dask() -> None:

@@ -11,7 +11,7 @@ from pathlib import Path
 FINISHED = ("solved", "unsolvable")
 
 
-def _gmean(xs: list[float]) -> float | None:
+def gmean(xs: list[float]) -> float | None:
     xs = [x for x in xs if x and x > 0]
     return math.exp(sum(math.log(x) for x in xs) / len(xs)) if xs else None
 
@@ -42,8 +42,7 @@ def summarise(rows: list[dict]) -> tuple[list[str], list[str], dict]:
                           wall_s=statistics.median(walls) if walls else None,
                           cpu_s=statistics.median(cpus) if cpus else None,
                           expanded=int(statistics.median(exps)) if exps else None,
-                          plan_length=min(lengths) if lengths else None,
-                          val=all(r["val"] is not False for r in runs))
+                          plan_length=min(lengths) if lengths else None)
     return tasks, names, cells
 
 
@@ -72,7 +71,7 @@ def ratios(tasks: list[str], names: list[str], cells: dict, ref: str) -> dict[st
             if (a and b and a["status"] in FINISHED and a["status"] == b["status"]
                     and a["wall_s"] and b["wall_s"]):
                 pairs.append((a["wall_s"], b["wall_s"]))
-        out[n] = dict(gmean=_gmean([x / y for x, y in pairs]), tasks=len(pairs),
+        out[n] = dict(gmean=gmean([x / y for x, y in pairs]), tasks=len(pairs),
                       ref_faster=sum(y < x for x, y in pairs))
     return out
 

@@ -43,7 +43,8 @@ class Store:
             raise StoreError("no such store", self.path)
         try:
             self.db = sqlite3.connect(self.path, timeout=30)
-            self.db.executescript(_CREATE) if writing else None
+            if writing:
+                self.db.executescript(_CREATE)
             meta = dict(self.db.execute("select key, value from meta").fetchall())
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"not a utamp results store ({exc})", self.path) from None
