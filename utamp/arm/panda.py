@@ -14,11 +14,14 @@ towards ``facing`` (the centre of the scene's objects).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from ..geometry.pose import Pose
 from ..geometry.rotations import rotation_from_rpy
+from . import kernels as K
+from .chain import read_chain
 
 PAD_DEPTH = 0.02
 HAND_TO_TARGET = Pose(np.array([0.0, 0.0, PAD_DEPTH]), np.eye(3))
@@ -26,9 +29,13 @@ POSITION_TOL = 1e-3                 # a pose counts as reached within 1 mm ...
 ANGLE_TOL = np.deg2rad(1.0)         # ... and 1 degree
 REST = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])   # Franka's "ready" pose
 ARM_JOINTS = 7
-SHOULDER_HEIGHT = 0.333        # joint 2 above the base (Franka's datasheet)
-REACH = 0.855 + 0.107          # shoulder to flange at full stretch, plus flange to pads
 TARGET_LINK = "panda_grasptarget"
+BASE_LINK = "panda_link0"
+URDF = "franka_panda/panda.urdf"
+FINGER_TRAVEL = 0.04           # each finger: the gripper opens to 8 cm
+ITERATIONS = 100               # damped least-squares iterations per seed
+SOLVE_TOL = 1e-6               # the solver stops within 1 micrometre and 1 microradian
+LIMIT_EPS = 1e-3               # radians: a joint this close to a limit is at it
 
 
 @dataclass(frozen=True)
@@ -58,50 +65,79 @@ def angle_between(Ra: np.ndarray, Rb: np.ndarray) -> float:
     return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
+def base_rotation(base: np.ndarray, facing: np.ndarray | None) -> np.ndarray:
+    """The base's rotation: upright, its +x turned towards ``facing`` (in the plane)."""
+    yaw = 0.0
+    if facing is not None:
+        d = np.asarray(facing, float)[:2] - np.asarray(base, float)[:2]
+        if np.hypot(*d) > 1e-9:
+            yaw = float(np.arctan2(d[1], d[0]))
+    return rotation_from_rpy(0.0, 0.0, yaw)
+
+
 class Panda:
-    """One Panda in its own pybullet client (``DIRECT``: no window)."""
+    """One Panda: its kinematic chain (numba, utamp.arm.kernels) and, for the collision
+    shapes, a pybullet client of its own (``DIRECT``: no window)."""
 
     def __init__(self, base: np.ndarray, facing: np.ndarray | None = None) -> None:
         import pybullet as pb
         import pybullet_data
         self.pb = pb
+        self.urdf = Path(pybullet_data.getDataPath()) / URDF
+        self.chain = read_chain(self.urdf, BASE_LINK, TARGET_LINK)
+        self.lower, self.upper = self.chain.lower, self.chain.upper
         self.client = pb.connect(pb.DIRECT)
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
         base = np.asarray(base, float)
-        yaw = 0.0
-        if facing is not None:
-            d = np.asarray(facing, float)[:2] - base[:2]
-            if np.hypot(*d) > 1e-9:
-                yaw = float(np.arctan2(d[1], d[0]))
-        self.base = Pose(base, rotation_from_rpy(0.0, 0.0, yaw))
-        self.robot = pb.loadURDF("franka_panda/panda.urdf", base.tolist(),
-                                 _quat_xyzw(self.base.rotation), useFixedBase=True,
-                                 physicsClientId=self.client)
+        self.base = Pose(base, base_rotation(base, facing))
+        self.robot = pb.loadURDF(URDF, base.tolist(), _quat_xyzw(self.base.rotation),
+                                 useFixedBase=True, physicsClientId=self.client)
+        self.links: dict[str, int] = {}
         self.joints: list[int] = []
-        self.movable: list[int] = []        # every joint pybullet's IK solves for
-        lower, upper = [], []
-        self.target = -1
+        self.fingers: list[int] = []
         for j in range(pb.getNumJoints(self.robot, physicsClientId=self.client)):
             info = pb.getJointInfo(self.robot, j, physicsClientId=self.client)
-            if info[12].decode() == TARGET_LINK:
-                self.target = j
-            if info[2] != pb.JOINT_FIXED:
-                self.movable.append(j)
-            if info[2] == pb.JOINT_REVOLUTE and len(self.joints) < ARM_JOINTS:
+            self.links[info[12].decode()] = j
+            if info[1].decode() in self.chain.names:
                 self.joints.append(j)
-                lower.append(info[8])
-                upper.append(info[9])
-        self.lower, self.upper = np.array(lower), np.array(upper)
+            elif info[2] == pb.JOINT_PRISMATIC:
+                self.fingers.append(j)
+        self.target = self.links[TARGET_LINK]
+        self._frames = np.empty((ARM_JOINTS, 4, 4))
+        # the reach: from the shoulder (joint 2, on joint 1's axis) along every link to
+        # the grasp target, an upper bound on how far the target can be from it
+        tool = K.forward(*self._arrays(), np.zeros(ARM_JOINTS), self._frames)
+        pts = [self._frames[i, :3, 3] for i in range(1, ARM_JOINTS)] + [tool[:3, 3]]
+        self.shoulder = self._frames[1, :3, 3].copy()
+        self.reach = float(np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1).sum())
 
     def close(self) -> None:
         self.pb.disconnect(self.client)
 
-    def set_q(self, q: np.ndarray) -> None:
-        for j, v in zip(self.joints, q, strict=True):
-            self.pb.resetJointState(self.robot, j, float(v), physicsClientId=self.client)
+    def move_base(self, position: np.ndarray) -> None:
+        """Put the base at ``position`` (a rail moves it), its rotation kept."""
+        self.base = Pose(np.asarray(position, float), self.base.rotation)
+        self.pb.resetBasePositionAndOrientation(self.robot, self.base.position.tolist(),
+                                                _quat_xyzw(self.base.rotation),
+                                                physicsClientId=self.client)
+
+    def set_q(self, q: np.ndarray, opening: float | None = None) -> None:
+        """pybullet's copy of the arm at ``q`` (fingers ``opening`` apart, if given)."""
+        idx = list(self.joints)
+        vals = [[float(v)] for v in q]
+        if opening is not None:
+            half = float(np.clip(opening / 2.0, 0.0, FINGER_TRAVEL))
+            idx += self.fingers
+            vals += [[half]] * len(self.fingers)
+        self.pb.resetJointStatesMultiDof(self.robot, idx, vals, physicsClientId=self.client)
 
     def target_pose(self, q: np.ndarray) -> Pose:
-        """Forward kinematics: where the grasp target is at configuration ``q``."""
+        """Forward kinematics: where the grasp target is at ``q`` (world frame)."""
+        T = K.forward(*self._arrays(), np.asarray(q, float), self._frames)
+        return self.base @ Pose(T[:3, 3], T[:3, :3])
+
+    def pybullet_target_pose(self, q: np.ndarray) -> Pose:
+        """The same from pybullet's own forward kinematics (an independent check)."""
         self.set_q(q)
         st = self.pb.getLinkState(self.robot, self.target, computeForwardKinematics=True,
                                   physicsClientId=self.client)
@@ -111,81 +147,57 @@ class Panda:
         """Forward kinematics in utamp's hand frame."""
         return self.target_pose(q) @ HAND_TO_TARGET.inverse()
 
-    def _error(self, q: np.ndarray, goal: Pose) -> np.ndarray:
-        """Position and rotation-vector error (world frame) of the target at ``q``."""
-        from scipy.spatial.transform import Rotation
-        got = self.target_pose(q)
-        return np.concatenate([goal.position - got.position,
-                               Rotation.from_matrix(goal.rotation @ got.rotation.T)
-                               .as_rotvec()])
+    def _arrays(self):
+        c = self.chain
+        return c.origins, c.axes, c.tip
 
-    def _refine(self, q: np.ndarray, goal: Pose, steps: int = 25) -> np.ndarray:
-        """Damped least-squares steps on a finite-difference Jacobian, inside the joint
-        limits, each kept only if it lowers the error: pybullet's own solver stops a few
-        millimetres short near the limits."""
-        e = self._error(q, goal)
-        for _ in range(steps):
-            if np.linalg.norm(e[:3]) < 1e-5 and np.linalg.norm(e[3:]) < 1e-5:
-                break
-            J = np.empty((6, ARM_JOINTS))
-            h = 1e-6
-            for i in range(ARM_JOINTS):
-                dq = np.zeros(ARM_JOINTS)
-                dq[i] = h
-                J[:, i] = (e - self._error(q + dq, goal)) / h
-            step = J.T @ np.linalg.solve(J @ J.T + 1e-6 * np.eye(6), e)
-            norm = np.linalg.norm(step)
-            if norm > 0.2:
-                step *= 0.2 / norm
-            q2 = np.clip(q + step, self.lower, self.upper)
-            e2 = self._error(q2, goal)
-            if np.linalg.norm(e2) >= np.linalg.norm(e):
-                break
-            q, e = q2, e2
-        return q
+    def local_goal(self, hand: Pose) -> np.ndarray:
+        """The grasp target's 4x4 goal in the base frame for utamp's hand at ``hand``."""
+        return (self.base.inverse() @ hand @ HAND_TO_TARGET).matrix()
+
+    def shoulder_distance(self, hand: Pose) -> float:
+        """From the shoulder (joint 2) to where the grasp target must go."""
+        return float(np.linalg.norm((hand @ HAND_TO_TARGET).position
+                                    - self.base.apply(self.shoulder)))
 
     def ik(self, hand: Pose, seed: np.ndarray | None = None, restarts: int = 12) -> IKResult:
         """A configuration putting utamp's hand at ``hand`` (world frame), within the joint
-        limits, checked by forward kinematics to 1 mm and 1 degree. pybullet's damped
-        least squares, started from ``seed`` (continuity along a trajectory), then from
-        the rest pose and random configurations if that fails."""
-        goal = hand @ HAND_TO_TARGET
+        limits, reproducing it to 1 mm and 1 degree. Damped least squares from ``seed``
+        (continuity along a trajectory), then from the ready pose, then from ``restarts``
+        random configurations (seeded: the same answer every time)."""
         rng = np.random.default_rng(0)
         seeds = [REST if seed is None else np.asarray(seed, float), REST]
         seeds += [rng.uniform(self.lower, self.upper) for _ in range(restarts)]
-        best: IKResult | None = None
-        n_mov = len(self.movable)
-        tail = [0.0] * (n_mov - ARM_JOINTS)
-        lo = list(self.lower) + tail
-        hi = list(self.upper) + [0.04] * (n_mov - ARM_JOINTS)
-        ranges = [b - a for a, b in zip(lo, hi, strict=True)]
-        for s in seeds:
-            q = np.asarray(s, float)
-            res = None
-            for _ in range(12):      # pybullet's solve, restarted from its own answer
-                self.set_q(q)
-                sol = self.pb.calculateInverseKinematics(
-                    self.robot, self.target, goal.position.tolist(),
-                    _quat_xyzw(goal.rotation), lowerLimits=lo, upperLimits=hi,
-                    jointRanges=ranges, restPoses=list(q) + tail,
-                    maxNumIterations=200, residualThreshold=1e-7,
-                    physicsClientId=self.client)
-                q = self._refine(np.clip(sol[:ARM_JOINTS], self.lower, self.upper), goal)
-                got = self.hand_pose(q)
-                pe = float(np.linalg.norm(got.position - hand.position))
-                ae = angle_between(got.rotation, hand.rotation)
-                ok = pe <= POSITION_TOL and ae <= ANGLE_TOL
-                res = IKResult(q, ok, pe, ae, "" if ok else
-                               f"{pe * 100:.1f} cm, {np.rad2deg(ae):.1f} deg from the pose")
-                if ok:
-                    return res
-            if best is None or (res.position_error, res.angle_error) < (
-                    best.position_error, best.angle_error):
-                best = res
-        assert best is not None
-        shoulder = self.base @ Pose(np.array([0.0, 0.0, SHOULDER_HEIGHT]), np.eye(3))
-        reach = float(np.linalg.norm(goal.position - shoulder.position))
-        if reach > REACH:
-            return IKResult(best.q, False, best.position_error, best.angle_error,
-                            f"not reachable, {reach - REACH:.2f} m beyond the arm's reach")
-        return best
+        c = self.chain
+        q, pe, ae = K.solve_seeds(c.origins, c.axes, c.tip, c.lower, c.upper,
+                                  self.local_goal(hand), np.array(seeds), ITERATIONS,
+                                  SOLVE_TOL, POSITION_TOL, ANGLE_TOL)
+        return self.result(hand, q)
+
+    def result(self, hand: Pose, q: np.ndarray) -> IKResult:
+        """``q`` judged against ``hand``, in utamp's hand frame, with the reason when it is
+        not reached."""
+        got = self.hand_pose(q)
+        pe = float(np.linalg.norm(got.position - hand.position))
+        ae = angle_between(got.rotation, hand.rotation)
+        if pe <= POSITION_TOL and ae <= ANGLE_TOL:
+            return IKResult(q, True, pe, ae, "")
+        beyond = self.shoulder_distance(hand) - self.reach
+        if beyond > 0:
+            why = f"not reachable, {fmt_length(beyond)} beyond the arm's reach"
+        else:
+            why = f"not reachable, {fmt_length(pe)} and {np.rad2deg(ae):.0f} deg short"
+            held = [self.chain.names[i] for i in range(ARM_JOINTS)
+                    if q[i] <= self.lower[i] + LIMIT_EPS or q[i] >= self.upper[i] - LIMIT_EPS]
+            if held:
+                why += f" with {', '.join(held)} at its limit"
+        return IKResult(q, False, pe, ae, why)
+
+
+def fmt_length(metres: float) -> str:
+    """1.2 cm, 4 mm or 1.35 m: the unit a reader takes in at a glance."""
+    if metres >= 1.0:
+        return f"{metres:.2f} m"
+    if metres >= 0.01:
+        return f"{metres * 100:.0f} cm"
+    return f"{metres * 1000:.0f} mm"

@@ -1,0 +1,220 @@
+"""Forward and inverse kinematics of a serial chain (utamp.arm.chain) in numba.
+
+Inverse kinematics is damped least squares on the geometric Jacobian, inside the joint
+limits: a joint at a limit that the step would push further is held there and the step
+solved again without it. Along a trajectory every sample starts from the previous
+sample's answer, so the arm moves continuously and a sample costs a few iterations; a
+pybullet call per iteration cost 3.4 ms a sample, against microseconds here.
+
+All functions take the chain's arrays (origins, axes, tip, lower, upper) and work in the
+arm base's frame. Everything here is allocation-light and per-state Python-free.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+DAMPING = 1e-6          # lambda^2 of the damped least squares
+MAX_STEP = 0.3          # radians: the largest joint step of one iteration (2-norm)
+ROT_SCALE = 0.1         # metres per radian when position and rotation errors are summed
+
+
+@njit(cache=True)
+def _rotation(axis, angle):
+    x, y, z = axis[0], axis[1], axis[2]
+    c, s = np.cos(angle), np.sin(angle)
+    t = 1.0 - c
+    R = np.empty((3, 3))
+    R[0, 0] = t * x * x + c
+    R[0, 1] = t * x * y - s * z
+    R[0, 2] = t * x * z + s * y
+    R[1, 0] = t * x * y + s * z
+    R[1, 1] = t * y * y + c
+    R[1, 2] = t * y * z - s * x
+    R[2, 0] = t * x * z - s * y
+    R[2, 1] = t * y * z + s * x
+    R[2, 2] = t * z * z + c
+    return R
+
+
+@njit(cache=True)
+def forward(origins, axes, tip, q, frames):
+    """The tool's transform at ``q``; ``frames[i]`` gets joint i's frame (after its
+    rotation), all in the base frame."""
+    T = np.eye(4)
+    M = np.eye(4)
+    for i in range(q.shape[0]):
+        T = T @ origins[i]
+        M[:3, :3] = _rotation(axes[i], q[i])
+        T = T @ M
+        frames[i] = T
+    return T @ tip
+
+
+@njit(cache=True)
+def rotation_log(R):
+    """The rotation vector of ``R`` (axis times angle), stable near 0 and pi."""
+    c = (R[0, 0] + R[1, 1] + R[2, 2] - 1.0) / 2.0
+    c = min(1.0, max(-1.0, c))
+    angle = np.arccos(c)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if angle < 1e-7:
+        return w / 2.0
+    if angle < np.pi - 1e-4:
+        return w * (angle / (2.0 * np.sin(angle)))
+    # near pi: the axis from the diagonal of (R + I) / 2, its sign from the skew part
+    d = np.array([R[0, 0], R[1, 1], R[2, 2]])
+    k = int(np.argmax(d))
+    axis = np.empty(3)
+    axis[k] = np.sqrt(max(0.0, (d[k] + 1.0) / 2.0))
+    for j in range(3):
+        if j != k:
+            axis[j] = (R[k, j] + R[j, k]) / (4.0 * axis[k])
+    axis /= np.linalg.norm(axis)
+    if axis @ w < 0.0:
+        axis = -axis
+    return axis * angle
+
+
+@njit(cache=True)
+def _relative(goal, T):
+    """goal's rotation times T's transposed, by hand: both are slices of 4x4 arrays."""
+    R = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            R[i, j] = goal[i, 0] * T[j, 0] + goal[i, 1] * T[j, 1] + goal[i, 2] * T[j, 2]
+    return R
+
+
+@njit(cache=True)
+def _error(goal, T, e):
+    e[0] = goal[0, 3] - T[0, 3]
+    e[1] = goal[1, 3] - T[1, 3]
+    e[2] = goal[2, 3] - T[2, 3]
+    r = rotation_log(_relative(goal, T))
+    e[3], e[4], e[5] = r[0], r[1], r[2]
+    return np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2) + ROT_SCALE * np.sqrt(
+        e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
+
+
+@njit(cache=True)
+def _jacobian(axes, frames, p, J):
+    for i in range(frames.shape[0]):
+        F, u = frames[i], axes[i]
+        a = np.array([F[0, 0] * u[0] + F[0, 1] * u[1] + F[0, 2] * u[2],
+                      F[1, 0] * u[0] + F[1, 1] * u[1] + F[1, 2] * u[2],
+                      F[2, 0] * u[0] + F[2, 1] * u[1] + F[2, 2] * u[2]])
+        o = F[:3, 3]
+        d = p - o
+        J[0, i] = a[1] * d[2] - a[2] * d[1]
+        J[1, i] = a[2] * d[0] - a[0] * d[2]
+        J[2, i] = a[0] * d[1] - a[1] * d[0]
+        J[3, i], J[4, i], J[5, i] = a[0], a[1], a[2]
+
+
+@njit(cache=True)
+def solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol):
+    """Damped least squares from ``q0`` towards the tool pose ``goal`` (4x4): the
+    configuration (within the limits), its position error (m) and angle error (rad)."""
+    n = q0.shape[0]
+    q = np.minimum(np.maximum(q0.copy(), lower), upper)
+    frames = np.empty((n, 4, 4))
+    e = np.empty(6)
+    e2 = np.empty(6)
+    J = np.empty((6, n))
+    T = forward(origins, axes, tip, q, frames)
+    err = _error(goal, T, e)
+    for _ in range(iterations):
+        if np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2) < tol and \
+                np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2) < tol:
+            break
+        _jacobian(axes, frames, T[:3, 3], J)
+        dq = np.zeros(n)
+        for _pass in range(3):        # hold joints the step pushes past a limit
+            A = J @ J.T
+            for k in range(6):
+                A[k, k] += DAMPING
+            dq = J.T @ np.linalg.solve(A, e)
+            again = False
+            for i in range(n):
+                if (q[i] <= lower[i] and dq[i] < 0.0) or (q[i] >= upper[i] and dq[i] > 0.0):
+                    if J[0, i] != 0.0 or J[3, i] != 0.0 or J[4, i] != 0.0 or J[5, i] != 0.0:
+                        J[:, i] = 0.0
+                        again = True
+            if not again:
+                break
+        norm = np.sqrt(dq @ dq)
+        if norm > MAX_STEP:
+            dq *= MAX_STEP / norm
+        accepted = False
+        for _half in range(5):
+            q2 = np.minimum(np.maximum(q + dq, lower), upper)
+            T2 = forward(origins, axes, tip, q2, frames)
+            err2 = _error(goal, T2, e2)
+            if err2 < err:
+                q, T, err = q2, T2, err2
+                e[:] = e2
+                accepted = True
+                break
+            dq *= 0.5
+        if not accepted:
+            forward(origins, axes, tip, q, frames)     # frames of the kept q
+            break
+    pe = np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
+    ae = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
+    return q, pe, ae
+
+
+@njit(cache=True)
+def solve_seeds(origins, axes, tip, lower, upper, goal, seeds, iterations, tol, ptol, atol):
+    """:func:`solve` from each row of ``seeds`` in turn, until one reaches the goal within
+    ``ptol`` and ``atol``: that answer, or the one that came closest."""
+    best_q = seeds[0].copy()
+    best_p, best_a = np.inf, np.inf
+    for s in range(seeds.shape[0]):
+        q, pe, ae = solve(origins, axes, tip, lower, upper, goal, seeds[s], iterations, tol)
+        if pe + ROT_SCALE * ae < best_p + ROT_SCALE * best_a:
+            best_q, best_p, best_a = q, pe, ae
+        if pe <= ptol and ae <= atol:
+            break
+    return best_q, best_p, best_a
+
+
+@njit(cache=True)
+def track(origins, axes, tip, lower, upper, goals, q0, iterations, tol, tool_radius):
+    """Inverse kinematics at every goal in turn, each from the previous answer (``q0``
+    before the first). Returns the configurations, position and angle errors, and for each
+    sample a bound on how far any point of the arm moved since the previous one: the sum
+    over joints of the joint's turn times its distance to the tool plus ``tool_radius``."""
+    K, n = goals.shape[0], q0.shape[0]
+    Q = np.empty((K, n))
+    pe = np.empty(K)
+    ae = np.empty(K)
+    sweep = np.zeros(K)
+    frames = np.empty((n, 4, 4))
+    q = q0.copy()
+    prev = q0.copy()
+    for k in range(K):
+        q, pe[k], ae[k] = solve(origins, axes, tip, lower, upper, goals[k], q, iterations,
+                                tol)
+        Q[k] = q
+        T = forward(origins, axes, tip, q, frames)
+        s = 0.0
+        for i in range(n):
+            d = T[:3, 3] - frames[i, :3, 3]
+            s += abs(q[i] - prev[i]) * (np.sqrt(d @ d) + tool_radius)
+        sweep[k] = s
+        prev = q
+    return Q, pe, ae, sweep
+
+
+@njit(cache=True)
+def tool_poses(origins, axes, tip, Q):
+    """Forward kinematics of every row of ``Q``: the tool transforms (K, 4, 4)."""
+    K, n = Q.shape
+    out = np.empty((K, 4, 4))
+    frames = np.empty((n, 4, 4))
+    for k in range(K):
+        out[k] = forward(origins, axes, tip, Q[k], frames)
+    return out
