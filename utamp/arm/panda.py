@@ -27,7 +27,7 @@ PAD_DEPTH = 0.02
 HAND_TO_TARGET = Pose(np.array([0.0, 0.0, PAD_DEPTH]), np.eye(3))
 POSITION_TOL = 1e-3                 # a pose counts as reached within 1 mm ...
 ANGLE_TOL = np.deg2rad(1.0)         # ... and 1 degree
-REST = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])   # Franka's "ready" pose
+REST = np.pi * np.array([0.0, -0.25, 0.0, -0.75, 0.0, 0.5, 0.25])   # Franka's "ready" pose
 ARM_JOINTS = 7
 TARGET_LINK = "panda_grasptarget"
 BASE_LINK = "panda_link0"
@@ -65,21 +65,13 @@ def angle_between(Ra: np.ndarray, Rb: np.ndarray) -> float:
     return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
-def base_rotation(base: np.ndarray, facing: np.ndarray | None) -> np.ndarray:
-    """The base's rotation: upright, its +x turned towards ``facing`` (in the plane)."""
-    yaw = 0.0
-    if facing is not None:
-        d = np.asarray(facing, float)[:2] - np.asarray(base, float)[:2]
-        if np.hypot(*d) > 1e-9:
-            yaw = float(np.arctan2(d[1], d[0]))
-    return rotation_from_rpy(0.0, 0.0, yaw)
-
-
 class Panda:
     """One Panda: its kinematic chain (numba, utamp.arm.kernels) and, for the collision
     shapes, a pybullet client of its own (``DIRECT``: no window)."""
 
-    def __init__(self, base: np.ndarray, facing: np.ndarray | None = None) -> None:
+    def __init__(self, base: np.ndarray, facing: np.ndarray | None = None,
+                 yaw: float | None = None) -> None:
+        """At ``base``, its +x turned towards ``facing`` or by ``yaw`` radians."""
         import pybullet as pb
         import pybullet_data
         self.pb = pb
@@ -89,7 +81,10 @@ class Panda:
         self.client = pb.connect(pb.DIRECT)
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
         base = np.asarray(base, float)
-        self.base = Pose(base, base_rotation(base, facing))
+        if yaw is None:
+            d = (np.zeros(2) if facing is None else np.asarray(facing, float)[:2] - base[:2])
+            yaw = float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0
+        self.base = Pose(base, rotation_from_rpy(0.0, 0.0, yaw))
         self.robot = pb.loadURDF(URDF, base.tolist(), _quat_xyzw(self.base.rotation),
                                  useFixedBase=True, physicsClientId=self.client)
         self.links: dict[str, int] = {}
@@ -103,6 +98,8 @@ class Panda:
             elif info[2] == pb.JOINT_PRISMATIC:
                 self.fingers.append(j)
         self.target = self.links[TARGET_LINK]
+        self._base_inertia = np.array(pb.getDynamicsInfo(self.robot, -1,
+                                                         physicsClientId=self.client)[3])
         self._frames = np.empty((ARM_JOINTS, 4, 4))
         # the reach: from the shoulder (joint 2, on joint 1's axis) along every link to
         # the grasp target, an upper bound on how far the target can be from it
@@ -115,9 +112,11 @@ class Panda:
         self.pb.disconnect(self.client)
 
     def move_base(self, position: np.ndarray) -> None:
-        """Put the base at ``position`` (a rail moves it), its rotation kept."""
+        """Put the base at ``position`` (a rail moves it), its rotation kept. pybullet
+        places a base by its inertial frame, which the URDF puts 5 cm above the link's."""
         self.base = Pose(np.asarray(position, float), self.base.rotation)
-        self.pb.resetBasePositionAndOrientation(self.robot, self.base.position.tolist(),
+        com = self.base.apply(self._base_inertia)
+        self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(),
                                                 _quat_xyzw(self.base.rotation),
                                                 physicsClientId=self.client)
 

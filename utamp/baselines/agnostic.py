@@ -274,7 +274,7 @@ class _Refiner:
         box = self.boxes[obj]
         pose = self.state.world.poses[obj]
         here = type(box)(box.name, box.size, pose, box.kind)
-        base = base_side_of(here, self.scene.robot_base)
+        base = base_side_of(here, self.scene.robot_base, self.scene.robot.rail)
         ok = [g for g in self.grasps if g[0] != _OPPOSITE[base]]
         return sorted(ok, key=lambda g: (g[0] != base, g))
 

@@ -7,6 +7,9 @@ pose 2ξ1 from the placement parts, the hand's final pose from the kinematic cha
 poses are updated along the plan, so a second move of an object starts where the first
 left it. ``clean`` and ``cook`` move nothing.
 
+Each pick grips in the jaw order nearer the hand's home orientation (``jaw_order``): the
+fingers as the plan names them, or swapped, which a parallel gripper cannot tell apart.
+
 Placing into a space: the paper's ``in``/``in`` placement aligns the object with the space;
 here the object is also lowered onto the space's floor (centred in its footprint), since a
 5 cm block cannot float in the middle of a 10 cm space. The pre-place pose for a space is
@@ -21,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..domains import vocabulary as V
-from ..geometry import Pose, hand_pose_grasping, object_pose_placed, pre_grasp_pose, pre_place_pose
+from ..geometry import Pose, hand_pose_grasping, rotation_from_rpy, object_pose_placed, pre_grasp_pose, pre_place_pose
 from ..scene.model import Scene
 
 
@@ -52,10 +55,17 @@ class TampAction:
                 "placement": list(self.placement) if self.placement else None}
 
 
+# where the Panda's ready pose (utamp.arm.panda.REST) holds utamp's hand, in the base's
+# frame: 31 cm in front of it, 51 cm up, palm down (tests/test_arm.py checks it against
+# the arm's forward kinematics)
+READY_HAND = Pose(np.array([0.30689, 0.0, 0.50528]), np.diag([1.0, -1.0, -1.0]))
+
+
 def home_pose(scene: Scene) -> Pose:
-    """Where the hand starts: 40 cm above the robot base, palm down."""
-    return Pose(scene.robot_base + np.array([0.0, 0.0, 0.4]),
-                np.diag([1.0, -1.0, -1.0]))
+    """Where the hand starts: where the arm's ready pose holds it, the base at the robot
+    base turned to face the scene (``Scene.base_yaw``); with or without an arm, so plans
+    and trajectories do not depend on whether pybullet is installed."""
+    return Pose(scene.robot_base, rotation_from_rpy(0.0, 0.0, scene.base_yaw)) @ READY_HAND
 
 
 SAFE_CLEARANCE = 0.1  # metres above the tallest box top for travelling between places
@@ -63,10 +73,15 @@ SAFE_CLEARANCE = 0.1  # metres above the tallest box top for travelling between 
 
 def motion_waypoints(start: Pose, retreat: Pose | None, pre: Pose, end: Pose,
                      height: float) -> tuple[Pose, ...]:
-    """start -> retreat (the last pre-pose) -> up to ``height`` -> over ``pre`` -> pre ->
-    end. Orientation changes while travelling high; the approach keeps pre's."""
+    """start -> retreat (the last pre-pose) -> up to ``height`` (if below it) -> over
+    ``pre`` -> pre -> end. Orientation changes while travelling high; the approach keeps
+    pre's."""
     first = retreat if retreat is not None else start
-    up1 = Pose(np.array([first.position[0], first.position[1], height]), first.rotation)
+    # from above the travel height (the home pose) the hand travels down and across at
+    # once: straight down first would bring it close over the base, where an arm cannot
+    # hold it palm down (the Panda folds its elbow to the limit)
+    up1 = Pose(np.array([first.position[0], first.position[1],
+                         max(height, float(first.position[2]))]), first.rotation)
     up2 = Pose(np.array([pre.position[0], pre.position[1], height]), pre.rotation)
     pts = [start] + ([retreat] if retreat is not None else []) + [up1, up2, pre, end]
     return tuple(pts)
@@ -78,6 +93,22 @@ def _args(step) -> tuple[str, tuple[str, ...]]:
         w = step.strip("()").split()
         return w[0], tuple(w[1:])
     return step[0], tuple(step[1])
+
+
+def jaw_order(home: Pose, obj: Pose, grasp: tuple[str, str, str], size
+              ) -> tuple[str, str, str]:
+    """The grasp as the hand makes it: ``grasp`` or its mirror (palm, finger2, finger1),
+    whichever holds the hand nearer its home orientation. A parallel gripper is the same
+    turned half round its approach axis, and so are utamp's palm and fingers: both grip
+    alike. The mirror nearer home keeps an arm's wrist on the side it starts on; for a
+    grasp from the front it puts the wrist above the hand, not between the hand and the
+    table (docs/arm.md). A tie keeps ``grasp``."""
+    mirror = (grasp[0], grasp[2], grasp[1])
+
+    def nearness(g) -> float:        # the trace grows as the angle between them shrinks
+        return float(np.trace(home.rotation.T @ hand_pose_grasping(obj, g, size).rotation))
+
+    return mirror if nearness(mirror) > nearness(grasp) + 1e-9 else grasp
 
 
 def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose:
@@ -110,11 +141,12 @@ class TampCursor:
         self.objects = {n for n, b in boxes.items() if b.kind == "object"}
         self.world = {n: b.pose for n, b in boxes.items()}
         self.size = {n: b.size for n, b in boxes.items()}
-        self.hand = home_pose(scene) if hand is None else hand
+        self.home = home_pose(scene)
+        self.hand = self.home if hand is None else hand
         self.retreat, self.held = retreat, held
         height = max(float(b.pose.position[2] + np.abs(b.pose.rotation[2]) @ b.size / 2)
                      for b in boxes.values()) + SAFE_CLEARANCE
-        self.height = max(height, float(self.hand.position[2]))
+        self.height = height
 
     def copy(self) -> TampCursor:
         c = object.__new__(TampCursor)
@@ -133,6 +165,7 @@ class TampCursor:
         r = V.read_step(name, a)
         o1, o2, g, pl = r.obj, r.support, r.grasp, r.placement
         if r.roles.picks:
+            g = jaw_order(self.home, world[o1], g, size[o1])
             end = hand_pose_grasping(world[o1], g, size[o1])
             pre = pre_grasp_pose(world[o1], g, size[o1])
             via = motion_waypoints(hand, retreat, pre, end, self.height)

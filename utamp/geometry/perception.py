@@ -159,7 +159,13 @@ def up_side_of(box: Box, up: np.ndarray, tol_deg: float) -> str:
         "π/2 can be perceived")
 
 
-def base_side_of(box: Box, robot_base: np.ndarray) -> str:
+def base_side_of(box: Box, robot_base: np.ndarray,
+                 rail: tuple[float, float] | None = None) -> str:
+    """The side of ``box`` nearest the robot's base; with a ``rail`` (the base slides
+    along y between its bounds) nearest the place on the rail level with the box."""
+    if rail is not None:
+        robot_base = np.array(robot_base, float)
+        robot_base[1] = float(np.clip(box.pose.position[1], *rail))
     d = [(float(np.linalg.norm(box.pose.apply(centroid(p, box.size)) - robot_base)), i)
          for i, p in enumerate(SIDES)]
     return SIDES[min(d)[1]]
@@ -173,9 +179,12 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
     with ``boxes`` and ``robot_base`` attributes (and optionally ``up``), such as a scene.
     ``exclude`` names boxes perception does not see (the object in the hand).
     """
+    rail = None
     if hasattr(scene, "boxes"):
         boxes = list(scene.boxes)
-        robot_base = scene.robot_base if robot_base is None else robot_base
+        if robot_base is None:
+            robot_base = scene.robot_base
+            rail = getattr(getattr(scene, "robot", None), "rail", None)
         up = getattr(scene, "up", up)
     else:
         boxes = list(scene)
@@ -206,7 +215,7 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
             out.absorbed[inside[0].name] = s.name
         out.facts.add(oc(IN, s.name, inside[0].name if inside else AIR))
         out.facts.add(force(s.name, IN))
-        out.facts.add(base(s.name, base_side_of(s, robot_base)))
+        out.facts.add(base(s.name, base_side_of(s, robot_base, rail)))
     space_centers = np.array([s.pose.position for s in spaces]).reshape(-1, 3)
     for s in spaces:
         for p, o in zip(SIDES, _occupants(s, spaces, space_centers), strict=True):
@@ -215,7 +224,7 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
     centers = np.array([b.pose.position for b in visible]).reshape(-1, 3)
     for b in visible:
         out.facts.add(force(b.name, up_side_of(b, up, tilt_tolerance_deg)))
-        out.facts.add(base(b.name, base_side_of(b, robot_base)))
+        out.facts.add(base(b.name, base_side_of(b, robot_base, rail)))
         for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
             out.facts.add(oc(p, b.name, o))
     _mutual_rest(out.facts)

@@ -22,15 +22,26 @@ def _space(name: str, x: float, y: float, tags: list[str] | None = None) -> str:
             f"position = [{x:.2f}, {y:.2f}, {CELL / 2}]{t}\n")
 
 
-def _block(name: str, x: float, y: float, tags: list[str]) -> str:
-    return (f"[[object]]\nname = \"{name}\"\nsize = [{BLOCK}, {BLOCK}, {BLOCK}]\n"
-            f"position = [{x:.2f}, {y:.2f}, {BLOCK / 2}]\ntags = {tags!r}\n").replace("'", '"')
+def _block(name: str, x: float, y: float, tags: list[str], height: float = BLOCK) -> str:
+    return (f"[[object]]\nname = \"{name}\"\nsize = [{BLOCK}, {BLOCK}, {height}]\n"
+            f"position = [{x:.2f}, {y:.2f}, {height / 2}]\ntags = {tags!r}\n"
+            ).replace("'", '"')
 
 
-def green_blocks() -> str:
+# the paper's tasks laid out for the Panda (docs/arm.md): the base on a rail 60 cm in
+# front of the row the hand reaches into, the blocks 9 cm tall so that the hand and the
+# wrist, holding one from the front at half its height, stay clear of the table
+PANDA_BASE_X = 0.7
+PANDA_BLOCK_HEIGHT = 0.09
+
+
+def green_blocks(panda: bool = False, base_x: float = PANDA_BASE_X,
+                 height: float = PANDA_BLOCK_HEIGHT) -> str:
     """Task 1 (FFRob Problem 32): three green blocks behind four blue ones must go to the
     places behind four cyan ones; blue and cyan blocks end where they started; grasps only
-    from the front with the fingers left and right."""
+    from the front with the fingers left and right. ``panda``: the same task for the
+    Panda on a rail ("green-blocks-panda"): the base at ``base_x``, blocks ``height`` tall,
+    a table under the spaces."""
     # row 1 (x = 0.1): blue, spare, cyan spaces with a hand-room space between any two;
     # row 2 (x = 0.0) behind it: green spaces behind the first three blue, their targets
     # behind the first three cyan, hand room elsewhere; row 0 (x = 0.2): hand room
@@ -56,6 +67,17 @@ goal = ["bgreen1 in sgreeng1", "bgreen2 in sgreeng2", "bgreen3 in sgreeng3",
         "bcyan1 at start", "bcyan2 at start", "bcyan3 at start", "bcyan4 at start",
         "hand empty"]
 """]
+    h = height if panda else BLOCK
+    if panda:
+        parts[0] = (parts[0].replace('name = "green-blocks"', 'name = "green-blocks-panda"')
+                    .replace("robot_base = [1.0, 0.0, 0.05]",
+                             f"robot_base = [{base_x}, 0.0, 0.0]")
+                    .replace("# Object-container.", "# Laid out for the Panda on a rail "
+                             "(docs/arm.md). Object-container.")
+                    .replace("\n[task]", f"\n[robot]\nmodel = \"panda\"\n"
+                             f"rail = [{ys[-1]:.1f}, {ys[0]:.1f}]\n\n[task]"))
+        parts.append(f"[[table]]\nname = \"table\"\nsize = [1.0, {len(ys) * CELL + 0.2:.1f}, "
+                     f"0.05]\nposition = [0.3, 0.0, -0.025]\n")
     where: dict[str, float] = {}
     for c, y in enumerate(ys):
         slot = c // 2 if c % 2 else None
@@ -68,10 +90,10 @@ goal = ["bgreen1 in sgreeng1", "bgreen2 in sgreeng2", "bgreen3 in sgreeng3",
             if n:
                 where[n] = y
     for k in range(1, 5):
-        parts.append(_block(f"bblue{k}", 0.1, where[f"sblue{k}"], ["blue", "block"]))
-        parts.append(_block(f"bcyan{k}", 0.1, where[f"scyan{k}"], ["cyan", "block"]))
+        parts.append(_block(f"bblue{k}", 0.1, where[f"sblue{k}"], ["blue", "block"], h))
+        parts.append(_block(f"bcyan{k}", 0.1, where[f"scyan{k}"], ["cyan", "block"], h))
     for k in range(1, 4):
-        parts.append(_block(f"bgreen{k}", 0.0, where[f"sgreen{k}"], ["green", "block"]))
+        parts.append(_block(f"bgreen{k}", 0.0, where[f"sgreen{k}"], ["green", "block"], h))
     return "\n".join(parts)
 
 
@@ -138,7 +160,8 @@ position = [0.3, 0.0, -0.025]
     return "\n".join(parts)
 
 
-LAYOUTS = {"green-blocks": green_blocks, "dinner-for-two": dinner_for_two}
+LAYOUTS = {"green-blocks": green_blocks, "dinner-for-two": dinner_for_two,
+           "green-blocks-panda": lambda: green_blocks(panda=True)}
 
 
 def write_all(directory: Path | None = None) -> list[Path]:

@@ -17,7 +17,7 @@ from ..errors import PlanningError
 from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
 from ..geometry.collision import boxes_overlap
 from ..geometry.parts import PARTS
-from .model import Goal, Item, Scene, Task
+from .model import ARM_MODELS, Goal, Item, Robot, Scene, Task
 
 KINDS = {"table": "table", "object": "object", "support": "support", "space": "space"}
 MODES = ("support", "container", "hybrid")
@@ -167,7 +167,7 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SceneError(path, "", f"TOML syntax: {exc}") from None
-    _check_keys(path, "", data, {"scene", "task", *KINDS}, {"scene", "task"})
+    _check_keys(path, "", data, {"scene", "task", "robot", *KINDS}, {"scene", "task"})
     sc = _table(path, "scene", data["scene"])
     _check_keys(path, "scene", sc, {"name", "description", "robot_base", "up",
                                     "tabletop_prefix", "free_tabletop_parts",
@@ -226,8 +226,9 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
     if not isinstance(description, str):
         raise SceneError(path, "scene.description", f"expected a string, got "
                                                     f"{_short(description)}")
+    robot = _robot(path, data.get("robot", {}))
     try:
-        return Scene(name=name, path=path,
+        return Scene(name=name, path=path, robot=robot,
                      robot_base=_vec(path, "scene.robot_base", sc["robot_base"]),
                      items=tuple(items), task=task, description=description,
                      up=_vec(path, "scene.up", sc.get("up", [0, 0, 1])),
@@ -235,6 +236,29 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
                      tabletop_margin=float(margin))
     except GeometryError as exc:
         raise SceneError(path, "scene", str(exc)) from None
+
+
+def _robot(path: str, t) -> Robot:
+    """The ``[robot]`` table: which arm, and whether its base rides a rail."""
+    t = _table(path, "robot", t)
+    _check_keys(path, "robot", t, {"model", "rail"}, set())
+    model = t.get("model", "panda")
+    if model not in ARM_MODELS:
+        raise SceneError(path, "robot.model", f"expected one of {', '.join(ARM_MODELS)}, "
+                                              f"got {_short(model)}")
+    rail = None
+    if "rail" in t:
+        r = t["rail"]
+        if not isinstance(r, list) or len(r) != 2 or any(
+                isinstance(v, bool) or not isinstance(v, (int, float)) for v in r):
+            raise SceneError(path, "robot.rail", f"expected [low, high] in metres along y, "
+                                                 f"got {_short(r)}")
+        lo, hi = float(r[0]), float(r[1])
+        if not (np.isfinite(lo) and np.isfinite(hi)) or lo > hi or hi - lo > LIMIT_M:
+            raise SceneError(path, "robot.rail", f"expected low <= high, finite, got "
+                                                 f"{_short(r)}")
+        rail = (lo, hi)
+    return Robot(model, rail)
 
 
 def _aabbs(items: list[Item]) -> tuple[np.ndarray, np.ndarray]:

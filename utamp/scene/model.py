@@ -83,6 +83,19 @@ class Task:
     goal: tuple[Goal, ...]
 
 
+ARM_MODELS = ("panda", "none")
+
+
+@dataclass(frozen=True)
+class Robot:
+    """The arm under the hand (utamp.arm, docs/arm.md): ``model`` "panda" (the default) or
+    "none" (the floating hand alone); ``rail``: the base slides along the world's y
+    between these bounds, level with the hand, instead of standing still."""
+
+    model: str = "panda"
+    rail: tuple[float, float] | None = None
+
+
 @dataclass(frozen=True)
 class Scene:
     name: str
@@ -99,6 +112,20 @@ class Scene:
     tabletop_margin: float = 0.0
     # tabletop parts kept by name when the scene changes (those the goal mentions)
     pinned_parts: tuple[Box, ...] = ()
+    robot: Robot = field(default_factory=Robot)
+
+    @cached_property
+    def base_yaw(self) -> float:
+        """Which way the robot's base faces (radians about z): towards the centre of the
+        objects (of every box if there are none); on a rail, straight across it."""
+        pts = [i.pose.position for i in self.items if i.kind == "object"] or \
+            [i.pose.position for i in self.items]
+        if not pts:
+            return 0.0
+        d = np.mean(pts, axis=0)[:2] - self.robot_base[:2]
+        if self.robot.rail is not None:
+            d[1] = 0.0
+        return float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0
 
     def of_kind(self, kind: str) -> list[Item]:
         return [i for i in self.items if i.kind == kind]

@@ -31,7 +31,10 @@ def solids_of(scene: Scene) -> list[tuple[Box, str]]:
     out = [(i.box(), i.kind) for i in scene.items if i.kind != "space"]
     for s in scene.of_kind("space"):
         if "solid" in s.tags:
-            out += [(b, "wall") for b in container_walls(s, scene.robot_base)]
+            base = np.array(scene.robot_base, float)
+            if scene.robot.rail is not None:      # the place on the rail level with it
+                base[1] = float(np.clip(s.pose.position[1], *scene.robot.rail))
+            out += [(b, "wall") for b in container_walls(s, base)]
     return out
 
 
@@ -43,7 +46,7 @@ class Checks:
     :data:`utamp.domains.vocabulary.PRIMITIVE_CHECKS` to them.
     """
 
-    def __init__(self, scene: Scene, resolution: float, record: bool):
+    def __init__(self, scene: Scene, resolution: float, record: bool, arm: bool = True):
         self.scene = scene
         self.spaces = [i.box() for i in scene.items if i.kind == "space"]
         self.world = World(solids_of(scene), self.spaces)
@@ -60,6 +63,9 @@ class Checks:
         self.plan_no = 0
         self.plan: list[Step] = []
         self.steps: list[str] = []          # the plan in paper notation, for messages
+        self.arm, self.arm_skipped = _arm_for(scene, solids_of(scene)) if arm else \
+            (None, "not asked for")
+        self.joint_paths: list[tuple[int, int, object]] = []   # (plan, action, JointPath)
 
     def start_plan(self, number: int, plan: list[Step]) -> None:
         """Messages from now on name steps of ``plan`` (number ``number``)."""
@@ -101,17 +107,36 @@ class Checks:
             offsets.append((self.held[1], size, self.held[0]))
         reach = max(float(np.abs(o.position).sum() + np.linalg.norm(s) / 2)
                     for o, s, _ in offsets)
+        sizes = np.stack([s for _, s, _ in offsets])
+        if self.arm is not None:      # the motion as the arm makes it (utamp.arm.follow)
+            return self._arm_move(i, a, hand, offsets, sizes, reach, grasp, size)
         d = densify(traj, reach, self.resolution)
-        # part poses at every sample: (K, P, ...)
+        P, R, hit = self._hand_hit(d, offsets, sizes)
+        n = hit.sample + 1 if hit else len(d.times)
+        self._count(i, d, P, R, n, len(offsets), grasp)
+        if hit:
+            return self.fail(i, a, "collision", [offsets[hit.part][2], hit.other],
+                             float(d.times[hit.sample]), self._hit_text(hit, offsets)), hand
+        return None, d.pose(len(d.times) - 1)
+
+    def _hand_hit(self, d, offsets, sizes):
+        """Every moving part's pose at every sample of ``d`` (K, parts, ...) and the
+        first collision of one of them."""
         off_r = np.stack([o.rotation for o, _, _ in offsets])
         off_p = np.stack([o.position for o, _, _ in offsets])
         R = d.rotations[:, None] @ off_r[None]
         P = d.positions[:, None, :] + (d.rotations[:, None] @ off_p[None, :, :, None])[..., 0]
-        sizes = np.stack([s for _, s, _ in offsets])
-        hit = w.first_hit(P, R, sizes)
-        n = hit.sample + 1 if hit else len(d.times)
+        hit = self.world.first_hit(P, R, sizes) if len(d.times) else None
+        return P, R, hit
+
+    def _hit_text(self, hit, offsets) -> str:
+        who = offsets[hit.part][2]
+        return (f"{'the held ' if self.held and who == self.held[0] else 'the '}"
+                f"{who} enters {hit.other} by {hit.depth * 1000:.1f} mm")
+
+    def _count(self, i, d, P, R, n, parts, grasp) -> None:
         self.samples += n
-        self.checks["collision"] += n * len(offsets)
+        self.checks["collision"] += n * parts
         if self.record:
             for k in range(n):
                 held = None
@@ -119,12 +144,65 @@ class Checks:
                     held = (self.held[0], Pose(P[k, -1], R[k, -1]))
                 self.frames.append(Frame(self.plan_no, i, d.pose(k), grasp, held,
                                          self.snapshot))
-        if hit:
-            who = offsets[hit.part][2]
-            return self.fail(i, a, "collision", [who, hit.other], float(d.times[hit.sample]),
-                             f"{'the held ' if self.held and who == self.held[0] else 'the '}"
-                             f"{who} enters {hit.other} by {hit.depth * 1000:.1f} mm"), hand
+
+    def _arm_move(self, i, a, hand, offsets, sizes, reach, grasp, size):
+        """A motion made by the arm: its fixed poses checked, then the first route whose
+        hand, held object and links collide with nothing (utamp.arm.follow.plan_motion),
+        checked like the floating hand's along the path the arm makes."""
+        from ..arm.follow import ArmFailure
+        f = self._arm_poses(i, a)
+        if f is not None:
+            return f, hand
+        opening = None if grasp is None else float(np.asarray(size)[axis(grasp[1])])
+
+        def clash(m):
+            _, _, hit = self._hand_hit(m.trajectory, offsets, sizes)
+            n = hit.sample + 1 if hit else len(m.trajectory.times)
+            link = self.arm.check_links(m, opening, n)
+            if link is not None:
+                return link
+            if hit:
+                return ArmFailure("collision", hit.sample, self._hit_text(hit, offsets),
+                                  (offsets[hit.part][2], hit.other))
+            return None
+
+        moved = self.arm.plan_motion(a.via, reach, self.resolution, clash)
+        d = moved.trajectory
+        P, R, _ = self._hand_hit(d, offsets, sizes)
+        self.joint_paths.append((self.plan_no, i, moved.path))
+        f = moved.failure
+        n = len(d.times) if f is None else (f.sample or 0) + 1
+        self._count(i, d, P, R, n, len(offsets), grasp)
+        self.checks["arm"] += n
+        if f is not None:
+            more = f" (a detour in joint space failed too: {moved.others})" \
+                if moved.others else ""
+            return self.fail(i, a, f.check, f.objects or [a.obj],
+                             float(d.times[n - 1]) if len(d.times) else None,
+                             f.detail + more), hand
+        self.arm.commit(moved)
         return None, d.pose(len(d.times) - 1)
+
+    def _arm_poses(self, i: int, a) -> Failure | None:
+        """The arm's checks before a motion: the gripper opens wide enough, and the
+        motion's fixed poses (pre-grasp and grasp, or pre-place and place) are within
+        its reach at all."""
+        arm, w = self.arm, self.world
+        arm.sync(w.poses, {m: bool(w.active[w.index[m]]) for m in w.names})
+        moving = a.kind == "moveF"
+        if moving and a.grasp is not None and a.obj in w.index:
+            g = arm.gripper(float(w.size[w.index[a.obj]][axis(a.grasp[1])]), a.obj)
+            if g is not None:
+                return self.fail(i, a, g.check, g.objects, None, g.detail)
+        labels = ("pre-grasp", "grasp") if moving else ("pre-place", "place")
+        for label, pose in zip(labels, (a.pre, a.hand_end), strict=True):
+            if pose is None:
+                continue
+            self.checks["reach"] += 1
+            f = arm.check_pose(label, pose)
+            if f is not None:
+                return self.fail(i, a, f.check, [a.obj], None, f.detail)
+        return None
 
     def grasp(self, i: int, a, traj, hand: Pose) -> tuple[Failure | None, Pose]:
         return self._grasp(i, a, hand), hand
@@ -224,6 +302,18 @@ class Checks:
             if f.pred not in V.PERCEIVED:
                 self.facts.add(str(f))
         return None, hand
+
+
+def _arm_for(scene: Scene, solids) -> tuple[object | None, str | None]:
+    """The scene's arm, or None and why its checks are skipped."""
+    if scene.robot.model == "none":
+        return None, "the scene has no arm ([robot] model = \"none\")"
+    from ..arm import available
+    why = available()
+    if why is not None:
+        return None, f"pybullet is not installed: {why}"
+    from ..arm.follow import Arm
+    return Arm(scene, solids), None
 
 
 # each hand part's contact face, as (part index, axis, sign) in the part's frame

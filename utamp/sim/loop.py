@@ -55,6 +55,12 @@ class ClosedLoop:
                                    "the start"), [], [solution]
         sol, done = solution, []
         hand = sol.actions[0].hand_start if sol.actions else home_pose(self.scene)
+        if st.arm is not None:
+            st.checks["reach"] += 1
+            f = st.arm.start(hand)
+            if f is not None:
+                st.start_plan(0, sol.steps)
+                return st.fail(0, None, f.check, [], None, f.detail), [], [solution]
         total = len(sol.actions)
         executed = 0
         disturbances: list[Disturbance] = []

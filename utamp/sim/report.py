@@ -17,7 +17,8 @@ class Failure:
     action: int        # index into the actions of the plan that was executing
     step: str          # the plan step, paper notation
     check: str         # "motion" | "collision" | "grasp" | "placement" | "fall" |
-    #                    "process" | "goal" | "replan"
+    #                    "process" | "goal" | "replan"; the arm's (utamp.arm.follow):
+    #                    "reach" | "joint-limit" | "jump" | "arm-collision" | "gripper"
     objects: tuple[str, ...]
     t: float | None    # trajectory time in [0, 1] of the failing sample, for motions
     detail: str
@@ -54,6 +55,9 @@ class Report:
     final_scene: Scene | None = None
     solutions: list[Solution] = field(default_factory=list)
     frames: list[Frame] = field(default_factory=list)
+    # the arm (utamp.arm): model, skipped (why, or None), ik_s, samples, collision_queries
+    arm: dict = field(default_factory=dict)
+    joint_paths: list = field(default_factory=list)   # (plan, action, JointPath)
 
     @property
     def replans(self) -> list[Replan]:
@@ -75,10 +79,26 @@ class Report:
                         "status": d.replan.status, "seconds": d.replan.seconds,
                         "length": d.replan.length, "source": d.replan.source}}
                     for d in self.disturbances],
-                "plans": [sol.plan for sol in self.solutions]}
+                "plans": [sol.plan for sol in self.solutions],
+                "arm": dict(self.arm),
+                "joint_trajectories": [{"plan": p, "action": a, **path.to_json()}
+                                       for p, a, path in self.joint_paths]}
+
+    def arm_line(self) -> str:
+        a = self.arm
+        if not a:
+            return ""
+        if a.get("skipped"):
+            return f"arm checks skipped: {a['skipped']}"
+        return (f"arm: {a['model']}{' on a rail' if a.get('rail') else ''}, "
+                f"{a['samples']} samples followed, {a['collision_queries']} collision "
+                f"queries, IK and arm checks {a['ik_s'] + a['collision_s']:.3f}s "
+                f"(IK {a['ik_s']:.3f}s)")
 
     def summary(self) -> str:
         lines = [str(d) for d in self.disturbances]
+        if self.arm_line():
+            lines.append(self.arm_line())
         lines.append(f"{self.samples} samples checked in {self.seconds:.3f}s"
                      + (f" (+{sum(r.seconds for r in self.replans):.3f}s replanning)"
                         if self.replans else "") + ": "

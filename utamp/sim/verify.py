@@ -43,21 +43,31 @@ __all__ = ["Failure", "Frame", "Report", "execute", "solids_of", "TOLERANCE"]
 def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0,
             resolution: float = RESOLUTION, time_limit: float | None = 10.0,
             progress: Callable[[int, int], None] | None = None,
-            record: bool = False) -> Report:
+            record: bool = False, arm: bool = True) -> Report:
     """Execute ``solution`` in ``scene`` (usually ``solution.scene``; another scene checks
     the plan against a world that changed after planning) and check every step; see the
     module docstring. ``disturb`` pushes as many objects between actions (``seed``), each
     followed by perception and a new plan (a search of ``time_limit`` seconds; should it
     give up without proving the goal unreachable, the rest of the plan being executed is
     kept when it still holds in the perceived state). ``progress(done,
-    total)`` is called after every action; ``record`` keeps every sample as a ``Frame``."""
+    total)`` is called after every action; ``record`` keeps every sample as a ``Frame``.
+    ``arm``: follow the hand with the scene's arm (utamp.arm.follow) where pybullet is
+    installed and the scene has one; the report's ``arm`` says when its checks were
+    skipped, and why."""
     t0 = time.perf_counter()
-    checks = Checks(scene, resolution, record)
+    checks = Checks(scene, resolution, record, arm)
     loop = ClosedLoop(scene, solution, checks, progress)
     rng = np.random.default_rng(seed)
-    failure, disturbances, done = loop.run(solution, disturb, rng, time_limit)
+    try:
+        failure, disturbances, done = loop.run(solution, disturb, rng, time_limit)
+    finally:
+        if checks.arm is not None:
+            checks.arm.close()
     replanning = sum(d.replan.seconds for d in disturbances if d.replan is not None)
+    arm = checks.arm.stats() if checks.arm is not None else {
+        "model": scene.robot.model, "skipped": checks.arm_skipped}
     return Report(failure is None, failure, checks.samples,
                   time.perf_counter() - t0 - replanning, dict(checks.checks), disturbances,
                   goal_reached=failure is None,
-                  final_scene=loop.current_scene(), solutions=done, frames=checks.frames)
+                  final_scene=loop.current_scene(), solutions=done, frames=checks.frames,
+                  arm=arm, joint_paths=checks.joint_paths)

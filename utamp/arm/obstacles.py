@@ -1,0 +1,75 @@
+"""The simulator's solid boxes as static pybullet bodies beside the arm, and the query
+that says which link enters which box.
+
+The arm's own collision shapes are the URDF's (the Panda's convex link meshes). The
+fingers are left out: utamp's hand model (utamp.sim.hand) already checks where the fingers
+are, against the same boxes, to 1 mm; the Panda's finger meshes would touch the object
+they close on. The base link is left out too: it is fixed to the table it stands on, and
+pybullet reports no contact between two static bodies.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..geometry import Box
+from .panda import Panda, _quat_xyzw
+
+FINGER_LINKS = ("panda_leftfinger", "panda_rightfinger")
+
+
+@dataclass(frozen=True)
+class Contact:
+    link: str
+    other: str
+    depth: float          # metres of penetration, positive
+
+
+class Obstacles:
+    """One static pybullet box per solid; objects follow the simulator's world."""
+
+    def __init__(self, arm: Panda, solids: list[tuple[Box, str]]):
+        pb, c = arm.pb, arm.client
+        self.arm = arm
+        self.bodies: dict[str, int] = {}
+        self.names: dict[int, str] = {}
+        self.enabled: dict[str, bool] = {}
+        for box, _kind in solids:
+            shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=(box.size / 2).tolist(),
+                                            physicsClientId=c)
+            body = pb.createMultiBody(0.0, shape, -1, box.pose.position.tolist(),
+                                      _quat_xyzw(box.pose.rotation), physicsClientId=c)
+            self.bodies[box.name] = body
+            self.names[body] = box.name
+            self.enabled[box.name] = True
+        skip = {arm.links[n] for n in FINGER_LINKS if n in arm.links}
+        self.link_names = {j: n for n, j in arm.links.items()}
+        self.checked = {j for j in self.link_names if j not in skip}
+
+    def move(self, name: str, position: np.ndarray, rotation: np.ndarray) -> None:
+        self.arm.pb.resetBasePositionAndOrientation(
+            self.bodies[name], np.asarray(position, float).tolist(), _quat_xyzw(rotation),
+            physicsClientId=self.arm.client)
+
+    def enable(self, name: str, on: bool) -> None:
+        """A held object is no obstacle of the arm that holds it."""
+        if self.enabled[name] != on:
+            mask = -1 if on else 0
+            self.arm.pb.setCollisionFilterGroupMask(self.bodies[name], -1, mask, mask,
+                                                    physicsClientId=self.arm.client)
+            self.enabled[name] = on
+
+    def deepest(self, tolerance: float) -> Contact | None:
+        """The deepest penetration beyond ``tolerance`` of a checked link into a box, at
+        the configuration pybullet's copy of the arm is in."""
+        pb, c = self.arm.pb, self.arm.client
+        pb.performCollisionDetection(physicsClientId=c)
+        worst: Contact | None = None
+        for cp in pb.getContactPoints(bodyA=self.arm.robot, physicsClientId=c):
+            link, depth = cp[3], -cp[8]
+            if link in self.checked and depth > tolerance and cp[2] in self.names and (
+                    worst is None or depth > worst.depth):
+                worst = Contact(self.link_names[link], self.names[cp[2]], depth)
+        return worst
