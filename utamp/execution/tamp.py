@@ -24,7 +24,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..domains import vocabulary as V
-from ..geometry import Pose, hand_pose_grasping, rotation_from_rpy, object_pose_placed, pre_grasp_pose, pre_place_pose
+from ..geometry import (
+    Pose,
+    hand_pose_grasping,
+    object_pose_placed,
+    pre_grasp_pose,
+    pre_place_pose,
+    rotation_from_rpy,
+)
 from ..scene.model import Scene
 
 
