@@ -106,6 +106,7 @@ def test_solution_json(tmp_path):
 def _shelf_scene(cols: int, blocks: list[int], goal_space: int, mover: int) -> str:
     """A one-row shelf of ``cols`` spaces with hand room around; blocks in some spaces."""
     lines = ['[scene]\nname = "rnd"\nrobot_base = [1.0, 0.0, 0.05]\n',
+             '[robot]\nmodel = "none"\n',     # the floating hand's checks
              '[task]\nmode = "container"\ngrasps = [["front", "left", "right"]]\n'
              f'goal = ["b{mover} in s{goal_space}", "hand empty"]\n']
 
@@ -147,6 +148,7 @@ def test_random_shelves(args):
 
 def _table_scene(positions: list[tuple[float, float]], top: int, bottom: int) -> str:
     lines = ['[scene]\nname = "rnd-stack"\nrobot_base = [1.0, 0.0, 0.0]\n',
+             '[robot]\nmodel = "none"\n',     # the floating hand's checks
              '[task]\nmode = "support"\ngrasps = [["front", "left", "right"]]\n'
              f'placements = [["under", "on"]]\ngoal = ["b{top} on b{bottom}", "hand empty"]\n',
              '[[table]]\nname = "table"\nsize = [1.0, 1.0, 0.05]\n'

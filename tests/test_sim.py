@@ -60,12 +60,13 @@ def test_an_action_removed(stack):
 def test_a_grasp_part_swapped(stack):
     acts = list(stack.actions)
     i = next(k for k, a in enumerate(acts) if a.kind == "grasp")
-    acts[i] = dataclasses.replace(acts[i], grasp=("front", "right", "left"))
+    g = acts[i].grasp                          # the fingers swapped, the hand not turned
+    acts[i] = dataclasses.replace(acts[i], grasp=(g[0], g[2], g[1]))
     r = execute(stack.scene, _copy(stack, acts))
     assert not r.ok
     assert (r.failure.action, r.failure.check, r.failure.objects) == (i, "grasp", ("b1",))
     assert r.failure.step == "Pk(b1,table1)"
-    assert r.failure.detail == "the finger1 does not face b1's right face"
+    assert r.failure.detail == f"the finger1 does not face b1's {g[2]} face"
 
 
 def test_a_grasp_short_of_the_face(stack):

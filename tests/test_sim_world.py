@@ -93,10 +93,10 @@ def test_a_solid_container_is_entered_only_through_its_opening():
     scene = load_scene(_solid_scene())
     sol = solve_scene(scene)
     assert execute(scene, sol).ok
-    # slide the motion into s1 sideways by 3 cm: a finger meets the side wall
+    # slide the motion's last fifth into s1 sideways by 3 cm: a finger meets the side wall
     k = next(i for i, a in enumerate(sol.actions) if a.kind == "moveF" and a.obj == "b1")
     t = sol.trajectories[k]
-    ramp = np.linspace(0.0, 1.0, len(t.times))[:, None]
+    ramp = np.clip((t.times - 0.8) / 0.2, 0.0, 1.0)[:, None]
     trajs = list(sol.trajectories)
     trajs[k] = Trajectory(t.times, t.positions + ramp * [0.0, 0.03, 0.0], t.rotations)
     r = execute(scene, _copy(sol, trajectories=trajs))

@@ -12,11 +12,12 @@ seeded from the one before, and the checks a real arm adds to the floating hand'
 - **gripper**: the object is wider across its finger parts than the gripper opens.
 
 Collisions are queried wherever the motion since the last query may have moved some point
-of the arm by ``ARM_RESOLUTION``: each sample's bound is the sum over joints of the turn
-times the joint's distance to the hand plus ``TOOL_RADIUS``, and the rail's travel. The
-Panda's links are at least 6 cm thick, so with 1 cm between queries and 1 mm of tolerance
-no solid thicker than a millimetre can be passed through unseen (utamp.sim.motion gives
-the argument).
+of the arm by ``ARM_RESOLUTION``: each link is rigid, so its points move at most as far as
+its frame's origin plus the angle it turned times its radius (utamp.arm.kernels.
+link_sweeps), plus the rail's travel. The Panda's checked links are at least 6 cm thick
+(their collision meshes), so with 2 cm between queries and 1 mm of tolerance no solid
+thicker than a millimetre can be passed through unseen: a part a thick and a solid w
+thick overlap by more than t at some query whenever a + w - 2t >= s (utamp.sim.motion).
 
 With a rail (scene ``[robot] rail``), the base slides along the world's y between the
 rail's bounds and stays level with the hand: at each sample its y is the hand's, clipped.
@@ -52,7 +53,7 @@ from .panda import (
 )
 
 JUMP = 0.25              # radians between two samples at most 4 mm apart
-ARM_RESOLUTION = 0.01    # metres any point of the arm may move between collision queries
+ARM_RESOLUTION = 0.02    # metres any point of the arm may move between collision queries
 TOOL_RADIUS = 0.12       # the hand's meshes lie within 12 cm of the grasp target
 TRACK_ITERATIONS = 30    # a sample starts next to its answer: a few iterations suffice
 DESCENT_SEEDS = 40       # random seeds for the configurations at a motion's end ...
@@ -82,7 +83,7 @@ class JointPath:
 
     def to_json(self) -> dict:
         return {"t": self.times.tolist(), "q": self.q.tolist(),
-                "base": self.base.tolist()}
+                "base_position": self.base.tolist()}
 
 
 @dataclass(frozen=True)
@@ -387,7 +388,7 @@ class Arm:
         t0 = time.perf_counter()
         c = self.panda.chain
         Q, B = motion.path.q[:upto], motion.path.base[:upto]
-        sweep = K.sweeps(c.origins, c.axes, c.tip, Q, TOOL_RADIUS)
+        sweep = K.link_sweeps(c.origins, c.axes, c.tip, Q, self.panda.radii)
         sweep[1:] += np.linalg.norm(np.diff(B, axis=0), axis=1)
         try:
             hit = self._collisions(Q, B, sweep, opening, motion.path.times)

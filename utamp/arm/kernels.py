@@ -244,3 +244,30 @@ def sweeps(origins, axes, tip, Q, radius):
         Ta = Tb
         fa[:] = fb
     return out
+
+
+@njit(cache=True)
+def link_sweeps(origins, axes, tip, Q, radii):
+    """For each row of ``Q`` after the first, how far any point of the arm moved since the
+    row before, at most: each link is rigid, so none of its points moves more than its
+    frame's origin did plus the angle it turned times ``radii[i]`` (the farthest point of
+    link i, and of everything fixed to it, from that origin)."""
+    K, n = Q.shape
+    out = np.zeros(K)
+    fa = np.empty((n, 4, 4))
+    fb = np.empty((n, 4, 4))
+    if K == 0:
+        return out
+    forward(origins, axes, tip, Q[0], fa)
+    for k in range(1, K):
+        forward(origins, axes, tip, Q[k], fb)
+        worst = 0.0
+        for i in range(n):
+            d = fb[i, :3, 3] - fa[i, :3, 3]
+            M = _relative(fb[i], fa[i])
+            c = (M[0, 0] + M[1, 1] + M[2, 2] - 1.0) / 2.0
+            turn = np.arccos(min(1.0, max(-1.0, c)))
+            worst = max(worst, np.sqrt(d @ d) + turn * radii[i])
+        out[k] = worst
+        fa[:] = fb
+    return out

@@ -100,7 +100,9 @@ class Panda:
         self.target = self.links[TARGET_LINK]
         self._base_inertia = np.array(pb.getDynamicsInfo(self.robot, -1,
                                                          physicsClientId=self.client)[3])
+        self._base_quat = _quat_xyzw(self.base.rotation)
         self._frames = np.empty((ARM_JOINTS, 4, 4))
+        self.radii = self._link_radii()
         # the reach: from the shoulder (joint 2, on joint 1's axis) along every link to
         # the grasp target, an upper bound on how far the target can be from it
         tool = K.forward(*self._arrays(), np.zeros(ARM_JOINTS), self._frames)
@@ -114,11 +116,35 @@ class Panda:
     def move_base(self, position: np.ndarray) -> None:
         """Put the base at ``position`` (a rail moves it), its rotation kept. pybullet
         places a base by its inertial frame, which the URDF puts 5 cm above the link's."""
-        self.base = Pose(np.asarray(position, float), self.base.rotation)
-        com = self.base.apply(self._base_inertia)
-        self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(),
-                                                _quat_xyzw(self.base.rotation),
+        position = np.asarray(position, float)
+        if np.array_equal(position, self.base.position):
+            return
+        base = object.__new__(Pose)          # the rotation is the checked one, kept
+        object.__setattr__(base, "position", position)
+        object.__setattr__(base, "rotation", self.base.rotation)
+        self.base = base
+        com = position + self.base.rotation @ self._base_inertia
+        self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(), self._base_quat,
                                                 physicsClientId=self.client)
+
+    def _link_radii(self) -> np.ndarray:
+        """For each joint's frame, the farthest corner of the bounding boxes of the links
+        it carries rigidly (the last one: the flange, hand and fingers) from its origin,
+        at the ready pose with the fingers open: a bound for utamp.arm.kernels."""
+        pb, c = self.pb, self.client
+        self.set_q(REST, 2 * FINGER_TRAVEL)
+        K.forward(*self._arrays(), REST, self._frames)
+        carried: list[list[int]] = [[j] for j in self.joints]
+        carried[-1] += [j for j in self.links.values() if j > self.joints[-1]]
+        out = np.zeros(ARM_JOINTS)
+        for i, links in enumerate(carried):
+            origin = self.base.apply(self._frames[i, :3, 3])
+            for j in links:
+                lo, hi = (np.array(v) for v in pb.getAABB(self.robot, j, physicsClientId=c))
+                corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                                    for z in (lo[2], hi[2])])
+                out[i] = max(out[i], float(np.linalg.norm(corners - origin, axis=1).max()))
+        return out
 
     def set_q(self, q: np.ndarray, opening: float | None = None) -> None:
         """pybullet's copy of the arm at ``q`` (fingers ``opening`` apart, if given)."""

@@ -34,6 +34,13 @@ def _entry(kind: str, name: str, size, position, tags=(), rpy=None) -> str:
     return "\n".join(lines) + "\n"
 
 
+# these scenes are laid out for the floating hand (docs/arm.md, "The shipped scenes")
+FLOATING_HAND = (
+    "\n# The floating hand alone: laid out for utamp's hand, not an arm; a Panda at\n"
+    "# robot_base fails on it (docs/arm.md, \"The shipped scenes\", says where).\n"
+    "[robot]\nmodel = \"none\"\n")
+
+
 def _header(name: str, description: str, mode: str, goal: list[str], *,
             robot_base=(1.0, 0.0, 0.05), grasps=(("front", "left", "right"),),
             placements=(("under", "on"),), free_parts: bool = False,
@@ -47,6 +54,7 @@ def _header(name: str, description: str, mode: str, goal: list[str], *,
             f"robot_base = {_vec(robot_base)}\n"
             + ("free_tabletop_parts = true\n" if free_parts else "")
             + (f"tabletop_margin = {margin}\n" if margin else "")
+            + FLOATING_HAND
             + f'\n[task]\nmode = "{mode}"\ngrasps = [{gr}]\n'
             + (f"placements = [{pl}]\n" if mode != "container" else "")
             + f"goal = [{g}]\n\n")
