@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 pytest.importorskip("pybullet")
 
-from utamp.arm.panda import ANGLE_TOL, POSITION_TOL, Panda, angle_between  # noqa: E402
+from utamp.arm.panda import ANGLE_TOL, POSITION_TOL, REST, Panda, angle_between  # noqa: E402
 from utamp.geometry.pose import Pose  # noqa: E402
 from utamp.geometry.rotations import rotation_from_rpy  # noqa: E402
 
@@ -49,3 +49,145 @@ def test_a_pose_two_metres_away_is_not_reachable_and_says_how_far(arm):
 def test_a_top_grasp_in_front_of_the_base_is_reached(arm):
     res = arm.ik(Pose(np.array([0.5, 0.0, 0.15]), rotation_from_rpy(np.pi, 0.0, 0.0)))
     assert res.reached and res.position_error <= POSITION_TOL
+
+
+# -- the arm in the simulator -----------------------------------------------------------
+
+from utamp.arm.follow import JUMP, Arm  # noqa: E402
+from utamp.execution import solve_scene  # noqa: E402
+from utamp.execution.tamp import READY_HAND  # noqa: E402
+from utamp.scene import load_scene, scene_path  # noqa: E402
+from utamp.sim import execute  # noqa: E402
+
+from .conftest import assert_plan_valid  # noqa: E402
+
+
+def test_the_ready_pose_holds_the_hand_where_the_home_pose_says():
+    at_origin = Panda(np.zeros(3))
+    try:
+        got = at_origin.hand_pose(REST)
+    finally:
+        at_origin.close()
+    assert np.linalg.norm(got.position - READY_HAND.position) < 1e-5
+    assert angle_between(got.rotation, READY_HAND.rotation) < 1e-6
+
+
+def test_pybullet_agrees_with_the_chain_after_the_rail_moves_the_base():
+    """pybullet places a base by its inertial frame (5 cm above the Panda's link frame):
+    the collision shapes must stand where the kinematics says."""
+    a = Panda(np.array([0.5, 0.0, 0.15]), yaw=np.pi)
+    try:
+        rng = np.random.default_rng(3)
+        for y in (0.0, 0.4, -0.7):
+            a.move_base(np.array([0.5, y, 0.15]))
+            q = rng.uniform(a.lower, a.upper)
+            ours, theirs = a.target_pose(q), a.pybullet_target_pose(q)
+            assert np.linalg.norm(ours.position - theirs.position) < 1e-6
+            assert angle_between(ours.rotation, theirs.rotation) < 1e-6
+    finally:
+        a.close()
+
+
+def _far_scene(model: str = "panda") -> str:
+    """One block 2 m from the robot's base, to be stacked on another."""
+    return f"""
+[scene]
+name = "far"
+robot_base = [2.1, 0.0, 0.0]
+[robot]
+model = "{model}"
+[task]
+mode = "support"
+grasps = [["front", "left", "right"]]
+placements = [["under", "on"]]
+goal = ["b1 on b2", "hand empty"]
+[[table]]
+name = "table"
+size = [0.6, 0.6, 0.05]
+position = [0.0, 0.0, -0.025]
+[[object]]
+name = "b1"
+size = [0.05, 0.05, 0.05]
+position = [0.1, -0.1, 0.025]
+[[object]]
+name = "b2"
+size = [0.05, 0.05, 0.05]
+position = [0.1, 0.1, 0.025]
+"""
+
+
+def test_an_object_two_metres_away_is_unreachable_at_the_first_pose():
+    scene = load_scene(_far_scene())
+    sol = solve_scene(scene)
+    assert sol.solved
+    r = execute(scene, sol)
+    assert not r.ok
+    f = r.failure
+    assert (f.action, f.check, f.objects) == (0, "reach", ("b1",))
+    assert f.detail.startswith("pre-grasp not reachable, ")
+    assert "beyond the arm's reach" in f.detail
+    # the floating hand alone executes it: the arm is what fails
+    assert execute(load_scene(_far_scene("none")), sol).ok
+
+
+def test_a_motion_through_a_joint_limit_is_caught():
+    """Turning the hand twice round its approach axis where it stands: the last joint
+    turns +-166 degrees and the others cannot take up two turns."""
+    scene = load_scene(scene_path("green-blocks-panda"))
+    arm = Arm(scene)
+    try:
+        from utamp.execution.tamp import home_pose
+        from utamp.geometry.rotations import rotation_from_rpy
+        home = home_pose(scene)
+        via = tuple(Pose(home.position, home.rotation @ rotation_from_rpy(0, 0, a))
+                    for a in np.linspace(0.0, 4 * np.pi, 9))
+        assert arm.start(home) is None
+        m = arm.plan_motion(via[:2], 0.1)            # a quarter turn: within the limits
+        assert m.failure is None, m.failure
+        m = arm.plan_motion(via, 0.1)
+        assert m.failure is not None and m.failure.check == "joint-limit", m.failure
+        assert "panda_joint7" in m.failure.detail
+        assert 0 < m.failure.sample < len(m.trajectory.times)
+    finally:
+        arm.close()
+
+
+@pytest.mark.parametrize("name", ["green-blocks-panda", "dinner-for-two-panda"])
+def test_the_paper_tasks_execute_with_the_panda(name, tmp_path):
+    """Both paper tasks, laid out for the Panda on its rail, execute with no failed
+    check of the hand or the arm; every plan is valid (VAL and the lifted validator);
+    the joint trajectories stay within the limits and reproduce the hand's path."""
+    scene = load_scene(scene_path(name))
+    sol = solve_scene(scene)
+    assert sol.solved
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+    r = execute(scene, sol)
+    assert r.ok, str(r.failure)
+    assert r.arm["skipped"] is None and r.arm["samples"] > 1000
+    assert r.arm["collision_queries"] > 0 and r.checks["reach"] > 0
+    moves = [k for k, a in enumerate(sol.actions) if a.kind in ("moveF", "moveH")]
+    assert [a for _, a, _ in r.joint_paths] == moves
+    a = Panda(scene.robot_base, yaw=scene.base_yaw)
+    try:
+        for _, k, path in r.joint_paths:
+            assert np.all(path.q >= a.lower) and np.all(path.q <= a.upper)
+            assert np.abs(np.diff(path.q, axis=0)).max() <= JUMP      # continuous
+            a.move_base(path.base[-1])
+            got, want = a.hand_pose(path.q[-1]), sol.actions[k].hand_end
+            assert np.linalg.norm(got.position - want.position) <= POSITION_TOL
+            assert angle_between(got.rotation, want.rotation) <= ANGLE_TOL
+    finally:
+        a.close()
+    obj = r.to_json()
+    assert len(obj["joint_trajectories"]) == len(moves)
+    assert len(obj["joint_trajectories"][0]["q"][0]) == 7
+
+
+def test_without_pybullet_the_arm_checks_say_they_were_skipped(monkeypatch):
+    import utamp.arm
+    monkeypatch.setattr(utamp.arm, "available", lambda: "pip install 'utamp[arm]'")
+    scene = load_scene(scene_path("green-blocks-panda"))
+    sol = solve_scene(scene)
+    r = execute(scene, sol)
+    assert r.ok and r.arm["skipped"].startswith("pybullet is not installed")
+    assert "arm checks skipped: pybullet is not installed" in r.summary()

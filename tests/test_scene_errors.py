@@ -79,6 +79,10 @@ def test_a_mutated_scene_loads_or_names_its_key(key, value):
     (('grasps = [["front", "left", "right"]]', 'grasps = [3]'), "task.grasps[0]"),
     (('mode = "support"', 'mode = 1'), "task.mode"),
     (('[scene]', 'scene = 3\n[x]'), "scene"),
+    (('model = "none"', 'model = "ur5"'), "robot.model"),
+    (('model = "none"', 'model = "none"\nrail = [1, 0]'), "robot.rail"),
+    (('model = "none"', 'model = "none"\nrail = [0, "x"]'), "robot.rail"),
+    (('model = "none"', 'model = "none"\nreach = 2'), "robot"),
 ])
 def test_bad_scene_values_are_named(tmp_path, capsys, edit, key):
     path = tmp_path / "bad.toml"

@@ -368,7 +368,7 @@ def cmd_simulate(args) -> int:
 
     report = execute(scene, sol, disturb=args.disturb, seed=args.seed,
                      time_limit=args.replan_limit, record=bool(args.gif),
-                     progress=None if args.quiet else show)
+                     progress=None if args.quiet else show, arm=not args.no_arm)
     print(f"{scene.name}: plan of {len(sol.plan)} steps, {len(sol.actions)} TAMP actions")
     print(report.summary())
     if args.disturb:
@@ -506,12 +506,16 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--gif", metavar="FILE", help="animation of the execution, top-down")
     si.add_argument("--glb", metavar="FILE", help="the final 3D scene (binary glTF)")
     si.add_argument("--json", metavar="FILE", help="the report: verdict, checks, failure, "
-                    "disturbances and replans, every executed plan")
+                    "disturbances and replans, every executed plan, the arm's joint "
+                    "trajectories")
     si.add_argument("--disturb", type=int, default=0, metavar="N",
                     help="push an object N times between actions, then replan")
     si.add_argument("--seed", type=int, default=0, help="seed of the disturbances")
     si.add_argument("--replan-limit", type=_seconds, default=10.0, metavar="S",
                     help="search time limit of each replan (default 10)")
+    si.add_argument("--no-arm", action="store_true",
+                    help="check the floating hand only, even where the scene has an arm "
+                         "(docs/arm.md)")
     _limit_options(si)
     si.add_argument("--quiet", action="store_true", help="no progress on stderr")
     _method_option(si)

@@ -72,8 +72,10 @@ class Panda:
     def __init__(self, base: np.ndarray, facing: np.ndarray | None = None,
                  yaw: float | None = None) -> None:
         """At ``base``, its +x turned towards ``facing`` or by ``yaw`` radians."""
-        import pybullet as pb
         import pybullet_data
+
+        from . import import_pybullet
+        pb = import_pybullet()
         self.pb = pb
         self.urdf = Path(pybullet_data.getDataPath()) / URDF
         self.chain = read_chain(self.urdf, BASE_LINK, TARGET_LINK)

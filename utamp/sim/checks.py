@@ -64,7 +64,7 @@ class Checks:
         self.plan: list[Step] = []
         self.steps: list[str] = []          # the plan in paper notation, for messages
         self.arm, self.arm_skipped = _arm_for(scene, solids_of(scene)) if arm else \
-            (None, "not asked for")
+            (None, "not asked for (--no-arm)")
         self.joint_paths: list[tuple[int, int, object]] = []   # (plan, action, JointPath)
 
     def start_plan(self, number: int, plan: list[Step]) -> None:
