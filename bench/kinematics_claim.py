@@ -55,17 +55,18 @@ from utamp.geometry import (  # noqa: E402
     pre_place_pose,
 )
 from utamp.geometry.parts import opposite  # noqa: E402
-from utamp.geometry.perception import base_side_of  # noqa: E402
+from utamp.geometry.perception import base_side_of, up_side_of  # noqa: E402
 from utamp.scene import load_scene, scene_path  # noqa: E402
 from utamp.scene.model import Robot  # noqa: E402
 from utamp.sim.checks import solids_of  # noqa: E402
 from utamp.sim.world import TOLERANCE  # noqa: E402
 
+UP = np.array([0.0, 0.0, 1.0])
 NEAR = 0.75          # metres from the shoulder to the grasp target: the proposed bound
 CARRIAGE = 0.15      # the Panda's base above the table, as in the -panda layouts
 STANDOFF = 0.6       # the rail's distance in front of the nearest objects
 
-KIN = re.compile(r"\(not \(isopposite \?o[12]-base \?o1-h-p\)\)")
+KIN = re.compile(r"\(not \(isopposite \?o([12])-base \?o1-h-p\)\)")
 PANDA_SCENES = ["green-blocks-panda", "dinner-for-two-panda"]
 FLOATING = ["green-blocks", "dinner-for-two", "hanoi", "blocks-world", "sort-clutter",
             "non-monotonic", "kitchen"]
@@ -83,10 +84,11 @@ def on_a_rail(scene):
 
 
 def random_table(rng, n: int, name: str = "random"):
-    """A table with ``n`` upright boxes 35-85 cm in front of a Panda on its carriage."""
+    """A table with ``n`` upright boxes 35-85 cm in front of a Panda on its carriage; b0
+    (3-6 cm wide) is to go onto b1 (8-10 cm wide)."""
     lines = [f'[scene]\nname = "{name}"\nrobot_base = [0.0, 0.0, {CARRIAGE}]\n',
              '[robot]\nmodel = "panda"\n',
-             '[task]\nmode = "support"\ngrasps = [["front", "left", "right"]]\n'
+             '[task]\nmode = "support"\n'            # every legal grasp allowed
              'placements = [["under", "on"]]\ngoal = ["b0 on b1", "hand empty"]\n',
              '[[table]]\nname = "table"\nsize = [1.2, 1.6, 0.05]\n'
              'position = [0.45, 0.0, -0.025]\n']
@@ -96,6 +98,10 @@ def random_table(rng, n: int, name: str = "random"):
         r, a = rng.uniform(0.35, 0.85), rng.uniform(-1.0, 1.0)
         x, y = r * np.cos(a), r * np.sin(a)
         size = np.round(rng.uniform(0.03, 0.10, 3), 3)
+        if k == 0:                      # the block to stack: within the gripper's span
+            size[:2] = np.round(rng.uniform(0.03, 0.06, 2), 3)
+        elif k == 1:                    # its support: a top large enough to hold it
+            size[:2] = np.round(rng.uniform(0.08, 0.10, 2), 3)
         rad = float(np.hypot(*size[:2]))
         if abs(y) > 0.75 or x - rad < -0.15 or any(
                 np.hypot(x - px, y - py) < rad + pr + 0.1 for px, py, pr in placed):
@@ -108,36 +114,38 @@ def random_table(rng, n: int, name: str = "random"):
     return load_scene("\n".join(lines))
 
 
+FILTERS = ("Kin", "Kin + near", "base or top")
+
+
 class Tally:
+    """Poses counted by whether each filter lets them through and whether they are
+    usable (reachable, and free of arm-link collisions at the pose)."""
+
     def __init__(self):
         self.c = Counter()
 
-    def add(self, kin: bool, near: bool, reach: bool, free: bool):
+    def add(self, passes: dict[str, bool], reach: bool, free: bool):
+        usable = reach and free
         self.c["all"] += 1
-        self.c[f"kin={kin}"] += 1
-        self.c[f"kin={kin},reach"] += reach
-        self.c[f"kin={kin},usable"] += reach and free
-        self.c[f"kin+near={kin and near}"] += 1
-        self.c[f"kin+near={kin and near},reach"] += reach
-        self.c[f"kin+near={kin and near},usable"] += reach and free
         self.c["reach"] += reach
-        self.c["usable"] += reach and free
+        self.c["usable"] += usable
+        for name in FILTERS:
+            self.c[name, passes[name]] += 1
+            self.c[name, passes[name], "usable"] += usable
 
     def row(self) -> dict:
         c = self.c
 
         def share(a, b):
             return c[a] / c[b] if c[b] else None
-        return {"poses": c["all"], "reachable": c["reach"], "usable": c["usable"],
-                "kin_pass": c["kin=True"],
-                "reach_if_pass": share("kin=True,reach", "kin=True"),
-                "reach_if_removed": share("kin=False,reach", "kin=False"),
-                "usable_if_pass": share("kin=True,usable", "kin=True"),
-                "usable_if_removed": share("kin=False,usable", "kin=False"),
-                "usable_kept": share("kin=True,usable", "usable"),
-                "near_pass": c["kin+near=True"],
-                "usable_if_near_pass": share("kin+near=True,usable", "kin+near=True"),
-                "usable_kept_near": share("kin+near=True,usable", "usable")}
+        out = {"poses": c["all"], "reachable": c["reach"], "usable": c["usable"]}
+        for name in FILTERS:
+            out[name] = {"through": c[name, True],
+                         "usable_through": share((name, True, "usable"), (name, True)),
+                         "usable_removed": share((name, False, "usable"), (name, False)),
+                         "usable_kept": c[name, True, "usable"] / c["usable"]
+                         if c["usable"] else None}
+        return out
 
 
 def _reach(arm: Arm, poses) -> tuple[bool, bool, bool]:
@@ -159,6 +167,13 @@ def _reach(arm: Arm, poses) -> tuple[bool, bool, bool]:
     return ok, free, near
 
 
+def _passes(palm: str, base: str, top: str, near: bool) -> dict[str, bool]:
+    """The paper's Kin (the palm not opposite the base side), Kin with the proposed reach
+    bound, and the stricter proposal: the palm on the base side or on top."""
+    kin = palm != opposite(base)
+    return {"Kin": kin, "Kin + near": kin and near, "base or top": palm in (base, top)}
+
+
 def measure_scene(scene, grasps: Tally, places: Tally) -> None:
     arm = Arm(scene, solids_of(scene))
     try:
@@ -175,7 +190,7 @@ def measure_scene(scene, grasps: Tally, places: Tally) -> None:
                 hand = hand_pose_grasping(o.pose, g, o.size)
                 pre = pre_grasp_pose(o.pose, g, o.size)
                 ok, clear, near = _reach(arm, (hand, pre))
-                grasps.add(g[0] != opposite(bside), near, ok, clear)
+                grasps.add(_passes(g[0], bside, up_side_of(o, UP, 1.0), near), ok, clear)
             # upright placements on other objects' and supports' free tops
             for s in boxes.values():
                 if s.name == o.name or s.kind == "space" or \
@@ -184,13 +199,14 @@ def measure_scene(scene, grasps: Tally, places: Tally) -> None:
                 target = object_pose_placed(s.pose, (V.UNDER, V.ON), o.size, s.size)
                 placed = replace(o, pose=target)
                 after = base_side_of(placed, scene.robot_base, scene.robot.rail)
+                top = up_side_of(placed, UP, 1.0)
                 for g in legal_grasps():
                     if V.UNDER in g:            # the bottom rests on the support
                         continue
                     hand = hand_pose_grasping(target, g, o.size)
                     pre = pre_place_pose(s.pose, (V.UNDER, V.ON), g, o.size, s.size)
                     ok, clear, near = _reach(arm, (hand, pre))
-                    places.add(g[0] != opposite(after), near, ok, clear)
+                    places.add(_passes(g[0], after, top, near), ok, clear)
     finally:
         arm.close()
 
@@ -203,25 +219,44 @@ def no_kin(domain: str) -> str:
     return out
 
 
+def base_or_top(domain: str, problem: str) -> tuple[str, str]:
+    """The proposed stricter Kin: the palm on the base side or on top. A static table
+    ``(kin-palm ?base ?top ?palm)`` replaces each ``(not (isopposite ?base ?palm))``; pick
+    and place bind the top as ``?o1-force`` (the side opposite the one it rests on)."""
+    assert "pick-space" not in domain, "support tasks only: pick-space binds no top"
+    out, n = KIN.subn(lambda m: f"(kin-palm ?o{m.group(1)}-base ?o1-force ?o1-h-p)",
+                      domain)
+    assert n == 2, "pick's and place's Kin tests changed"
+    out = out.replace("(:predicates", "(:predicates\n    (kin-palm ?b ?t ?p - part)", 1)
+    facts = " ".join(f"(kin-palm {b} {t} {p})" for b in V.SIDES for t in V.SIDES
+                     for p in dict.fromkeys((b, t)))
+    assert "(:init" in problem
+    return out, problem.replace("(:init", f"(:init {facts}", 1)
+
+
 def plans(rng, n: int) -> dict:
+    """Random stacking tasks, solved with the domain as it is, without Kin and with the
+    stricter proposal, each plan executed with the arm."""
     from utamp.domains.problem import utamp_task
-    from utamp.execution import plan_solution, solve_scene
+    from utamp.execution import plan_solution
     from utamp.search import solve
     from utamp.sim import execute
-    out = {"with Kin": Counter(), "without Kin": Counter()}
+    out = {name: Counter() for name in ("with Kin", "without Kin", "base or top")}
     for k in range(n):
         scene = random_table(rng, int(rng.integers(3, 6)), f"stack{k}")
-        sol = solve_scene(scene)
+        print(f"plans: {scene.name}", file=sys.stderr, flush=True)
         task = utamp_task(scene)
-        bare = solve(no_kin(task.domain), task.problem, time_limit=20, encoding="strips")
-        for label, s in (("with Kin", sol), ("without Kin", plan_solution(
-                scene, task, bare.steps if bare.solved else None, status=bare.status))):
+        for label, (dom, prob) in (("with Kin", (task.domain, task.problem)),
+                                   ("without Kin", (no_kin(task.domain), task.problem)),
+                                   ("base or top", base_or_top(task.domain, task.problem))):
             c = out[label]
             c["tasks"] += 1
-            if not s.solved:
-                c[f"not solved: {s.status}"] += 1
+            res = solve(dom, prob, time_limit=20, encoding="strips")
+            if not res.solved:
+                c[f"not solved: {res.status}"] += 1
                 continue
-            r = execute(scene, s)
+            sol = plan_solution(scene, task, res.steps)
+            r = execute(scene, sol)
             c["executes" if r.ok else f"fails: {r.failure.check}"] += 1
     return {k: dict(v) for k, v in out.items()}
 
@@ -264,20 +299,19 @@ def main() -> int:
 
 
 def report(d: dict) -> str:
-    head = ("| scenes | poses | usable | Kin lets through | usable among them | usable "
-            "among those removed | usable kept | + near: through | usable among them | "
-            "usable kept |\n|---|---|---|---|---|---|---|---|---|---|\n")
+    head = ("| scenes | poses | usable | filter | lets through | usable among them | "
+            "usable among those removed | usable kept |\n|---|---|---|---|---|---|---|---|\n")
 
     def table(kind: str) -> str:
         out = head
         for r in d["rows"]:
             x = r[kind]
             usable = x["usable"] / x["poses"] if x["poses"] else None
-            out += (f"| {r['group']} | {x['poses']} | {pct(usable)} "
-                    f"| {x['kin_pass']} | {pct(x['usable_if_pass'])} | "
-                    f"{pct(x['usable_if_removed'])} | {pct(x['usable_kept'])} | "
-                    f"{x['near_pass']} | {pct(x['usable_if_near_pass'])} | "
-                    f"{pct(x['usable_kept_near'])} |\n")
+            for k, f in enumerate(FILTERS):
+                lead = f"| {r['group']} | {x['poses']} | {pct(usable)} |" if k == 0 \
+                    else "| | | |"
+                out += (f"{lead} {f} | {x[f]['through']} | {pct(x[f]['usable_through'])} | "
+                        f"{pct(x[f]['usable_removed'])} | {pct(x[f]['usable_kept'])} |\n")
         return out
     plans_t = "| domain | tasks | outcome |\n|---|---|---|\n" + "".join(
         f"| {k} | {v.get('tasks', 0)} | "

@@ -5,6 +5,7 @@ the scene's robot base, with inverse kinematics for the hand poses a plan fixes
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import os
 import sys
@@ -17,18 +18,21 @@ def available() -> str | None:
     return None
 
 
-def import_pybullet():
-    """pybullet, imported with its C library's "pybullet build time" line kept off
-    stdout, where a plan or a report is being written."""
-    if "pybullet" in sys.modules:
-        return sys.modules["pybullet"]
+@contextlib.contextmanager
+def quiet_pybullet():
+    """File descriptors 1 and 2 sent to /dev/null meanwhile: pybullet's C library writes a
+    "pybullet build time" line to stderr when it connects, which a ``--quiet`` run and a
+    one-line error must not show."""
     sys.stdout.flush()
-    saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    null = os.open(os.devnull, os.O_WRONLY)
     try:
         os.dup2(null, 1)
-        import pybullet
+        os.dup2(null, 2)
+        yield
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(null)
-    return pybullet
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, null):
+            os.close(fd)

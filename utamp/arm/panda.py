@@ -74,13 +74,15 @@ class Panda:
         """At ``base``, its +x turned towards ``facing`` or by ``yaw`` radians."""
         import pybullet_data
 
-        from . import import_pybullet
-        pb = import_pybullet()
+        from . import quiet_pybullet
+        with quiet_pybullet():
+            import pybullet as pb
         self.pb = pb
         self.urdf = Path(pybullet_data.getDataPath()) / URDF
         self.chain = read_chain(self.urdf, BASE_LINK, TARGET_LINK)
         self.lower, self.upper = self.chain.lower, self.chain.upper
-        self.client = pb.connect(pb.DIRECT)
+        with quiet_pybullet():
+            self.client = pb.connect(pb.DIRECT)
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
         base = np.asarray(base, float)
         if yaw is None:
