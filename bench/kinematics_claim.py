@@ -22,9 +22,11 @@ object), the five benchmark problems of Lagriffoul et al. and the paper's tasks 
 objects on the same 15 cm carriage, and random tables: boxes of random sizes (3-10 cm,
 upright, random yaw) 35-85 cm in front of a fixed Panda.
 
-Plans: random two-block stacking tasks on those tables, solved with the domain as it is and
-with the Kin lines removed, executed with the arm; the share that executes without an arm
-failure, and which check fails otherwise.
+Plans: random two-block stacking tasks on those tables, solved with the domain as it is,
+with the Kin tests removed, and with the stricter proposal (the palm on the base side or on
+top), executed with the arm: how many execute as planned, how many after the closed loop
+denied what the arm could not do and planned again (utamp.sim.loop), and which check
+fails otherwise.
 """
 
 from __future__ import annotations
@@ -257,7 +259,11 @@ def plans(rng, n: int) -> dict:
                 continue
             sol = plan_solution(scene, task, res.steps)
             r = execute(scene, sol)
-            c["executes" if r.ok else f"fails: {r.failure.check}"] += 1
+            n = len(r.arm_replans)
+            c["executes as planned" if r.ok and not n else
+              f"executes after {n} arm replan{'s' if n > 1 else ''}" if r.ok else
+              f"fails: {r.failure.check}"] += 1
+            c["arm replans"] += n
     return {k: dict(v) for k, v in out.items()}
 
 

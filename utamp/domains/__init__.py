@@ -18,13 +18,24 @@ MODES = {"support": ("pick", "place"), "container": ("pick-space", "place-space"
 _BLOCK = re.compile(r"^  ;; === (\S+)\n(.*?)^  ;; === end\n", re.S | re.M)
 
 
-def domain_text(mode: str = "hybrid") -> str:
-    """The compact U-TAMP domain with the actions of ``mode``."""
+_GRASP_LINE = re.compile(r"^( +)\(isgrasp \?o1-h-p \?o1-h-f1 \?o1-h-f2\)", re.M)
+
+
+def domain_text(mode: str = "hybrid", denials: bool = False) -> str:
+    """The compact U-TAMP domain with the actions of ``mode``; with ``denials``, each
+    pick and place also asks that the arm was not found unable to do it
+    (``vocabulary.denied``; only then, so the domain is otherwise the paper's)."""
     if mode not in MODES:
         raise ValueError(f"unknown mode {mode!r}; choose from {', '.join(MODES)}")
     text = resources.files("utamp.domains").joinpath("utamp.pddl").read_text()
     keep = MODES[mode]
-    return _BLOCK.sub(lambda m: m.group(2) if m.group(1) in keep else "", text)
+    text = _BLOCK.sub(lambda m: m.group(2) if m.group(1) in keep else "", text)
+    if denials:
+        text = text.replace("(:predicates\n", f"(:predicates\n    {V.DENIED_DECLARATION}\n", 1)
+        text, n = _GRASP_LINE.subn(lambda m: f"{m.group(1)}{V.DENIED_PRECONDITION}\n"
+                                   f"{m.group(0)}", text)
+        assert n == sum(a in keep for a in ("pick", "place", "pick-space", "place-space"))
+    return text
 
 
 def static_facts(grasps=None, placements=None) -> list[str]:

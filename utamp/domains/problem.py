@@ -49,14 +49,16 @@ def held_facts(obj: str, grasp: tuple[str, str, str]) -> list[V.Fact]:
 
 def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                known: tuple[str, ...] = (),
-               held: tuple[str, tuple[str, str, str]] | None = None) -> UTampTask:
+               held: tuple[str, tuple[str, str, str]] | None = None,
+               denied: tuple[V.Fact, ...] = ()) -> UTampTask:
     """The scene's task as PDDL (domain and problem text) with what perception saw.
 
     ``goal_atoms`` replaces the scene's goal (replanning after a disturbance keeps the
     atoms of the first plan, since "at start" then means the first start); ``known``
     atoms join the initial state: what the executor did that no camera sees
     (``(cleaned o)``, ``(cooked o)``). ``held`` (object, grasp sides): the hand holds that
-    object, which perception then leaves out (:func:`held_facts`)."""
+    object, which perception then leaves out (:func:`held_facts`). ``denied``: what the
+    arm was found unable to do (``vocabulary.denied``), kept out of the plan."""
     percept = perceive(scene, exclude=(held[0],) if held else ())
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
@@ -67,6 +69,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
              if tag in tags.get(n, ())]
     init += static_facts(scene.task.grasps, scene.task.placements)
     init += [a for a in known if a not in init]
+    init += [str(f) for f in denied]
     if goal_atoms is not None:
         goal = list(goal_atoms)
     else:
@@ -79,7 +82,8 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
-    return UTampTask(domain_text(scene.task.mode), problem, percept, tuple(goal))
+    return UTampTask(domain_text(scene.task.mode, bool(denied)), problem, percept,
+                     tuple(goal))
 
 
 def paper_notation(step: str) -> str:

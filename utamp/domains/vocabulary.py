@@ -140,11 +140,23 @@ def cooked(obj: str) -> Fact:
     return Fact("cooked", obj)
 
 
+def denied(obj: str, where: str, palm: str) -> Fact:
+    """The arm cannot take ``obj`` from ``where`` nor put it there with the palm on side
+    ``palm``: learned when it fails to (utamp.sim.loop), a static fact from then on."""
+    return Fact("denied", obj, where, palm)
+
+
+# the domain's lines for denials, added only when a problem has some (domain_text)
+DENIED_DECLARATION = "(denied ?o ?s - thing ?p - part)"
+DENIED_PRECONDITION = "(not (denied ?o1 ?o2 ?o1-h-p))"
+
+
 PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "isopposite": 2,
                               "isequal": 2, "base2base": 4, "allowed-placement": 2,
                               "grasp-free": 6, "can-support": 2, "dishwasher": 1,
                               "microwave": 1,
-                              "room": 1, "askew": 1, "cleaned": 1, "cooked": 1}
+                              "room": 1, "askew": 1, "cleaned": 1, "cooked": 1,
+                              "denied": 3}
 
 # ---------------------------------------------------------------------------- compounds
 

@@ -65,12 +65,13 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
                 hand: Pose | None = None, retreat: Pose | None = None,
                 known: tuple[str, ...] = (), encoding: str = SCENE_ENCODING,
                 held: tuple[str, tuple[str, str, str]] | None = None,
-                method: str = "utamp") -> Solution:
+                method: str = "utamp", denied: tuple = ()) -> Solution:
     """Perceive, plan, and turn the plan into TAMP actions and trajectories (``samples``
     per motion). ``goal_atoms``, ``hand``, ``retreat`` and ``known`` continue from an
     executed state: the goal of the first plan, the hand where it is, the pre-pose to back
     off through, the facts perception cannot see (``utamp_task``), and ``held``: the
-    object in the hand and its grasp sides. ``encoding`` is the
+    object in the hand and its grasp sides; ``denied``: what the arm was found unable to
+    do (``utamp.domains.vocabulary.denied`` facts). ``encoding`` is the
     planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default.
     ``time_limit`` counts from the call: perception and the search share it.
 
@@ -81,13 +82,14 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}: choose one of {', '.join(METHODS)}")
     if method == "agnostic":
-        if goal_atoms is not None or hand is not None or held is not None or known:
+        if goal_atoms is not None or hand is not None or held is not None or known or \
+                denied:
             raise ValueError("method='agnostic' plans from the scene's own start only")
         from ..baselines.agnostic import solve_agnostic  # the one upward reach: it
         #                                                  refines in the simulator
         return solve_agnostic(scene, time_limit=time_limit, progress=progress)
     t0 = time.perf_counter()
-    task = utamp_task(scene, goal_atoms, known, held)
+    task = utamp_task(scene, goal_atoms, known, held, tuple(denied))
     t1 = time.perf_counter()
     if time_limit is not None and t1 - t0 >= time_limit:   # the limit covers perception
         out = plan_solution(scene, task, None, status="timeout")

@@ -22,7 +22,11 @@ from ..scene.model import Scene
 from .checks import CHECKS, Checks
 from .disturb import Disturbance, Replan, displace, scene_now
 from .hand import hand_parts
-from .report import Failure
+from .report import ArmReplan, Failure
+
+# the arm's checks (utamp.arm.follow): a motion failing one is denied and planned around
+ARM_CHECKS = ("reach", "joint-limit", "jump", "arm-collision", "gripper")
+MAX_ARM_REPLANS = 8
 
 __all__ = ["ClosedLoop"]
 
@@ -38,6 +42,8 @@ class ClosedLoop:
         words = {w.strip("()") for g in self.goal for w in g.split()}
         self.pinned = tuple(b for n, b in checks.regions.items() if n in words)
         self.progress = progress
+        self.denied: list[V.Fact] = []           # what the arm was found unable to do
+        self.arm_replans: list[ArmReplan] = []
 
     def current_scene(self) -> Scene:
         return scene_now(self.scene, dict(self.state.world.poses), self.pinned)
@@ -76,7 +82,16 @@ class ClosedLoop:
             restart = False
             for i, (a, traj) in enumerate(zip(sol.actions, sol.trajectories, strict=True)):
                 f, hand = CHECKS[V.PRIMITIVE_CHECKS[a.kind]](st, i, a, traj, hand)
-                if a.pre is not None:
+                if f is not None and f.check in ARM_CHECKS and a.kind in ("moveF", "moveH") \
+                        and len(self.arm_replans) < MAX_ARM_REPLANS:
+                    # the arm found it cannot make this motion before it moved: learn that,
+                    # and plan again from here without it
+                    new, f = self._arm_replan(i, a, f, hand, last_pre, time_limit)
+                    if new is not None:
+                        sol, restart = new, True
+                        total = executed + len(new.actions)
+                        break
+                if a.pre is not None and f is None:
                     last_pre = a.pre
                 if f is not None:
                     return f, disturbances, done
@@ -103,6 +118,34 @@ class ClosedLoop:
             if not restart:
                 break
         return self.goal_check(sol), disturbances, done
+
+    def _arm_replan(self, i, a, f, hand, last_pre, time_limit):
+        """After an arm failure in motion ``a``: the pick or place it serves is denied
+        for that object, where, and palm (``vocabulary.denied``), and a plan made from
+        the state before the motion. The new solution and None, or None and the failure
+        to report (the old one when the same thing was denied before)."""
+        st = self.state
+        step = st.plan[a.step]
+        r = V.read_step(step.name, step.args)
+        fact = V.denied(r.obj, r.support, r.grasp[0])
+        if fact in self.denied:
+            return None, f
+        self.denied.append(fact)
+        held = (st.held[0], st.opening[0]) if st.held is not None else None
+        t0 = time.perf_counter()
+        now = self.current_scene()
+        new = solve_scene(now, goal_atoms=self.goal, hand=hand, retreat=last_pre,
+                          time_limit=time_limit, known=tuple(sorted(st.facts)), held=held,
+                          denied=tuple(self.denied))
+        st._regions(now)
+        self.arm_replans.append(ArmReplan(st.plan_no, i, st.steps[a.step], f.check,
+                                          f.detail, str(fact), new.status,
+                                          time.perf_counter() - t0, len(new.steps)))
+        if new.solved:
+            return new, None
+        return None, st.fail(i, a, "replan", [r.obj], None,
+                             f"{f.check}: {f.detail}; with {fact} no plan reaches the "
+                             f"goal: {new.status}")
 
     def _disturb(self, i, hand, last_pre, rng, time_limit, number, remainder):
         st = self.state

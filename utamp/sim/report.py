@@ -9,7 +9,27 @@ from ..geometry import Pose
 from ..scene.model import Scene
 from .disturb import Disturbance, Replan
 
-__all__ = ["Failure", "Frame", "Report"]
+__all__ = ["ArmReplan", "Failure", "Frame", "Report"]
+
+
+@dataclass(frozen=True)
+class ArmReplan:
+    """The arm could not make a motion: what was denied and how the new plan went."""
+
+    plan: int           # the plan that was executing
+    action: int
+    step: str           # paper notation
+    check: str          # the arm check that failed
+    detail: str
+    denied: str         # the fact added, (denied o where palm)
+    status: str         # of the new plan
+    seconds: float
+    length: int
+
+    def __str__(self) -> str:
+        return (f"arm replan: action {self.action} of plan {self.plan} ({self.step}): "
+                f"{self.check}: {self.detail}; planned again with {self.denied}: "
+                f"{self.status} in {self.seconds:.3f}s, {self.length} steps")
 
 
 @dataclass(frozen=True)
@@ -58,6 +78,7 @@ class Report:
     # the arm (utamp.arm): model, skipped (why, or None), ik_s, samples, collision_queries
     arm: dict = field(default_factory=dict)
     joint_paths: list = field(default_factory=list)   # (plan, action, JointPath)
+    arm_replans: list[ArmReplan] = field(default_factory=list)
 
     @property
     def replans(self) -> list[Replan]:
@@ -81,6 +102,10 @@ class Report:
                     for d in self.disturbances],
                 "plans": [sol.plan for sol in self.solutions],
                 "arm": dict(self.arm),
+                "arm_replans": [{"plan": r.plan, "action": r.action, "step": r.step,
+                                 "check": r.check, "detail": r.detail, "denied": r.denied,
+                                 "status": r.status, "seconds": r.seconds,
+                                 "length": r.length} for r in self.arm_replans],
                 "joint_trajectories": [{"plan": p, "action": a, **path.to_json()}
                                        for p, a, path in self.joint_paths]}
 
@@ -96,11 +121,13 @@ class Report:
                 f"(IK {a['ik_s']:.3f}s)")
 
     def summary(self) -> str:
-        lines = [str(d) for d in self.disturbances]
+        lines = [str(d) for d in self.disturbances] + [str(r) for r in self.arm_replans]
         if self.arm_line():
             lines.append(self.arm_line())
+        replanning = sum(r.seconds for r in self.replans) + sum(
+            r.seconds for r in self.arm_replans)
         lines.append(f"{self.samples} samples checked in {self.seconds:.3f}s"
-                     + (f" (+{sum(r.seconds for r in self.replans):.3f}s replanning)"
-                        if self.replans else "") + ": "
+                     + (f" (+{replanning:.3f}s replanning)"
+                        if self.replans or self.arm_replans else "") + ": "
                      + ("ok" if self.ok else f"FAILED: {self.failure}"))
         return "\n".join(lines)

@@ -63,11 +63,12 @@ def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0
     finally:
         if checks.arm is not None:
             checks.arm.close()
-    replanning = sum(d.replan.seconds for d in disturbances if d.replan is not None)
+    replanning = sum(d.replan.seconds for d in disturbances if d.replan is not None) + \
+        sum(r.seconds for r in loop.arm_replans)
     arm = checks.arm.stats() if checks.arm is not None else {
         "model": scene.robot.model, "skipped": checks.arm_skipped}
     return Report(failure is None, failure, checks.samples,
                   time.perf_counter() - t0 - replanning, dict(checks.checks), disturbances,
                   goal_reached=failure is None,
                   final_scene=loop.current_scene(), solutions=done, frames=checks.frames,
-                  arm=arm, joint_paths=checks.joint_paths)
+                  arm=arm, joint_paths=checks.joint_paths, arm_replans=loop.arm_replans)
