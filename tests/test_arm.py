@@ -117,15 +117,19 @@ position = [0.1, 0.1, 0.025]
 
 
 def test_an_object_two_metres_away_is_unreachable_at_the_first_pose():
+    """Reported at the first motion's first pose, before the arm moves; with grasps from
+    the front only, denying it leaves no plan."""
     scene = load_scene(_far_scene())
     sol = solve_scene(scene)
     assert sol.solved
     r = execute(scene, sol)
     assert not r.ok
-    f = r.failure
-    assert (f.action, f.check, f.objects) == (0, "reach", ("b1",))
-    assert f.detail.startswith("pre-grasp not reachable, ")
-    assert "beyond the arm's reach" in f.detail
+    first = r.arm_replans[0]
+    assert (first.plan, first.action, first.check) == (0, 0, "reach")
+    assert first.detail.startswith("pre-grasp not reachable, ")
+    assert "beyond the arm's reach" in first.detail
+    assert len(r.arm_replans) == 1 and first.status == "unsolvable"
+    assert r.failure.check == "replan" and "(denied b1 " in r.failure.detail
     # the floating hand alone executes it: the arm is what fails
     assert execute(load_scene(_far_scene("none")), sol).ok
 
@@ -191,3 +195,51 @@ def test_without_pybullet_the_arm_checks_say_they_were_skipped(monkeypatch):
     r = execute(scene, sol)
     assert r.ok and r.arm["skipped"].startswith("pybullet is not installed")
     assert "arm checks skipped: pybullet is not installed" in r.summary()
+
+
+WIDE = """
+[scene]
+name = "wide"
+robot_base = [1.1, 0.0, 0.15]
+[robot]
+model = "panda"
+[task]
+mode = "support"
+grasps = [["on", "left", "right"], ["left", "front", "back"]]
+placements = [["under", "on"]]
+goal = ["b0 on pad", "hand empty"]
+[[table]]
+name = "table"
+size = [1.0, 1.2, 0.05]
+position = [0.6, 0.0, -0.025]
+[[object]]
+name = "b0"
+size = [0.05, 0.09, 0.09]
+position = [0.55, 0.0, 0.045]
+[[support]]
+name = "pad"
+size = [0.09, 0.09, 0.05]
+position = [0.55, -0.35, -0.025]
+"""
+
+
+def test_what_the_arm_cannot_do_is_denied_and_planned_around(tmp_path):
+    """The plan grips b0 from above across its 9 cm: wider than the gripper opens. The
+    closed loop denies that palm for b0 where it stands and plans again: from the side,
+    across 5 cm, which executes. Every plan is valid, the second with the denial."""
+    scene = load_scene(WIDE)
+    sol = solve_scene(scene)
+    assert sol.steps[0].args[4] == "on"               # the palm of the first pick
+    r = execute(scene, sol)
+    assert r.ok, str(r.failure)
+    assert len(r.arm_replans) == 1
+    rp = r.arm_replans[0]
+    assert (rp.plan, rp.action, rp.check, rp.status) == (0, 0, "gripper", "solved")
+    assert rp.denied.startswith("(denied b0 ") and rp.denied.endswith(" on)")
+    second = r.solutions[1]
+    assert second.steps[0].args[4] == "left"
+    assert rp.denied in second.task.problem and "(not (denied " in second.task.domain
+    for k, s in enumerate(r.solutions):
+        (tmp_path / str(k)).mkdir()
+        assert_plan_valid(tmp_path / str(k), s.task.domain, s.task.problem, s.plan)
+    assert r.to_json()["arm_replans"][0]["denied"] == rp.denied
