@@ -13,6 +13,7 @@ towards ``facing`` (the centre of the scene's objects).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -63,6 +64,24 @@ def _matrix(q_xyzw) -> np.ndarray:
 def angle_between(Ra: np.ndarray, Rb: np.ndarray) -> float:
     c = (np.trace(Ra.T @ Rb) - 1.0) / 2.0
     return float(np.arccos(np.clip(c, -1.0, 1.0)))
+
+
+@functools.lru_cache(maxsize=1)
+def panda_chain():
+    """The Panda's chain from its URDF (no pybullet client needed)."""
+    import pybullet_data
+    return read_chain(Path(pybullet_data.getDataPath()) / URDF, BASE_LINK, TARGET_LINK)
+
+
+def skeleton(q: np.ndarray, base: np.ndarray, yaw: float) -> np.ndarray:
+    """The arm as points (world frame) for pictures: its base, every joint's origin and
+    the grasp target, for configuration ``q`` with the base at ``base`` turned by
+    ``yaw``."""
+    c = panda_chain()
+    frames = np.empty((len(c.names), 4, 4))
+    tool = K.forward(c.origins, c.axes, c.tip, np.asarray(q, float), frames)
+    local = np.vstack([np.zeros(3), frames[:, :3, 3], tool[:3, 3]])
+    return np.asarray(base, float) + local @ rotation_from_rpy(0.0, 0.0, yaw).T
 
 
 class Panda:

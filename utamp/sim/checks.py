@@ -134,7 +134,7 @@ class Checks:
         return (f"{'the held ' if self.held and who == self.held[0] else 'the '}"
                 f"{who} enters {hit.other} by {hit.depth * 1000:.1f} mm")
 
-    def _count(self, i, d, P, R, n, parts, grasp) -> None:
+    def _count(self, i, d, P, R, n, parts, grasp, path=None) -> None:
         self.samples += n
         self.checks["collision"] += n * parts
         if self.record:
@@ -142,8 +142,10 @@ class Checks:
                 held = None
                 if self.held is not None:
                     held = (self.held[0], Pose(P[k, -1], R[k, -1]))
+                arm = (path.q[k], path.base[k]) if path is not None and k < len(path.q) \
+                    else (None, None)
                 self.frames.append(Frame(self.plan_no, i, d.pose(k), grasp, held,
-                                         self.snapshot))
+                                         self.snapshot, *arm))
 
     def _arm_move(self, i, a, hand, offsets, sizes, reach, grasp, size):
         """A motion made by the arm: its fixed poses checked, then the first route whose
@@ -172,7 +174,7 @@ class Checks:
         self.joint_paths.append((self.plan_no, i, moved.path))
         f = moved.failure
         n = len(d.times) if f is None else (f.sample or 0) + 1
-        self._count(i, d, P, R, n, len(offsets), grasp)
+        self._count(i, d, P, R, n, len(offsets), grasp, moved.path)
         self.checks["arm"] += n
         if f is not None:
             more = f" (a detour in joint space failed too: {moved.others})" \

@@ -3,7 +3,8 @@ scene as GLB.
 
 Top-down views: footprints coloured by tag (kind when untagged), lighter for lower tops,
 container spaces dashed, solid walls dark, the hand's palm and fingers in magenta, its path,
-labels, a legend and a 10 cm scale. matplotlib (and pillow for the GIF) are optional:
+the arm (when one moves the hand) as a line through its joints, labels, a legend and a
+10 cm scale; the GLB holds the arm's link meshes. matplotlib (and pillow for the GIF) are optional:
 ``pip install "utamp[sim]"``; the GLB goes through trimesh.
 """
 
@@ -25,6 +26,7 @@ _COLOURS = {"blue": "#3b6fd8", "cyan": "#34c6d3", "green": "#3fae49", "red": "#d
 _KIND = {"object": "#777777", "support": "#c9b48a", "space": "none", "table": "#f3f1ec",
          "wall": "#444444"}
 HAND = "#c2185b"
+ARM = "#4d4d4d"
 PATH = "#aa3377"
 PUSH = "#e66100"
 
@@ -90,6 +92,9 @@ class _View:
                                 textcoords="offset points", fontsize=5, color="#444444",
                                 zorder=6)
         rb = scene.robot_base
+        if scene.robot.rail is not None:              # the rail the base slides along
+            ax.plot([rb[0]] * 2, list(scene.robot.rail), color="black", lw=4, alpha=0.25,
+                    solid_capstyle="butt", zorder=1)
         ax.plot([rb[0]], [rb[1]], marker="s", ms=10, color="black")
         ax.annotate("robot", (rb[0], rb[1]), xytext=(6, 6), textcoords="offset points",
                     fontsize=8)
@@ -136,6 +141,16 @@ class _View:
             self.ax.add_patch(p)
             self.dynamic.append(p)
 
+    def arm(self, points: np.ndarray | None) -> None:
+        """The arm seen from above: its base, a line through its joints to the hand."""
+        if points is None:
+            return
+        (line,) = self.ax.plot(points[:, 0], points[:, 1], "-o", color=ARM, lw=3.0,
+                               ms=3.5, alpha=0.75, zorder=8, solid_capstyle="round")
+        (base,) = self.ax.plot(points[:1, 0], points[:1, 1], "s", color=ARM, ms=9,
+                               zorder=8)
+        self.dynamic += [line, base]
+
     def path(self, xy: np.ndarray, **kw) -> None:
         if len(xy):
             (line,) = self.ax.plot(xy[:, 0], xy[:, 1], lw=kw.pop("lw", 0.6), color=PATH,
@@ -160,6 +175,8 @@ def _legend(fig, ncol: int = 7) -> None:
                Patch(fc="none", ec="#555555", ls="--", label="container space"),
                Patch(fc=HAND, ec="black", label="hand: palm, fingers"),
                Line2D([0], [0], color=PATH, lw=1, label="hand path"),
+               Line2D([0], [0], color=ARM, lw=3, marker="o", ms=3.5,
+                      label="arm: base, joints"),
                Line2D([0], [0], color=PUSH, lw=1.2, marker=">", label="push"),
                Patch(fc="white", ec="black", alpha=0.5, label="lighter = lower top")]
     fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
@@ -180,6 +197,23 @@ def _paths(report: Report) -> np.ndarray:
     return np.vstack(segs) if segs else np.zeros((0, 2))
 
 
+def _arm_points(scene: Scene, q, base) -> np.ndarray | None:
+    if q is None:
+        return None
+    from ..arm.panda import skeleton
+    return skeleton(q, base, scene.base_yaw)
+
+
+def _arm_at(scene: Scene, report: Report, last: bool) -> np.ndarray | None:
+    """The arm at its first or last recorded configuration (None without an arm)."""
+    paths = [p for _, _, p in report.joint_paths if len(p.q)]
+    if not paths:
+        return None
+    p = paths[-1] if last else paths[0]
+    k = -1 if last else 0
+    return _arm_points(scene, p.q[k], p.base[k])
+
+
 def draw_png(scene: Scene, report: Report, path: str) -> None:
     """Start (left) and end (right) of an execution seen from above, the hand's path in
     the end view, and the verdict in the title."""
@@ -187,11 +221,13 @@ def draw_png(scene: Scene, report: Report, path: str) -> None:
     fig, axes = plt.subplots(1, 2, figsize=_figsize(scene, 2), squeeze=False)
     start = _View(axes[0][0], scene)
     start.objects({i.name: i.pose for i in scene.of_kind("object")})
+    start.arm(_arm_at(scene, report, last=False))
     axes[0][0].set_title(f"{scene.name}: start", fontsize=10)
     end_scene = report.final_scene or scene
     end = _View(axes[0][1], scene)
     end.objects({i.name: i.pose for i in end_scene.of_kind("object")})
     end.path(_paths(report))
+    end.arm(_arm_at(scene, report, last=True))
     for d in report.disturbances:
         if not d.obj:
             continue
@@ -248,6 +284,7 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
         size = view.size[f.held[0]] if f.held else np.full(3, 0.05)
         layer.hand(f.hand, f.grasp, size)
         layer.path(hand_xy[: n + 1])
+        layer.arm(_arm_points(scene, f.arm_q, f.arm_base))
         a = sols[f.plan].actions[f.action]
         step = steps[f.plan][a.step] if a.step < len(steps[f.plan]) else ""
         title.set_text(f"{scene.name}: plan {f.plan}, action {f.action + 1}/"
@@ -289,7 +326,44 @@ def export_glb(scene: Scene, report: Report, path: str) -> None:
         pose, grasp, size = hand
         for part in hand_parts(grasp, size):
             add(f"hand/{part.name}", pose @ part.offset, part.size, HAND)
+    paths = [p for _, _, p in report.joint_paths if len(p.q)]
+    if paths:
+        _add_arm(out, scene, paths[-1].q[-1], paths[-1].base[-1])
     out.export(path, file_type="glb")
+
+
+def _add_arm(out, scene: Scene, q, base) -> None:
+    """The Panda's collision meshes at configuration ``q`` (pybullet places them)."""
+    import trimesh
+
+    from ..arm.panda import Panda
+    arm = Panda(scene.robot_base, yaw=scene.base_yaw)
+    try:
+        arm.move_base(base)
+        arm.set_q(q)
+        pb, c = arm.pb, arm.client
+        for name, j in [("panda_link0", -1), *arm.links.items()]:
+            for shape in pb.getCollisionShapeData(arm.robot, j, physicsClientId=c):
+                if shape[2] != pb.GEOM_MESH:
+                    continue
+                mesh = trimesh.load(shape[4].decode(), force="mesh")
+                # a shape's frame is given in its link's inertial frame
+                if j < 0:
+                    pos, orn = pb.getBasePositionAndOrientation(arm.robot, physicsClientId=c)
+                else:
+                    pos, orn = pb.getLinkState(arm.robot, j, computeForwardKinematics=True,
+                                               physicsClientId=c)[:2]
+                T = np.eye(4)
+                T[:3, :3] = np.array(pb.getMatrixFromQuaternion(orn)).reshape(3, 3)
+                T[:3, 3] = pos
+                local = np.eye(4)
+                local[:3, :3] = np.array(pb.getMatrixFromQuaternion(shape[6])).reshape(3, 3)
+                local[:3, 3] = shape[5]
+                mesh.apply_transform(T @ local)
+                mesh.visual.face_colors = [77, 77, 77, 255]
+                out.add_geometry(mesh, node_name=f"arm/{name}", geom_name=f"arm/{name}")
+    finally:
+        arm.close()
 
 
 def _last_hand(report: Report):

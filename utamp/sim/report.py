@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from ..execution import Solution
 from ..geometry import Pose
 from ..scene.model import Scene
@@ -61,6 +63,8 @@ class Frame:
     grasp: tuple[str, str, str] | None
     held: tuple[str, Pose] | None       # the held object and its world pose
     objects: dict[str, Pose]            # every object not in the hand (shared snapshot)
+    arm_q: np.ndarray | None = None     # the arm's joints and base, when it moves the hand
+    arm_base: np.ndarray | None = None
 
 
 @dataclass
