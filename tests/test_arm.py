@@ -21,7 +21,7 @@ def arm():
     a.close()
 
 
-@settings(max_examples=40, deadline=None,
+@settings(max_examples=40, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(st.floats(0.05, 0.95), min_size=7, max_size=7))
 def test_ik_reproduces_random_reachable_poses(arm, fractions):

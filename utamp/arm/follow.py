@@ -14,10 +14,11 @@ seeded from the one before, and the checks a real arm adds to the floating hand'
 Collisions are queried wherever the motion since the last query may have moved some point
 of the arm by ``ARM_RESOLUTION``: each link is rigid, so its points move at most as far as
 its frame's origin plus the angle it turned times its radius (utamp.arm.kernels.
-link_sweeps), plus the rail's travel. The Panda's checked links are at least 6 cm thick
-(their collision meshes), so with 2 cm between queries and 1 mm of tolerance no solid
-thicker than a millimetre can be passed through unseen: a part a thick and a solid w
-thick overlap by more than t at some query whenever a + w - 2t >= s (utamp.sim.motion).
+link_sweeps), plus the rail's travel. The Panda's checked links are at least 5.6 cm thick
+(the narrowest width of their collision meshes, link 7's; tests/test_arm.py measures it),
+so with 4 cm between queries and 1 mm of tolerance no solid thicker than a millimetre can
+be passed through unseen: a part a thick and a solid w thick overlap by more than t at
+some query whenever a + w - 2t >= s (utamp.sim.motion).
 
 With a rail (scene ``[robot] rail``), the base slides along the world's y between the
 rail's bounds and stays level with the hand: at each sample its y is the hand's, clipped.
@@ -53,9 +54,11 @@ from .panda import (
 )
 
 JUMP = 0.25              # radians between two samples at most 4 mm apart
-ARM_RESOLUTION = 0.02    # metres any point of the arm may move between collision queries
+ARM_RESOLUTION = 0.04    # metres any point of the arm may move between collision queries
 TOOL_RADIUS = 0.12       # the hand's meshes lie within 12 cm of the grasp target
 TRACK_ITERATIONS = 30    # a sample starts next to its answer: a few iterations suffice
+TRACK_STRIDE = 5         # solved every 5th sample (2 cm), the others checked in between
+CHECK_TOL = POSITION_TOL / 2   # ... and solved too where they miss by half a millimetre
 DESCENT_SEEDS = 40       # random seeds for the configurations at a motion's end ...
 DESCENT_CANDIDATES = 4   # ... and how many distinct ones the descent is tried from
 MAX_CANDIDATES = 9       # the plan's path and up to 8 detours
@@ -109,11 +112,16 @@ def _line(waypoints, resolution: float, reach: float) -> tuple[np.ndarray, np.nd
                                    ang * reach) / resolution)))
         if np.linalg.norm(b.position - a.position) < 1e-12 and ang < 1e-12:
             continue
-        rots = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([a.rotation, b.rotation])))
         s = np.arange(1, n + 1) / n
-        P += list(a.position + s[:, None] * (b.position - a.position))
-        R += list(rots(s).as_matrix())
-    return np.array(P), np.array(R)
+        P.append(a.position + s[:, None] * (b.position - a.position))
+        if ang < 1e-12:                              # most lines keep the orientation
+            R.append(np.broadcast_to(b.rotation, (n, 3, 3)))
+        else:
+            rots = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([a.rotation,
+                                                                    b.rotation])))
+            R.append(rots(s).as_matrix())
+    return np.vstack([p.reshape(-1, 3) for p in P]), np.concatenate(
+        [r.reshape(-1, 3, 3) for r in R])
 
 
 class Arm:
@@ -123,13 +131,14 @@ class Arm:
     def __init__(self, scene: Scene, solids: list[tuple[Box, str]] | None = None):
         self.scene = scene
         self.rail = scene.robot.rail
-        self.panda = Panda(scene.robot_base, yaw=scene.base_yaw)
+        self.panda = Panda.shared(scene.robot_base, scene.base_yaw)
         self.fixed_base = scene.robot_base.copy()
         self.obstacles = None
         if solids is not None:
             from .obstacles import Obstacles
             self.obstacles = Obstacles(self.panda, solids)
         self.q: np.ndarray | None = None
+        self._synced: dict[str, Pose] = {}      # the pose each box was last put at
         self.ik_s = 0.0
         self.samples = 0
         self.queries = 0
@@ -137,7 +146,10 @@ class Arm:
         self.detours = 0
 
     def close(self) -> None:
-        self.panda.close()
+        """The boxes taken out and the Panda given back for the next execution."""
+        if self.obstacles is not None:
+            self.obstacles.remove()
+        self.panda.release()
 
     # -- the base ------------------------------------------------------------------------
 
@@ -302,8 +314,8 @@ class Arm:
         c = self.panda.chain
         bases = self.bases(P)
         goals = self._goals(P, R, bases)
-        Q, pe, ae, _ = K.track(c.origins, c.axes, c.tip, c.lower, c.upper, goals, q0,
-                               TRACK_ITERATIONS, SOLVE_TOL, TOOL_RADIUS)
+        Q, pe, ae = K.track(c.origins, c.axes, c.tip, c.lower, c.upper, goals, q0,
+                            TRACK_ITERATIONS, SOLVE_TOL, TRACK_STRIDE, CHECK_TOL, ANGLE_TOL)
         steps = np.abs(np.diff(np.vstack([q0[None], Q]), axis=0)).max(axis=1)
         bad = np.flatnonzero((pe > POSITION_TOL) | (ae > ANGLE_TOL) | (steps > JUMP))
         if not len(bad):
@@ -432,5 +444,7 @@ class Arm:
             return
         for name, pose in poses.items():
             if name in ob.bodies:
-                ob.move(name, pose.position, pose.rotation)
+                if self._synced.get(name) is not pose:      # poses are never changed
+                    ob.move(name, pose.position, pose.rotation)  # in place, only replaced
+                    self._synced[name] = pose
                 ob.enable(name, active.get(name, True))

@@ -39,17 +39,35 @@ def _rotation(axis, angle):
 
 
 @njit(cache=True)
+def _mul(A, B, out):
+    """out = A @ B for rigid 4x4 transforms (the last row is 0 0 0 1), no allocation."""
+    for i in range(3):
+        a0, a1, a2 = A[i, 0], A[i, 1], A[i, 2]
+        for j in range(4):
+            out[i, j] = a0 * B[0, j] + a1 * B[1, j] + a2 * B[2, j]
+        out[i, 3] += A[i, 3]
+    out[3, 0] = 0.0
+    out[3, 1] = 0.0
+    out[3, 2] = 0.0
+    out[3, 3] = 1.0
+
+
+@njit(cache=True)
 def forward(origins, axes, tip, q, frames):
     """The tool's transform at ``q``; ``frames[i]`` gets joint i's frame (after its
-    rotation), all in the base frame."""
+    rotation), all in the base frame. Allocates only the returned 4x4."""
     T = np.eye(4)
-    M = np.eye(4)
+    A = np.empty((4, 4))
+    M = np.zeros((4, 4))
+    M[3, 3] = 1.0
     for i in range(q.shape[0]):
-        T = T @ origins[i]
+        _mul(T, origins[i], A)
         M[:3, :3] = _rotation(axes[i], q[i])
-        T = T @ M
-        frames[i] = T
-    return T @ tip
+        _mul(A, M, frames[i])
+        T = frames[i]
+    out = np.empty((4, 4))
+    _mul(T, tip, out)
+    return out
 
 
 @njit(cache=True)
@@ -182,31 +200,39 @@ def solve_seeds(origins, axes, tip, lower, upper, goal, seeds, iterations, tol, 
 
 
 @njit(cache=True)
-def track(origins, axes, tip, lower, upper, goals, q0, iterations, tol, tool_radius):
-    """Inverse kinematics at every goal in turn, each from the previous answer (``q0``
-    before the first). Returns the configurations, position and angle errors, and for each
-    sample a bound on how far any point of the arm moved since the previous one: the sum
-    over joints of the joint's turn times its distance to the tool plus ``tool_radius``."""
+def track(origins, axes, tip, lower, upper, goals, q0, iterations, tol, stride, ptol, atol):
+    """Inverse kinematics along ``goals`` from ``q0``, continuously: solved at every
+    ``stride``-th goal (and the last) from the previous solution, the goals between given
+    the configurations in between (linear in joint space), each then checked by forward
+    kinematics and solved again from there where it misses by more than ``ptol`` or
+    ``atol``. Returns the configurations and every goal's position and angle errors."""
     K, n = goals.shape[0], q0.shape[0]
     Q = np.empty((K, n))
     pe = np.empty(K)
     ae = np.empty(K)
-    sweep = np.zeros(K)
     frames = np.empty((n, 4, 4))
+    e = np.empty(6)
     q = q0.copy()
-    prev = q0.copy()
-    for k in range(K):
+    last = -1
+    k = min(stride - 1, K - 1)
+    while last < K - 1:
         q, pe[k], ae[k] = solve(origins, axes, tip, lower, upper, goals[k], q, iterations,
                                 tol)
         Q[k] = q
-        T = forward(origins, axes, tip, q, frames)
-        s = 0.0
-        for i in range(n):
-            d = T[:3, 3] - frames[i, :3, 3]
-            s += abs(q[i] - prev[i]) * (np.sqrt(d @ d) + tool_radius)
-        sweep[k] = s
-        prev = q
-    return Q, pe, ae, sweep
+        start = Q[last] if last >= 0 else q0
+        for j in range(last + 1, k):
+            f = (j - last) / (k - last)
+            Q[j] = start + f * (q - start)
+            T = forward(origins, axes, tip, Q[j], frames)
+            _error(goals[j], T, e)
+            pe[j] = np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
+            ae[j] = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
+            if pe[j] > ptol or ae[j] > atol:
+                Q[j], pe[j], ae[j] = solve(origins, axes, tip, lower, upper, goals[j],
+                                           Q[j], iterations, tol)
+        last = k
+        k = min(k + stride, K - 1)
+    return Q, pe, ae
 
 
 @njit(cache=True)
@@ -264,8 +290,11 @@ def link_sweeps(origins, axes, tip, Q, radii):
         worst = 0.0
         for i in range(n):
             d = fb[i, :3, 3] - fa[i, :3, 3]
-            M = _relative(fb[i], fa[i])
-            c = (M[0, 0] + M[1, 1] + M[2, 2] - 1.0) / 2.0
+            tr = 0.0                     # trace of Rb Ra^T, the cosine of the turn
+            for r in range(3):
+                for col in range(3):
+                    tr += fb[i, r, col] * fa[i, r, col]
+            c = (tr - 1.0) / 2.0
             turn = np.arccos(min(1.0, max(-1.0, c)))
             worst = max(worst, np.sqrt(d @ d) + turn * radii[i])
         out[k] = worst

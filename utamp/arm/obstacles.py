@@ -48,6 +48,13 @@ class Obstacles:
         self.link_names = {j: n for n, j in arm.links.items()}
         self.checked = {j for j in self.link_names if j not in skip}
 
+    def remove(self) -> None:
+        """Take every box out of the arm's world (before the arm is reused)."""
+        for body in self.bodies.values():
+            self.arm.pb.removeBody(body, physicsClientId=self.arm.client)
+        self.bodies.clear()
+        self.names.clear()
+
     def move(self, name: str, position: np.ndarray, rotation: np.ndarray) -> None:
         self.arm.pb.resetBasePositionAndOrientation(
             self.bodies[name], np.asarray(position, float).tolist(), _quat_xyzw(rotation),

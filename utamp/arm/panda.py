@@ -107,6 +107,7 @@ class Panda:
         if yaw is None:
             d = (np.zeros(2) if facing is None else np.asarray(facing, float)[:2] - base[:2])
             yaw = float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0
+        self.yaw = float(yaw)
         self.base = Pose(base, rotation_from_rpy(0.0, 0.0, yaw))
         self.robot = pb.loadURDF(URDF, base.tolist(), _quat_xyzw(self.base.rotation),
                                  useFixedBase=True, physicsClientId=self.client)
@@ -125,6 +126,7 @@ class Panda:
                                                          physicsClientId=self.client)[3])
         self._base_quat = _quat_xyzw(self.base.rotation)
         self._frames = np.empty((ARM_JOINTS, 4, 4))
+        self._restarts = np.zeros((0, ARM_JOINTS))
         self.radii = self._link_radii()
         # the reach: from the shoulder (joint 2, on joint 1's axis) along every link to
         # the grasp target, an upper bound on how far the target can be from it
@@ -132,6 +134,25 @@ class Panda:
         pts = [self._frames[i, :3, 3] for i in range(1, ARM_JOINTS)] + [tool[:3, 3]]
         self.shoulder = self._frames[1, :3, 3].copy()
         self.reach = float(np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1).sum())
+
+    _pool: dict[float, list[Panda]] = {}
+
+    @classmethod
+    def shared(cls, base: np.ndarray, yaw: float) -> Panda:
+        """A Panda turned by ``yaw`` at ``base``, reused if one was released: loading the
+        URDF costs 70 ms, a fifth of checking a paper task. Give it back with
+        :meth:`release`."""
+        free = cls._pool.setdefault(round(float(yaw), 9), [])
+        if free:
+            arm = free.pop()
+            arm.move_base(np.asarray(base, float))
+            arm.set_q(REST)
+            return arm
+        return cls(base, yaw=yaw)
+
+    def release(self) -> None:
+        """Back to the pool of :meth:`shared` (bodies added beside it removed first)."""
+        Panda._pool.setdefault(round(float(self.yaw), 9), []).append(self)
 
     def close(self) -> None:
         self.pb.disconnect(self.client)
@@ -208,17 +229,19 @@ class Panda:
         return float(np.linalg.norm((hand @ HAND_TO_TARGET).position
                                     - self.base.apply(self.shoulder)))
 
-    def ik(self, hand: Pose, seed: np.ndarray | None = None, restarts: int = 12) -> IKResult:
+    def ik(self, hand: Pose, seed: np.ndarray | None = None, restarts: int = 64) -> IKResult:
         """A configuration putting utamp's hand at ``hand`` (world frame), within the joint
         limits, reproducing it to 1 mm and 1 degree. Damped least squares from ``seed``
         (continuity along a trajectory), then from the ready pose, then from ``restarts``
         random configurations (seeded: the same answer every time)."""
-        rng = np.random.default_rng(0)
-        seeds = [REST if seed is None else np.asarray(seed, float), REST]
-        seeds += [rng.uniform(self.lower, self.upper) for _ in range(restarts)]
+        if len(self._restarts) < restarts:
+            rng = np.random.default_rng(0)
+            self._restarts = rng.uniform(self.lower, self.upper, (restarts, ARM_JOINTS))
+        first = np.stack([REST if seed is None else np.asarray(seed, float), REST])
+        seeds = np.concatenate([first, self._restarts[:restarts]])
         c = self.chain
         q, pe, ae = K.solve_seeds(c.origins, c.axes, c.tip, c.lower, c.upper,
-                                  self.local_goal(hand), np.array(seeds), ITERATIONS,
+                                  self.local_goal(hand), seeds, ITERATIONS,
                                   SOLVE_TOL, POSITION_TOL, ANGLE_TOL)
         return self.result(hand, q)
 

@@ -148,11 +148,12 @@ class Checks:
                                          self.snapshot, *arm))
 
     def _arm_move(self, i, a, hand, offsets, sizes, reach, grasp, size):
-        """A motion made by the arm: its fixed poses checked, then the first route whose
-        hand, held object and links collide with nothing (utamp.arm.follow.plan_motion),
-        checked like the floating hand's along the path the arm makes."""
+        """A motion made by the arm: the first route whose hand, held object and links
+        collide with nothing (utamp.arm.follow.plan_motion), checked like the floating
+        hand's along the path the arm makes; when none is found, a fixed pose out of reach
+        is reported as such."""
         from ..arm.follow import ArmFailure
-        f = self._arm_poses(i, a)
+        f = self._arm_poses(i, a, poses=False)
         if f is not None:
             return f, hand
         opening = None if grasp is None else float(np.asarray(size)[axis(grasp[1])])
@@ -170,13 +171,18 @@ class Checks:
 
         moved = self.arm.plan_motion(a.via, reach, self.resolution, clash)
         d = moved.trajectory
-        P, R, _ = self._hand_hit(d, offsets, sizes)
+        P, R = (self._hand_hit(d, offsets, sizes)[:2] if self.record else (None, None))
         self.joint_paths.append((self.plan_no, i, moved.path))
         f = moved.failure
         n = len(d.times) if f is None else (f.sample or 0) + 1
         self._count(i, d, P, R, n, len(offsets), grasp, moved.path)
         self.checks["arm"] += n
+        self.checks["reach"] += 2
         if f is not None:
+            # a fixed pose out of reach says so (the motion's end, before it ran)
+            fixed = self._arm_poses(i, a, poses=True)
+            if fixed is not None:
+                return fixed, hand
             more = f" (a detour in joint space failed too: {moved.others})" \
                 if moved.others else ""
             return self.fail(i, a, f.check, f.objects or [a.obj],
@@ -185,22 +191,25 @@ class Checks:
         self.arm.commit(moved)
         return None, d.pose(len(d.times) - 1)
 
-    def _arm_poses(self, i: int, a) -> Failure | None:
-        """The arm's checks before a motion: the gripper opens wide enough, and the
-        motion's fixed poses (pre-grasp and grasp, or pre-place and place) are within
-        its reach at all."""
+    def _arm_poses(self, i: int, a, poses: bool) -> Failure | None:
+        """The arm's checks around a motion: before it, the gripper opens wide enough;
+        with ``poses`` (after a motion failed), whether its fixed poses (pre-grasp and
+        grasp, or pre-place and place) are within reach at all, so the report names the
+        pose rather than the sample where following it stopped. A motion that succeeds
+        passed through both."""
         arm, w = self.arm, self.world
-        arm.sync(w.poses, {m: bool(w.active[w.index[m]]) for m in w.names})
         moving = a.kind == "moveF"
-        if moving and a.grasp is not None and a.obj in w.index:
-            g = arm.gripper(float(w.size[w.index[a.obj]][axis(a.grasp[1])]), a.obj)
-            if g is not None:
-                return self.fail(i, a, g.check, g.objects, None, g.detail)
+        if not poses:
+            arm.sync(w.poses, {m: bool(w.active[w.index[m]]) for m in w.names})
+            if moving and a.grasp is not None and a.obj in w.index:
+                g = arm.gripper(float(w.size[w.index[a.obj]][axis(a.grasp[1])]), a.obj)
+                if g is not None:
+                    return self.fail(i, a, g.check, g.objects, None, g.detail)
+            return None
         labels = ("pre-grasp", "grasp") if moving else ("pre-place", "place")
         for label, pose in zip(labels, (a.pre, a.hand_end), strict=True):
             if pose is None:
                 continue
-            self.checks["reach"] += 1
             f = arm.check_pose(label, pose)
             if f is not None:
                 return self.fail(i, a, f.check, [a.obj], None, f.detail)
