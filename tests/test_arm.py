@@ -184,6 +184,8 @@ def test_the_paper_tasks_execute_with_the_panda(name, tmp_path):
         a.close()
     obj = r.to_json()
     assert len(obj["joint_trajectories"]) == len(moves)
+    joints = sol.to_json()["joint_trajectories"]      # the solution carries them too
+    assert [k for k, j in enumerate(joints) if j is not None] == moves
     assert len(obj["joint_trajectories"][0]["q"][0]) == 7
 
 

@@ -218,7 +218,8 @@ class _Refiner:
 
     def __init__(self, scene: Scene, percept, settings: Settings):
         self.scene = scene
-        self.state = Checks(scene, 0.004, False)
+        # the floating hand's checks: refining with the arm is not done here (docs/arm.md)
+        self.state = Checks(scene, 0.004, False, arm=False)
         self.steps: list[Step] = []
         self.hand = None
         self.cursor = TampCursor(scene)       # where the refined prefix left the plan

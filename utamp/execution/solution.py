@@ -25,6 +25,9 @@ class Solution:
     final_poses: dict[str, Pose]
     task: UTampTask
     stats: dict = field(default_factory=dict)
+    # the arm's joint path of each motion, by action index, once executed with an arm
+    # (utamp.sim.execute fills it; utamp.arm.follow.JointPath)
+    joints: dict = field(default_factory=dict)
 
     @property
     def solved(self) -> bool:
@@ -45,6 +48,8 @@ class Solution:
                 "tamp_actions": [a.to_json() for a in self.actions],
                 "trajectories": [None if t is None else t.to_json()
                                  for t in self.trajectories],
+                "joint_trajectories": [self.joints[k].to_json() if k in self.joints
+                                       else None for k in range(len(self.actions))],
                 "final_poses": {n: {"position": p.position.tolist(), "rpy": list(p.rpy())}
                                 for n, p in self.final_poses.items()},
                 "stats": stats}

@@ -53,8 +53,10 @@ def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0
     total)`` is called after every action; ``record`` keeps every sample as a ``Frame``.
     ``arm``: follow the hand with the scene's arm (utamp.arm.follow) where pybullet is
     installed and the scene has one; the report's ``arm`` says when its checks were
-    skipped, and why."""
+    skipped, and why. Each executed solution's ``joints`` then holds the arm's joint path
+    of each of its motions."""
     t0 = time.perf_counter()
+    solution.joints.clear()                 # filled again by this execution
     checks = Checks(scene, resolution, record, arm)
     loop = ClosedLoop(scene, solution, checks, progress)
     rng = np.random.default_rng(seed)
@@ -63,6 +65,8 @@ def execute(scene: Scene, solution: Solution, *, disturb: int = 0, seed: int = 0
     finally:
         if checks.arm is not None:
             checks.arm.close()
+    for plan, action, path in checks.joint_paths:      # each executed plan's own
+        done[plan].joints[action] = path
     replanning = sum(d.replan.seconds for d in disturbances if d.replan is not None) + \
         sum(r.seconds for r in loop.arm_replans)
     arm = checks.arm.stats() if checks.arm is not None else {
