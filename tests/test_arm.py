@@ -244,4 +244,40 @@ def test_what_the_arm_cannot_do_is_denied_and_planned_around(tmp_path):
     for k, s in enumerate(r.solutions):
         (tmp_path / str(k)).mkdir()
         assert_plan_valid(tmp_path / str(k), s.task.domain, s.task.problem, s.plan)
-    assert r.to_json()["arm_replans"][0]["denied"] == rp.denied
+    assert r.to_json()["arm_replans"][0]["fact"] == rp.denied
+
+
+def test_collision_queries_are_close_enough_for_the_thinnest_link():
+    """The argument of utamp.arm.follow: a link a thick and a solid w thick overlap by more
+    than the tolerance t at some query when a + w - 2t >= s (s: the largest travel between
+    queries). With w = 1 mm, the narrowest checked link must be at least s + 1 mm across.
+    Widths are taken along the faces' normals of each mesh's convex hull and 2,000 random
+    directions (the true minimum can only be a little smaller than what this finds)."""
+    import trimesh
+
+    from utamp.arm.follow import ARM_RESOLUTION
+    from utamp.arm.obstacles import FINGER_LINKS
+    from utamp.sim.world import TOLERANCE
+    a = Panda(np.zeros(3))
+    pb = a.pb
+    try:
+        rng = np.random.default_rng(0)
+        dirs = rng.normal(size=(2000, 3))
+        dirs /= np.linalg.norm(dirs, axis=1)[:, None]
+        widths = {}
+        for name, j in a.links.items():
+            if name in FINGER_LINKS:
+                continue
+            for shape in pb.getCollisionShapeData(a.robot, j, physicsClientId=a.client):
+                if shape[2] != pb.GEOM_MESH:
+                    continue
+                hull = trimesh.load(shape[4].decode(), force="mesh").convex_hull
+                d = np.vstack([dirs, hull.face_normals])
+                proj = hull.vertices @ d.T
+                widths[name] = float((proj.max(axis=0) - proj.min(axis=0)).min())
+    finally:
+        a.close()
+    assert len(widths) >= 8                        # link 1..7 and the hand
+    thinnest = min(widths.values())
+    assert thinnest >= 0.054, widths          # link 7: 5.5 cm
+    assert thinnest + 0.001 - 2 * TOLERANCE >= ARM_RESOLUTION

@@ -23,8 +23,15 @@ def domain():
     return parse_domain(resources.files("utamp.domains").joinpath("utamp.pddl").read_text())
 
 
-def test_every_predicate_has_a_builder_of_its_arity(domain):
-    assert V.PREDICATES == dict(domain.predicates)
+@pytest.fixture(scope="module")
+def full_domain():
+    """The domain with every action and the arm's denials (utamp.domains.domain_text)."""
+    from utamp.domains import domain_text
+    return parse_domain(domain_text("hybrid", denials=True))
+
+
+def test_every_predicate_has_a_builder_of_its_arity(full_domain):
+    assert V.PREDICATES == dict(full_domain.predicates)
     for pred, arity in V.PREDICATES.items():
         builder = getattr(V, pred.replace("-", "_"))
         args = [f"x{i}" for i in range(arity)]

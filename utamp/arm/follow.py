@@ -14,7 +14,7 @@ seeded from the one before, and the checks a real arm adds to the floating hand'
 Collisions are queried wherever the motion since the last query may have moved some point
 of the arm by ``ARM_RESOLUTION``: each link is rigid, so its points move at most as far as
 its frame's origin plus the angle it turned times its radius (utamp.arm.kernels.
-link_sweeps), plus the rail's travel. The Panda's checked links are at least 5.6 cm thick
+link_sweeps), plus the rail's travel. The Panda's checked links are at least 5.4 cm thick
 (the narrowest width of their collision meshes, link 7's; tests/test_arm.py measures it),
 so with 4 cm between queries and 1 mm of tolerance no solid thicker than a millimetre can
 be passed through unseen: a part a thick and a solid w thick overlap by more than t at

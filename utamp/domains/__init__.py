@@ -18,7 +18,9 @@ MODES = {"support": ("pick", "place"), "container": ("pick-space", "place-space"
 _BLOCK = re.compile(r"^  ;; === (\S+)\n(.*?)^  ;; === end\n", re.S | re.M)
 
 
-_GRASP_LINE = re.compile(r"^( +)\(isgrasp \?o1-h-p \?o1-h-f1 \?o1-h-f2\)", re.M)
+# each pick's and place's legal-grasp line, before which a denial precondition goes
+_GRASP_LINE = re.compile("^( +)" + re.escape(str(V.isgrasp("?o1-h-p", "?o1-h-f1", "?o1-h-f2"))),
+                         re.M)
 
 
 def domain_text(mode: str = "hybrid", denials: bool = False) -> str:

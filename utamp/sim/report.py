@@ -107,7 +107,7 @@ class Report:
                 "plans": [sol.plan for sol in self.solutions],
                 "arm": dict(self.arm),
                 "arm_replans": [{"plan": r.plan, "action": r.action, "step": r.step,
-                                 "check": r.check, "detail": r.detail, "denied": r.denied,
+                                 "check": r.check, "detail": r.detail, "fact": r.denied,
                                  "status": r.status, "seconds": r.seconds,
                                  "length": r.length} for r in self.arm_replans],
                 "joint_trajectories": [{"plan": p, "action": a, **path.to_json()}
