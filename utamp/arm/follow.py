@@ -329,7 +329,10 @@ class Arm:
         ``resolution``; the base slides between its two places on a rail."""
         c = self.panda.chain
         ends = np.stack([qa, qb])
-        bound = float(K.sweeps(c.origins, c.axes, c.tip, ends, reach + PAD_REACH)[1])
+        # the hand and what it holds ride on the last link: its radius grows to cover them
+        radii = self.panda.radii.copy()
+        radii[-1] = max(radii[-1], self.panda.tool_offset + reach + PAD_REACH)
+        bound = float(K.link_sweeps(c.origins, c.axes, c.tip, ends, radii)[1])
         ba, bb = self.bases(np.stack([pa, pb]))
         bound += float(np.linalg.norm(bb - ba))
         n = max(2, int(np.ceil(bound / resolution)) + 1)

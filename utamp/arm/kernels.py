@@ -247,32 +247,6 @@ def tool_poses(origins, axes, tip, Q):
 
 
 @njit(cache=True)
-def sweeps(origins, axes, tip, Q, radius):
-    """For each row of ``Q`` after the first, a bound on how far any point within
-    ``radius`` of the tool moved since the row before: the sum over joints of the turn
-    times the joint's distance to the tool plus ``radius``, the larger of both ends'."""
-    K, n = Q.shape
-    out = np.zeros(K)
-    fa = np.empty((n, 4, 4))
-    fb = np.empty((n, 4, 4))
-    if K == 0:
-        return out
-    Ta = forward(origins, axes, tip, Q[0], fa)
-    for k in range(1, K):
-        Tb = forward(origins, axes, tip, Q[k], fb)
-        s = 0.0
-        for i in range(n):
-            da = Ta[:3, 3] - fa[i, :3, 3]
-            db = Tb[:3, 3] - fb[i, :3, 3]
-            lever = max(np.sqrt(da @ da), np.sqrt(db @ db)) + radius
-            s += abs(Q[k, i] - Q[k - 1, i]) * lever
-        out[k] = s
-        Ta = Tb
-        fa[:] = fb
-    return out
-
-
-@njit(cache=True)
 def link_sweeps(origins, axes, tip, Q, radii):
     """For each row of ``Q`` after the first, how far any point of the arm moved since the
     row before, at most: each link is rigid, so none of its points moves more than its

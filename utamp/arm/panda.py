@@ -133,6 +133,7 @@ class Panda:
         tool = K.forward(*self._arrays(), np.zeros(ARM_JOINTS), self._frames)
         pts = [self._frames[i, :3, 3] for i in range(1, ARM_JOINTS)] + [tool[:3, 3]]
         self.shoulder = self._frames[1, :3, 3].copy()
+        self.tool_offset = float(np.linalg.norm(tool[:3, 3] - self._frames[-1, :3, 3]))
         self.reach = float(np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1).sum())
 
     _pool: dict[float, list[Panda]] = {}
