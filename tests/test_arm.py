@@ -281,3 +281,15 @@ def test_collision_queries_are_close_enough_for_the_thinnest_link():
     thinnest = min(widths.values())
     assert thinnest >= 0.054, widths          # link 7: 5.5 cm
     assert thinnest + 0.001 - 2 * TOLERANCE >= ARM_RESOLUTION
+
+
+def test_the_cli_reports_the_arm_and_exits_unsolvable_when_nothing_is_left(tmp_path, capsys):
+    from utamp.cli import main
+    path = tmp_path / "far.toml"
+    path.write_text(_far_scene())
+    assert main(["simulate", str(path), "--quiet", "--json", str(tmp_path / "r.json")]) == 11
+    out = capsys.readouterr().out
+    assert "arm replan: action 0 of plan 0 (Pk(b1," in out and "reach:" in out
+    assert "FAILED: action 0 (Pk(b1," in out and "replan failed" in out
+    assert main(["simulate", str(path), "--quiet", "--no-arm"]) == 0
+    assert "arm checks skipped: not asked for (--no-arm)" in capsys.readouterr().out

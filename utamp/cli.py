@@ -397,7 +397,9 @@ def cmd_simulate(args) -> int:
     if report.ok:
         return 0
     if report.failure.check == "replan":
-        status = report.replans[-1].status if report.replans else "unsolvable"
+        failed = [r.status for r in (*report.replans, *report.arm_replans)
+                  if r.status != "solved"]
+        status = failed[-1] if failed else "unsolvable"
         return STATUS_EXIT.get(status, E.EXIT_UNSOLVABLE)
     return E.EXIT_PLAN_INVALID
 
