@@ -293,3 +293,22 @@ def test_the_cli_reports_the_arm_and_exits_unsolvable_when_nothing_is_left(tmp_p
     assert "FAILED: action 0 (Pk(b1," in out and "replan failed" in out
     assert main(["simulate", str(path), "--quiet", "--no-arm"]) == 0
     assert "arm checks skipped: not asked for (--no-arm)" in capsys.readouterr().out
+
+
+def test_the_arm_folded_into_itself_is_a_collision_and_the_ready_pose_is_not():
+    from utamp.arm.obstacles import Obstacles
+    a = Panda(np.zeros(3))
+    try:
+        ob = Obstacles(a, [])
+        a.set_q(REST, 0.08)
+        assert ob.deepest(TOL) is None
+        # the elbow folded back and the wrist turned under: link 6 in the base
+        a.set_q(np.array([-2.01, 1.72, 0.1, -2.78, 0.73, 2.95, 0.67]), 0.08)
+        hit = ob.deepest(TOL)
+        assert hit is not None and {hit.link, hit.other} == {"panda_link0", "panda_link6"}
+        assert hit.depth > 0.05
+    finally:
+        a.close()
+
+
+TOL = 1e-3

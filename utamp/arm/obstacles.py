@@ -6,6 +6,9 @@ fingers are left out: utamp's hand model (utamp.sim.hand) already checks where t
 are, against the same boxes, to 1 mm; the Panda's finger meshes would touch the object
 they close on. The base link is left out too: it is fixed to the table it stands on, and
 pybullet reports no contact between two static bodies.
+
+The arm is checked against itself too, each link against every other but its parent
+(pybullet's self-collision), less the pairs that touch by construction (``_touching``).
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from ..geometry import Box
 from .panda import Panda, _quat_xyzw
 
 FINGER_LINKS = ("panda_leftfinger", "panda_rightfinger")
+BASE = "panda_link0"
 
 
 @dataclass(frozen=True)
@@ -46,7 +50,26 @@ class Obstacles:
             self.enabled[box.name] = True
         skip = {arm.links[n] for n in FINGER_LINKS if n in arm.links}
         self.link_names = {j: n for n, j in arm.links.items()}
+        self.link_names[-1] = BASE
         self.checked = {j for j in self.link_names if j not in skip}
+        self.touching = self._touching()
+
+    def _touching(self) -> set[tuple[int, int]]:
+        """Pairs of the arm's own links left out of the self-collision check: those that
+        touch at the ready pose with the fingers open (the hand and link 7, joined through
+        the fixed flange; the two fingers), and every pair with a finger (they slide along
+        the hand)."""
+        from .panda import FINGER_TRAVEL, REST
+        pb, c, arm = self.arm.pb, self.arm.client, self.arm
+        arm.set_q(REST, 2 * FINGER_TRAVEL)
+        pb.performCollisionDetection(physicsClientId=c)
+        out = {tuple(sorted((cp[3], cp[4]))) for cp in pb.getContactPoints(
+            bodyA=arm.robot, bodyB=arm.robot, physicsClientId=c)}
+        fingers = [arm.links[n] for n in FINGER_LINKS if n in arm.links]
+        out |= {tuple(sorted((f, j))) for f in fingers for j in self.link_names if f != j}
+        for a, b in out:                  # and pybullet spends no time on them
+            pb.setCollisionFilterPair(arm.robot, arm.robot, a, b, 0, physicsClientId=c)
+        return out
 
     def remove(self) -> None:
         """Take every box out of the arm's world (before the arm is reused)."""
@@ -74,9 +97,15 @@ class Obstacles:
         pb, c = self.arm.pb, self.arm.client
         pb.performCollisionDetection(physicsClientId=c)
         worst: Contact | None = None
-        for cp in pb.getContactPoints(bodyA=self.arm.robot, physicsClientId=c):
+        robot = self.arm.robot
+        for cp in pb.getContactPoints(bodyA=robot, physicsClientId=c):
             link, depth = cp[3], -cp[8]
-            if link in self.checked and depth > tolerance and cp[2] in self.names and (
-                    worst is None or depth > worst.depth):
+            if depth <= tolerance or (worst is not None and depth <= worst.depth):
+                continue
+            if cp[2] == robot:                          # the arm into itself
+                pair = tuple(sorted((link, cp[4])))
+                if pair not in self.touching:
+                    worst = Contact(self.link_names[link], self.link_names[cp[4]], depth)
+            elif link in self.checked and cp[2] in self.names:
                 worst = Contact(self.link_names[link], self.names[cp[2]], depth)
         return worst

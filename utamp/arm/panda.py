@@ -109,8 +109,11 @@ class Panda:
             yaw = float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0
         self.yaw = float(yaw)
         self.base = Pose(base, rotation_from_rpy(0.0, 0.0, yaw))
+        # self-collision on (pybullet leaves out each link's parent); utamp.arm.obstacles
+        # ignores the pairs that touch by construction
         self.robot = pb.loadURDF(URDF, base.tolist(), _quat_xyzw(self.base.rotation),
-                                 useFixedBase=True, physicsClientId=self.client)
+                                 useFixedBase=True, flags=pb.URDF_USE_SELF_COLLISION,
+                                 physicsClientId=self.client)
         self.links: dict[str, int] = {}
         self.joints: list[int] = []
         self.fingers: list[int] = []
