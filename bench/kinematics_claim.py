@@ -24,9 +24,9 @@ upright, random yaw) 35-85 cm in front of a fixed Panda.
 
 Plans: random two-block stacking tasks on those tables, solved with the domain as it is,
 with the Kin tests removed, and with the stricter proposal (the palm on the base side or on
-top), executed with the arm: how many execute as planned, how many after the closed loop
-denied what the arm could not do and planned again (utamp.sim.loop), and which check
-fails otherwise.
+top: ``[task] kin = "base-or-top"``), executed with the arm: how many execute as planned,
+how many after the closed loop denied what the arm could not do and planned again
+(utamp.sim.loop), and which check fails otherwise.
 """
 
 from __future__ import annotations
@@ -221,21 +221,6 @@ def no_kin(domain: str) -> str:
     return out
 
 
-def base_or_top(domain: str, problem: str) -> tuple[str, str]:
-    """The proposed stricter Kin: the palm on the base side or on top. A static table
-    ``(kin-palm ?base ?top ?palm)`` replaces each ``(not (isopposite ?base ?palm))``; pick
-    and place bind the top as ``?o1-force`` (the side opposite the one it rests on)."""
-    assert "pick-space" not in domain, "support tasks only: pick-space binds no top"
-    out, n = KIN.subn(lambda m: f"(kin-palm ?o{m.group(1)}-base ?o1-force ?o1-h-p)",
-                      domain)
-    assert n == 2, "pick's and place's Kin tests changed"
-    out = out.replace("(:predicates", "(:predicates\n    (kin-palm ?b ?t ?p - part)", 1)
-    facts = " ".join(f"(kin-palm {b} {t} {p})" for b in V.SIDES for t in V.SIDES
-                     for p in dict.fromkeys((b, t)))
-    assert "(:init" in problem
-    return out, problem.replace("(:init", f"(:init {facts}", 1)
-
-
 def plans(rng, n: int) -> dict:
     """Random stacking tasks, solved with the domain as it is, without Kin and with the
     stricter proposal, each plan executed with the arm."""
@@ -248,9 +233,10 @@ def plans(rng, n: int) -> dict:
         scene = random_table(rng, int(rng.integers(3, 6)), f"stack{k}")
         print(f"plans: {scene.name}", file=sys.stderr, flush=True)
         task = utamp_task(scene)
+        strict = utamp_task(replace(scene, task=replace(scene.task, kin="base-or-top")))
         for label, (dom, prob) in (("with Kin", (task.domain, task.problem)),
                                    ("without Kin", (no_kin(task.domain), task.problem)),
-                                   ("base or top", base_or_top(task.domain, task.problem))):
+                                   ("base or top", (strict.domain, strict.problem))):
             c = out[label]
             c["tasks"] += 1
             res = solve(dom, prob, time_limit=20, encoding="strips")
@@ -346,6 +332,9 @@ within {near} m of the shoulder.
 ## Plans on random tables (stack b0 on b1), executed with the Panda
 
 {plans}
+"base or top" is `[task] kin = "base-or-top"` (docs/scenes.md); "with Kin" the paper's test,
+the default; "without Kin" the domain with its Kin tests removed. "arm replans" counts the
+times the closed loop denied what the arm could not do and planned again (docs/arm.md).
 """
 
 

@@ -312,3 +312,26 @@ def test_the_arm_folded_into_itself_is_a_collision_and_the_ready_pose_is_not():
 
 
 TOL = 1e-3
+
+
+def test_the_stricter_kin_test_keeps_the_palm_on_the_base_side_or_on_top(tmp_path):
+    """[task] kin = "base-or-top". With every grasp allowed, each pick and place of the
+    plan has its palm on the object's base side or on its top (their last two parameters
+    say which) and the plan is valid. With a grasp from the side only, the paper's Kin
+    plans with it and the stricter test proves there is no plan."""
+    def scene(grasps: str, kin: str):
+        text = WIDE.replace('grasps = [["on", "left", "right"], ["left", "front", "back"]]',
+                            grasps).replace("size = [0.05, 0.09, 0.09]",
+                                            "size = [0.05, 0.05, 0.09]")
+        return load_scene(text.replace('mode = "support"',
+                                       f'mode = "support"\nkin = "{kin}"'))
+    strict = solve_scene(scene("", "base-or-top"))            # every legal grasp
+    assert strict.solved and strict.steps
+    for step in strict.steps:
+        palm, base, top = step.args[4], step.args[-2], step.args[-1]
+        assert palm in (base, top), step
+    assert_plan_valid(tmp_path, strict.task.domain, strict.task.problem, strict.plan)
+    side = 'grasps = [["left", "front", "back"]]'
+    paper = solve_scene(scene(side, "paper"))
+    assert paper.solved and {s.args[4] for s in paper.steps} == {"left"}
+    assert solve_scene(scene(side, "base-or-top")).status == "unsolvable"

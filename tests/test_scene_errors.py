@@ -83,6 +83,7 @@ def test_a_mutated_scene_loads_or_names_its_key(key, value):
     (('model = "none"', 'model = "none"\nrail = [1, 0]'), "robot.rail"),
     (('model = "none"', 'model = "none"\nrail = [0, "x"]'), "robot.rail"),
     (('model = "none"', 'model = "none"\nreach = 2'), "robot"),
+    (('mode = "support"', 'mode = "support"\nkin = "strict"'), "task.kin"),
 ])
 def test_bad_scene_values_are_named(tmp_path, capsys, edit, key):
     path = tmp_path / "bad.toml"

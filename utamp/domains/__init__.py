@@ -23,15 +23,33 @@ _GRASP_LINE = re.compile("^( +)" + re.escape(str(V.isgrasp("?o1-h-p", "?o1-h-f1"
                          re.M)
 
 
-def domain_text(mode: str = "hybrid", denials: bool = False) -> str:
+# the paper's Kin test in each action: the palm not opposite the base side of o1 (pick,
+# place) or of the space o2 (pick-space, place-space)
+_KIN = re.compile(re.escape(f"(not {V.isopposite('?o@-base', '?o1-h-p')})").replace("@",
+                                                                                    "([12])"))
+
+
+def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper") -> str:
     """The compact U-TAMP domain with the actions of ``mode``; with ``denials``, each
     pick and place also asks that the arm was not found unable to do it
-    (``vocabulary.denied``; only then, so the domain is otherwise the paper's)."""
+    (``vocabulary.denied``; only then, so the domain is otherwise the paper's). ``kin``:
+    "paper" (the palm not opposite the base side) or "base-or-top" (the palm on the base
+    side or on top: a static table, ``vocabulary.kin_palm``; docs/kinematics.md)."""
     if mode not in MODES:
         raise ValueError(f"unknown mode {mode!r}; choose from {', '.join(MODES)}")
+    if kin not in V.KIN_TESTS:
+        raise ValueError(f"unknown kin test {kin!r}; choose from {', '.join(V.KIN_TESTS)}")
     text = resources.files("utamp.domains").joinpath("utamp.pddl").read_text()
     keep = MODES[mode]
     text = _BLOCK.sub(lambda m: m.group(2) if m.group(1) in keep else "", text)
+    if kin == "base-or-top":
+        # the top: ?o1-force in pick and place (the side opposite the one it rests on);
+        # the top of a space's upright contents in pick-space and place-space
+        text, n = _KIN.subn(lambda m: str(V.kin_palm(f"?o{m.group(1)}-base",
+                                                     "?o1-force" if m.group(1) == "1"
+                                                     else V.ON, "?o1-h-p")), text)
+        assert n == len(keep) - 2 * (mode == "hybrid"), n     # clean, cook have none
+        text = text.replace("(:predicates\n", f"(:predicates\n    {V.KIN_DECLARATION}\n", 1)
     if denials:
         text = text.replace("(:predicates\n", f"(:predicates\n    {V.DENIED_DECLARATION}\n", 1)
         text, n = _GRASP_LINE.subn(lambda m: f"{m.group(1)}{V.DENIED_PRECONDITION}\n"
@@ -40,9 +58,10 @@ def domain_text(mode: str = "hybrid", denials: bool = False) -> str:
     return text
 
 
-def static_facts(grasps=None, placements=None) -> list[str]:
+def static_facts(grasps=None, placements=None, kin: str = "paper") -> list[str]:
     """Static facts as PDDL atoms: the task's grasps and placements (default: all legal),
-    opposite sides, equal sides, base2base and the free sides of each grasp."""
+    opposite sides, equal sides, base2base and the free sides of each grasp; for the
+    "base-or-top" kin test, its table."""
     from .. import geometry as G  # geometry sits below this package and imports its vocabulary
     grasps = list(G.legal_grasps() if grasps is None else grasps)
     placements = list(G.legal_placements() if placements is None else placements)
@@ -53,4 +72,7 @@ def static_facts(grasps=None, placements=None) -> list[str]:
     out += [V.isequal(p, p) for p in V.PARTS]
     out += [V.base2base(*x) for x in G.base2base()]
     out += [V.grasp_free(*g, tuple(free[g])) for g in grasps]
+    if kin == "base-or-top":
+        out += [V.kin_palm(b, t, p) for b in V.SIDES for t in V.SIDES
+                for p in dict.fromkeys((b, t))]
     return [str(f) for f in out]

@@ -67,7 +67,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     init = [*map(str, hand), *percept.pddl()]
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
-    init += static_facts(scene.task.grasps, scene.task.placements)
+    init += static_facts(scene.task.grasps, scene.task.placements, scene.task.kin)
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
     if goal_atoms is not None:
@@ -82,8 +82,8 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
-    return UTampTask(domain_text(scene.task.mode, bool(denied)), problem, percept,
-                     tuple(goal))
+    return UTampTask(domain_text(scene.task.mode, bool(denied), scene.task.kin), problem,
+                     percept, tuple(goal))
 
 
 def paper_notation(step: str) -> str:

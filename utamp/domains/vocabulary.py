@@ -146,6 +146,17 @@ def denied(obj: str, where: str, palm: str) -> Fact:
     return Fact("denied", obj, where, palm)
 
 
+def kin_palm(base_side: str, top: str, palm: str) -> Fact:
+    """The stricter kinematic test a task may choose (``[task] kin = "base-or-top"``): a
+    grasp's palm on the side nearest the robot's base or on top (docs/kinematics.md)."""
+    return Fact("kin-palm", base_side, top, palm)
+
+
+KIN_TESTS = ("paper", "base-or-top")
+# the domain's Kin lines and the stricter test's, swapped in by domain_text
+KIN_DECLARATION = "(kin-palm ?b ?t ?p - part)"
+
+
 # the domain's lines for denials, added only when a problem has some (domain_text)
 DENIED_DECLARATION = "(denied ?o ?s - thing ?p - part)"
 DENIED_PRECONDITION = "(not (denied ?o1 ?o2 ?o1-h-p))"
@@ -156,7 +167,7 @@ PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "iso
                               "grasp-free": 6, "can-support": 2, "dishwasher": 1,
                               "microwave": 1,
                               "room": 1, "askew": 1, "cleaned": 1, "cooked": 1,
-                              "denied": 3}
+                              "denied": 3, "kin-palm": 3}
 
 # ---------------------------------------------------------------------------- compounds
 

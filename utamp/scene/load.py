@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..domains.vocabulary import PROCESS_GOALS
+from ..domains.vocabulary import KIN_TESTS, PROCESS_GOALS
 from ..errors import PlanningError
 from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
 from ..geometry.collision import boxes_overlap
@@ -289,7 +289,12 @@ def _overlap_xy(o: Item, s: Item) -> bool:
 def _task(path: str, t, names: set[str], kinds: dict[str, str]) -> Task:
     if not isinstance(t, dict):
         raise SceneError(path, "task", "expected a table")
-    _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal"}, {"mode", "goal"})
+    _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal", "kin"},
+                {"mode", "goal"})
+    kin = t.get("kin", "paper")
+    if kin not in KIN_TESTS:
+        raise SceneError(path, "task.kin", f"expected one of {', '.join(KIN_TESTS)}, got "
+                                           f"{_short(kin)}")
     mode = t["mode"]
     if not isinstance(mode, str) or mode not in MODES:
         raise SceneError(path, "task.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
@@ -308,4 +313,4 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str]) -> Task:
     if not isinstance(goals, list) or not goals:
         raise SceneError(path, "task.goal", "expected a non-empty list of goal strings")
     return Task(mode, grasps, placements,
-                tuple(_goal(path, i, g, names, kinds) for i, g in enumerate(goals)))
+                tuple(_goal(path, i, g, names, kinds) for i, g in enumerate(goals)), kin)

@@ -81,6 +81,7 @@ class Task:
     grasps: tuple[tuple[str, str, str], ...]
     placements: tuple[tuple[str, str], ...]
     goal: tuple[Goal, ...]
+    kin: str = "paper"          # the kinematic test: "paper" | "base-or-top" (docs/arm.md)
 
 
 ARM_MODELS = ("panda", "none")
