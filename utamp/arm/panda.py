@@ -130,6 +130,7 @@ class Panda:
         self._base_quat = _quat_xyzw(self.base.rotation)
         self._frames = np.empty((ARM_JOINTS, 4, 4))
         self._restarts = np.zeros((0, ARM_JOINTS))
+        self._fingers_at: float | None = None     # the opening pybullet's fingers are at
         self.radii = self._link_radii()
         # the reach: from the shoulder (joint 2, on joint 1's axis) along every link to
         # the grasp target, an upper bound on how far the target can be from it
@@ -196,12 +197,14 @@ class Panda:
 
     def set_q(self, q: np.ndarray, opening: float | None = None) -> None:
         """pybullet's copy of the arm at ``q`` (fingers ``opening`` apart, if given)."""
-        idx = list(self.joints)
-        vals = [[float(v)] for v in q]
+        idx = self.joints
+        vals = [[v] for v in np.asarray(q, float).tolist()]
         if opening is not None:
             half = float(np.clip(opening / 2.0, 0.0, FINGER_TRAVEL))
-            idx += self.fingers
-            vals += [[half]] * len(self.fingers)
+            if half != self._fingers_at:        # the fingers stay put through a motion
+                idx = self.joints + self.fingers
+                vals += [[half]] * len(self.fingers)
+                self._fingers_at = half
         self.pb.resetJointStatesMultiDof(self.robot, idx, vals, physicsClientId=self.client)
 
     def target_pose(self, q: np.ndarray) -> Pose:
