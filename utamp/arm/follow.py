@@ -40,11 +40,9 @@ from ..sim.motion import RESOLUTION
 from . import kernels as K
 from .panda import (
     ANGLE_TOL,
-    ARM_JOINTS,
     FINGER_TRAVEL,
     HAND_TO_TARGET,
     ITERATIONS,
-    LIMIT_EPS,
     POSITION_TOL,
     REST,
     SOLVE_TOL,
@@ -55,7 +53,6 @@ from .panda import (
 
 JUMP = 0.25              # radians between two samples at most 4 mm apart
 ARM_RESOLUTION = 0.04    # metres any point of the arm may move between collision queries
-TOOL_RADIUS = 0.12       # the hand's meshes lie within 12 cm of the grasp target
 TRACK_ITERATIONS = 30    # a sample starts next to its answer: a few iterations suffice
 TRACK_STRIDE = 5         # solved every 5th sample (2 cm), the others checked in between
 CHECK_TOL = POSITION_TOL / 2   # ... and solved too where they miss by half a millimetre
@@ -178,26 +175,25 @@ class Arm:
 
     # -- poses ---------------------------------------------------------------------------
 
-    def check_pose(self, label: str, hand: Pose) -> ArmFailure | None:
-        """Can the arm put the hand at ``hand`` at all (restarts, no continuity)?"""
+    def _reach(self, label: str, hand: Pose, seed: np.ndarray | None):
+        """IK with restarts for ``hand``, the base where it stands for it: the result,
+        and the failure naming ``label`` when it is not reached."""
         t0 = time.perf_counter()
         self._at(self.bases(hand.position[None])[0])
-        res = self.panda.ik(hand, self.q)
+        res = self.panda.ik(hand, seed)
         self.ik_s += time.perf_counter() - t0
-        if res.reached:
-            return None
-        return ArmFailure("reach", None, f"{label} {res.reason}")
+        return res, None if res.reached else ArmFailure("reach", None,
+                                                       f"{label} {res.reason}")
+
+    def check_pose(self, label: str, hand: Pose) -> ArmFailure | None:
+        """Can the arm put the hand at ``hand`` at all (restarts, no continuity)?"""
+        return self._reach(label, hand, self.q)[1]
 
     def start(self, hand: Pose) -> ArmFailure | None:
         """The configuration the arm starts in: the IK of the hand's first pose."""
-        t0 = time.perf_counter()
-        self._at(self.bases(hand.position[None])[0])
-        res = self.panda.ik(hand)
-        self.ik_s += time.perf_counter() - t0
+        res, failure = self._reach("the start pose", hand, None)
         self.q = res.q
-        if res.reached:
-            return None
-        return ArmFailure("reach", None, f"the start pose {res.reason}")
+        return failure
 
     def gripper(self, width: float, obj: str) -> ArmFailure | None:
         if width <= 2 * FINGER_TRAVEL + 1e-9:
@@ -263,13 +259,13 @@ class Arm:
         """The plan's own path, then the detours (see :meth:`plan_motion`)."""
         assert self.q is not None, "start() first"
         P, R = _line(via, resolution, reach)
-        Q, f = self._track(P, R, self.q, 0)
+        Q, f = self._track(P, R, self.q)
         yield self._motion([(P[:len(Q)], R[:len(Q)], Q)], f, reach)
         if len(via) < 5:
             return
         rise, descend = via[:-3], via[-3:]
         P1, R1 = _line(rise, resolution, reach)
-        Q1, f1 = self._track(P1, R1, self.q, 0)
+        Q1, f1 = self._track(P1, R1, self.q)
         if f1 is not None:
             return
         P3, R3 = _line(descend, resolution, reach)
@@ -304,11 +300,11 @@ class Arm:
                 found.append(q)
         found.sort(key=lambda q: -float(np.min(np.minimum(q - c.lower, c.upper - q))))
         for q_end in found[:DESCENT_CANDIDATES]:
-            Q, f = self._track(P[::-1], R[::-1], q_end, 0)
+            Q, f = self._track(P[::-1], R[::-1], q_end)
             if f is None:
                 yield Q[::-1].copy()
 
-    def _track(self, P, R, q0, offset) -> tuple[np.ndarray, ArmFailure | None]:
+    def _track(self, P, R, q0) -> tuple[np.ndarray, ArmFailure | None]:
         """Follow hand poses (K, 3), (K, 3, 3) from ``q0``: the configurations up to the
         first that fails, and why it fails."""
         c = self.panda.chain
@@ -321,7 +317,7 @@ class Arm:
         if not len(bad):
             return Q, None
         k = int(bad[0])
-        return Q[:k], self._explain(k, Q, pe, ae, steps, P, R, q0, offset)
+        return Q[:k], self._explain(k, Q, pe, ae, steps, P, R, q0)
 
     def _travel(self, qa, qb, pa, pb, reach, resolution, last: bool = False):
         """Joint-space interpolation from ``qa`` (above the start) to ``qb`` (above the
@@ -363,37 +359,34 @@ class Arm:
                                  failure.detail, failure.objects)
         return ArmMotion(Trajectory(t, P, R), JointPath(t, Q, B), failure, route)
 
-    def commit(self, motion: ArmMotion, upto: int | None = None) -> None:
-        """The arm is now where ``motion`` ends (or at its sample ``upto``)."""
-        Q = motion.path.q
-        if len(Q):
-            self.q = Q[-1 if upto is None else upto].copy()
+    def commit(self, motion: ArmMotion) -> None:
+        """The arm is now where ``motion`` ends."""
+        if len(motion.path.q):
+            self.q = motion.path.q[-1].copy()
 
-    def _explain(self, k, Q, pe, ae, steps, positions, rotations, q0, offset) -> ArmFailure:
+    def _explain(self, k, Q, pe, ae, steps, positions, rotations, q0) -> ArmFailure:
         q = Q[k]
         prev = Q[k - 1] if k else q0
         if steps[k] > JUMP and pe[k] <= POSITION_TOL and ae[k] <= ANGLE_TOL:
             j = int(np.argmax(np.abs(q - prev)))
-            return ArmFailure("jump", offset + k, f"the arm changes configuration between "
+            return ArmFailure("jump", k, f"the arm changes configuration between "
                               f"two samples: {self.panda.chain.names[j]} turns "
                               f"{np.rad2deg(steps[k]):.0f} deg")
         hand = Pose(positions[k], rotations[k])
         self._at(self.bases(positions[k:k + 1])[0])
-        lim = [self.panda.chain.names[i] for i in range(ARM_JOINTS)
-               if q[i] <= self.panda.lower[i] + LIMIT_EPS
-               or q[i] >= self.panda.upper[i] - LIMIT_EPS]
+        lim = self.panda.at_limits(q)
         elsewhere = self.panda.ik(hand, q)      # restarts: is the pose reachable at all?
         short = f"{fmt_length(pe[k])} and {np.rad2deg(ae[k]):.0f} deg short of the pose"
         if lim:
             more = ("; another configuration reaches it, but not continuously"
                     if elsewhere.reached else "")
-            return ArmFailure("joint-limit", offset + k, f"following the hand runs "
+            return ArmFailure("joint-limit", k, f"following the hand runs "
                               f"{' and '.join(lim)} into {'its' if len(lim) == 1 else 'their'} "
                               f"limit{'s' if len(lim) > 1 else ''}, {short}{more}")
         if elsewhere.reached:
-            return ArmFailure("jump", offset + k, f"the arm cannot follow the hand "
+            return ArmFailure("jump", k, f"the arm cannot follow the hand "
                               f"continuously ({short}); another configuration reaches it")
-        return ArmFailure("reach", offset + k, f"the motion's pose is {elsewhere.reason}")
+        return ArmFailure("reach", k, f"the motion's pose is {elsewhere.reason}")
 
     def check_links(self, motion: ArmMotion, opening: float | None, upto: int
                     ) -> ArmFailure | None:

@@ -97,8 +97,7 @@ class Panda:
         with quiet_pybullet():
             import pybullet as pb
         self.pb = pb
-        self.urdf = Path(pybullet_data.getDataPath()) / URDF
-        self.chain = read_chain(self.urdf, BASE_LINK, TARGET_LINK)
+        self.chain = panda_chain()
         self.lower, self.upper = self.chain.lower, self.chain.upper
         with quiet_pybullet():
             self.client = pb.connect(pb.DIRECT)
@@ -252,6 +251,11 @@ class Panda:
                                   SOLVE_TOL, POSITION_TOL, ANGLE_TOL)
         return self.result(hand, q)
 
+    def at_limits(self, q: np.ndarray) -> list[str]:
+        """The joints of ``q`` at one of their limits, by name."""
+        return [self.chain.names[i] for i in range(ARM_JOINTS)
+                if q[i] <= self.lower[i] + LIMIT_EPS or q[i] >= self.upper[i] - LIMIT_EPS]
+
     def result(self, hand: Pose, q: np.ndarray) -> IKResult:
         """``q`` judged against ``hand``, in utamp's hand frame, with the reason when it is
         not reached."""
@@ -265,8 +269,7 @@ class Panda:
             why = f"not reachable, {fmt_length(beyond)} beyond the arm's reach"
         else:
             why = f"not reachable, {fmt_length(pe)} and {np.rad2deg(ae):.0f} deg short"
-            held = [self.chain.names[i] for i in range(ARM_JOINTS)
-                    if q[i] <= self.lower[i] + LIMIT_EPS or q[i] >= self.upper[i] - LIMIT_EPS]
+            held = self.at_limits(q)
             if held:
                 why += f" with {', '.join(held)} at its limit"
         return IKResult(q, False, pe, ae, why)

@@ -153,7 +153,7 @@ class Checks:
         hand's along the path the arm makes; when none is found, a fixed pose out of reach
         is reported as such."""
         from ..arm.follow import ArmFailure
-        f = self._arm_poses(i, a, poses=False)
+        f = self._arm_gripper(i, a)
         if f is not None:
             return f, hand
         opening = None if grasp is None else float(np.asarray(size)[axis(grasp[1])])
@@ -180,7 +180,7 @@ class Checks:
         self.checks["reach"] += 2
         if f is not None:
             # a fixed pose out of reach says so (the motion's end, before it ran)
-            fixed = self._arm_poses(i, a, poses=True)
+            fixed = self._arm_fixed_poses(i, a)
             if fixed is not None:
                 return fixed, hand
             more = f" (a detour in joint space failed too: {moved.others})" \
@@ -191,26 +191,27 @@ class Checks:
         self.arm.commit(moved)
         return None, d.pose(len(d.times) - 1)
 
-    def _arm_poses(self, i: int, a, poses: bool) -> Failure | None:
-        """The arm's checks around a motion: before it, the gripper opens wide enough;
-        with ``poses`` (after a motion failed), whether its fixed poses (pre-grasp and
-        grasp, or pre-place and place) are within reach at all, so the report names the
-        pose rather than the sample where following it stopped. A motion that succeeds
-        passed through both."""
+    def _arm_gripper(self, i: int, a) -> Failure | None:
+        """Before a motion: the boxes where the world has them, and for a grasp, the
+        gripper opening wide enough."""
         arm, w = self.arm, self.world
-        moving = a.kind == "moveF"
-        if not poses:
-            arm.sync(w.poses, {m: bool(w.active[w.index[m]]) for m in w.names})
-            if moving and a.grasp is not None and a.obj in w.index:
-                g = arm.gripper(float(w.size[w.index[a.obj]][axis(a.grasp[1])]), a.obj)
-                if g is not None:
-                    return self.fail(i, a, g.check, g.objects, None, g.detail)
-            return None
-        labels = ("pre-grasp", "grasp") if moving else ("pre-place", "place")
+        arm.sync(w.poses, {m: bool(w.active[w.index[m]]) for m in w.names})
+        if a.kind == "moveF" and a.grasp is not None and a.obj in w.index:
+            g = arm.gripper(float(w.size[w.index[a.obj]][axis(a.grasp[1])]), a.obj)
+            if g is not None:
+                return self.fail(i, a, g.check, g.objects, None, g.detail)
+        return None
+
+    def _arm_fixed_poses(self, i: int, a) -> Failure | None:
+        """After a motion failed: whether its fixed poses (pre-grasp and grasp, or
+        pre-place and place) are within reach at all, so the report names the pose rather
+        than the sample where following it stopped. A motion that succeeds passed through
+        both."""
+        labels = ("pre-grasp", "grasp") if a.kind == "moveF" else ("pre-place", "place")
         for label, pose in zip(labels, (a.pre, a.hand_end), strict=True):
             if pose is None:
                 continue
-            f = arm.check_pose(label, pose)
+            f = self.arm.check_pose(label, pose)
             if f is not None:
                 return self.fail(i, a, f.check, [a.obj], None, f.detail)
         return None
