@@ -26,7 +26,7 @@ Plans: random two-block stacking tasks on those tables, solved with the domain a
 with the Kin tests removed, and with the stricter proposal (the palm on the base side or on
 top: ``[task] kin = "base-or-top"``), executed with the arm: how many execute as planned,
 how many after the closed loop denied what the arm could not do and planned again
-(utamp.sim.loop), and which check fails otherwise.
+(utamp.run.loop), and which check fails otherwise.
 """
 
 from __future__ import annotations
@@ -224,10 +224,10 @@ def no_kin(domain: str) -> str:
 def plans(rng, n: int) -> dict:
     """Random stacking tasks, solved with the domain as it is, without Kin and with the
     stricter proposal, each plan executed with the arm."""
-    from utamp.domains.problem import utamp_task
     from utamp.execution import plan_solution
+    from utamp.execution.problem import utamp_task
+    from utamp.run import execute
     from utamp.search import solve
-    from utamp.sim import execute
     out = {name: Counter() for name in ("with Kin", "without Kin", "base or top")}
     for k in range(n):
         scene = random_table(rng, int(rng.integers(3, 6)), f"stack{k}")

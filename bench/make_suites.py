@@ -38,7 +38,7 @@ REFERENCE = ["support", "support_1grasp", "container_nonmono", "hybrid_dinner_mi
 
 def files(ipc: Path | None) -> dict[Path, str]:
     """Every shipped file and the text it should hold."""
-    from utamp.domains.problem import utamp_task
+    from utamp.execution.problem import utamp_task
     from utamp.scene import load_scene, scene_path
     out: dict[Path, str] = {}
     ref = ["# The U-TAMP tasks of docs/benchmarks.md: the paper's two tasks (as utamp "

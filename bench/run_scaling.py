@@ -32,7 +32,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 from utamp.bench import contenders as C  # noqa: E402
-from utamp.domains.problem import utamp_task  # noqa: E402
+from utamp.execution.problem import utamp_task  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402

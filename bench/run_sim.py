@@ -34,7 +34,7 @@ BEGIN, END = "<!-- simulator:begin -->", "<!-- simulator:end -->"
 
 def speed(name: str, repeats: int) -> dict:
     t0 = time.perf_counter()
-    from utamp.sim import execute
+    from utamp.run import execute
     scene = load_scene(scene_path(name))
     sol = solve_scene(scene)
     t1 = time.perf_counter()
@@ -57,7 +57,7 @@ def speed(name: str, repeats: int) -> dict:
 
 
 def disturbances(name: str, seeds: int, n: int, limit: float) -> dict:
-    from utamp.sim import execute
+    from utamp.run import execute
     scene = load_scene(scene_path(name))
     sol = solve_scene(scene)
     runs = []
@@ -85,7 +85,7 @@ def report(data: dict) -> str:
     n, seeds = data["disturb_n"], data["seeds"]
     lines = [BEGIN, "## Simulator", "",
              "From `python3 bench/run_sim.py` (" + data["when"] + "; "
-             f"{data['repeats']} interleaved repeats, medians). Checking = `utamp.sim.execute`"
+             f"{data['repeats']} interleaved repeats, medians). Checking = `utamp.run.execute`"
              ": every sample at 4 mm steps, grasps, placements, falls, processes, the goal "
              "perceived again. Planning = `solve_scene`: perception, PDDL, plan, motion "
              "parameters.", "",

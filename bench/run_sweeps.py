@@ -105,7 +105,7 @@ def up_overhead(pairs, repeats: int) -> list[tuple[str, float, float]]:
     from unified_planning.shortcuts import OneshotPlanner, get_environment
 
     import utamp.up  # noqa: F401
-    from utamp.bench.contenders import warm_in_process
+    from utamp.bench.runner import warm_in_process
     from utamp.search import solve
     get_environment().credits_stream = None
     warnings.simplefilter("ignore")

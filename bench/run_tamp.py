@@ -9,7 +9,7 @@ For each problem and size, in one warm process and interleaved: utamp's ``solve_
 (perception, PDDL, parse, ground, search, TAMP actions and trajectories), utamp's planning
 alone (parse, ground, search of the exported PDDL) and FD's whole process on that PDDL
 (lazy GBFS, h_FF, preferred operators: the same search); medians. Every plan is checked by
-VAL, and utamp's is executed in the simulator (``utamp.sim.execute``). The agnostic
+VAL, and utamp's is executed in the simulator (``utamp.run.execute``). The agnostic
 baseline (``solve_scene(method="agnostic")``, 120 s limit) runs interleaved with them; its
 plans are executed in the simulator too. Problems with random layouts (sort-clutter,
 blocks-world) are also run over ``--seeds`` layouts with both methods.
@@ -34,11 +34,11 @@ sys.path.insert(0, str(HERE))
 from utamp.baselines.agnostic import solve_agnostic  # noqa: E402
 from utamp.bench import contenders as C  # noqa: E402
 from utamp.execution import plan_solution, solve_scene  # noqa: E402
+from utamp.run import execute  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.scene.benchmarks import BENCHMARKS  # noqa: E402
 from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
-from utamp.sim import execute  # noqa: E402
 
 ALL_SIZES = {"hanoi": [3, 4, 5, 6, 7], "blocks-world": [4, 6, 8, 10],
              "sort-clutter": [1, 3, 5, 7], "non-monotonic": [1, 3, 5], "kitchen": [1, 2, 3]}

@@ -1,6 +1,6 @@
 """Geometry benchmarks (pytest-benchmark): perception of a 50-object scene, static tables.
 
-    python3 -m pytest bench/test_geometry_bench.py --benchmark-only
+    python3 -m pytest bench/test_geometry_bench.py --benchmark-enable --benchmark-only
 """
 
 from __future__ import annotations

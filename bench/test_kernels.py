@@ -1,6 +1,7 @@
-"""Kernel micro-benchmarks (pytest-benchmark): ``python3 -m pytest bench/ --benchmark-only``.
+"""Kernel micro-benchmarks (pytest-benchmark), run once each as tests in the suite; timed by
+``python3 -m pytest bench/ --benchmark-enable --benchmark-only``.
 
-Not part of the test suite (timings are never asserted); they make regressions visible.
+Timings are never asserted; they make regressions visible.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Simulator benchmarks (pytest-benchmark): checking the green-blocks plan, and planning it
 in the same run for the ratio.
 
-    python3 -m pytest bench/test_sim_bench.py --benchmark-only
+    python3 -m pytest bench/test_sim_bench.py --benchmark-enable --benchmark-only
 """
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ from __future__ import annotations
 import pytest
 
 from utamp.execution import solve_scene
+from utamp.run import execute
 from utamp.scene import load_scene, scene_path
-from utamp.sim import execute
 
 
 @pytest.fixture(scope="module")
@@ -26,7 +26,8 @@ def test_check_green_blocks(benchmark, green):
     report = benchmark(execute, scene, sol)
     assert report.ok
     benchmark.extra_info["samples"] = report.samples
-    benchmark.extra_info["samples_per_s"] = report.samples / benchmark.stats.stats.median
+    if benchmark.stats is not None:        # None in the test suite (--benchmark-disable)
+        benchmark.extra_info["samples_per_s"] = report.samples / benchmark.stats.stats.median
 
 
 def test_plan_green_blocks(benchmark, green):

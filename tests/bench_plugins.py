@@ -7,7 +7,8 @@ import os
 import time
 from pathlib import Path
 
-from utamp.bench.contenders import Contender, run_utamp_inprocess, warm_in_process
+from utamp.bench.contenders import Contender
+from utamp.bench.runner import run_utamp_inprocess, warm_in_process
 
 
 def _slow(domain: str, problem: str, limit: float) -> dict:

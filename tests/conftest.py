@@ -1,4 +1,10 @@
-"""Shared test helpers: every plan the suite finds goes through VAL and utamp's validator."""
+"""Shared test helpers: every plan the suite finds goes through VAL and utamp's validator.
+
+Test profiles: the random samples of the slow property and fuzz tests are sized by
+``UTAMP_TESTS``: ``quick`` (the default: a quarter of the examples, at least 10) or
+``thorough`` (the full counts each test names), e.g.
+``UTAMP_TESTS=thorough python3 -m pytest`` (docs/reliability.md).
+"""
 
 from __future__ import annotations
 
@@ -10,6 +16,17 @@ import pytest
 
 from utamp.search.pddl import load
 from utamp.search.validate import validate_plan
+
+PROFILE = os.environ.get("UTAMP_TESTS", "quick")
+if PROFILE not in ("quick", "thorough"):
+    raise pytest.UsageError(f"UTAMP_TESTS={PROFILE!r}: choose quick or thorough")
+
+
+def sized(thorough: int) -> int:
+    """How many random examples or cases a test draws: ``thorough`` in the thorough
+    profile, a quarter of it (at least 10) in the quick default."""
+    return thorough if PROFILE == "thorough" else min(thorough, max(10, thorough // 4))
+
 
 DATA = Path(__file__).parent / "data"
 REFERENCE = DATA / "reference"
@@ -45,3 +62,17 @@ def assert_plan_valid(tmp_path: Path, domain, problem, plan: list[str]) -> None:
     dom, prob = load(d, p)
     res = validate_plan(dom, prob, plan)
     assert res.valid, res.message
+
+
+def assert_fd_finds_no_plan(domain: str, problem: str, time_limit: float = 60.0) -> None:
+    """An independent judge of "unsolvable": Fast Downward (the dev extra installs it), on
+    the same PDDL, proves it unsolvable too."""
+    import tempfile
+
+    from utamp.bench.contenders import run_fd
+    with tempfile.TemporaryDirectory() as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(domain)
+        p.write_text(problem)
+        out = run_fd(str(d), str(p), time_limit)
+    assert out["status"] == "unsolvable", out

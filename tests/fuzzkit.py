@@ -434,7 +434,7 @@ def _check_validate(o: Outcome, folder: Path, val: str | None) -> str | None:
 def _check_scene_plan(o: Outcome, folder: Path, val: str | None) -> str | None:
     import json
 
-    from utamp.domains.problem import utamp_task
+    from utamp.execution.problem import utamp_task
     from utamp.scene import load_scene
     rep = folder / "out.json"
     if not rep.exists():

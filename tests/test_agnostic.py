@@ -7,11 +7,10 @@ import pytest
 
 from utamp.baselines.agnostic import Learned, Settings, abstract_problem, solve_agnostic
 from utamp.cli import main
-from utamp.domains.problem import utamp_task
-from utamp.execution import solve_scene
+from utamp.execution.problem import utamp_task
+from utamp.run import execute, solve_scene
 from utamp.scene import open_scene
 from utamp.search import solve
-from utamp.sim import execute
 
 
 @pytest.mark.parametrize("spec", ["stack", "hanoi:3", "non-monotonic:1", "kitchen:1",
@@ -61,3 +60,9 @@ def test_agnostic_takes_no_continuation():
         solve_scene(open_scene("stack"), method="agnostic", goal_atoms=("(oc in hand air)",))
     with pytest.raises(ValueError, match="unknown method"):
         solve_scene(open_scene("stack"), method="ffrob")
+
+
+def test_the_cli_offers_exactly_the_registered_methods():
+    from utamp.cli import METHOD_CHOICES
+    from utamp.run import METHODS
+    assert set(METHOD_CHOICES) == set(METHODS)

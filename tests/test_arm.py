@@ -7,7 +7,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-pytest.importorskip("pybullet")
+pytest.importorskip("pybullet",
+                    reason="UNTESTED: the arm (pybullet is not installed: pip install -e '.[dev]')")
 
 from utamp.arm.panda import ANGLE_TOL, POSITION_TOL, REST, Panda, angle_between  # noqa: E402
 from utamp.geometry.pose import Pose  # noqa: E402
@@ -56,8 +57,8 @@ def test_a_top_grasp_in_front_of_the_base_is_reached(arm):
 from utamp.arm.follow import JUMP, Arm  # noqa: E402
 from utamp.execution import solve_scene  # noqa: E402
 from utamp.execution.tamp import READY_HAND  # noqa: E402
+from utamp.run import execute  # noqa: E402
 from utamp.scene import load_scene, scene_path  # noqa: E402
-from utamp.sim import execute  # noqa: E402
 
 from .conftest import assert_plan_valid  # noqa: E402
 

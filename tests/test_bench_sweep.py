@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("distributed")
+pytest.importorskip("distributed",
+                    reason="UNTESTED: utamp bench sweeps (dask.distributed is not installed)")
 
 from utamp.bench.report import markdown, summarise  # noqa: E402
 from utamp.bench.store import Store, StoreError  # noqa: E402
@@ -306,7 +307,8 @@ def test_a_sweep_on_a_running_scheduler_and_its_workers(tmp_path):
     """--scheduler ADDRESS: a real `dask scheduler` and `dask worker` on this machine."""
     dask_cli = Path(sys.executable).parent / "dask"
     if not dask_cli.exists():
-        pytest.skip("the dask command is not installed beside this Python")
+        pytest.skip("UNTESTED: a sweep on a separate dask scheduler and workers (--scheduler "
+                    "ADDRESS): the dask command is not installed beside this Python")
     info = tmp_path / "scheduler.json"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     procs = [subprocess.Popen([str(dask_cli), "scheduler", "--port", "0",

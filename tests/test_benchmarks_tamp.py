@@ -10,9 +10,9 @@ import pytest
 from utamp.cli import main
 from utamp.execution import solve_scene
 from utamp.geometry import perceive
+from utamp.run import execute
 from utamp.scene import SceneError, load_scene, open_scene
 from utamp.scene.benchmarks import BENCHMARKS, benchmark_scene
-from utamp.sim import execute
 
 from .conftest import assert_plan_valid
 
@@ -46,10 +46,13 @@ def test_hanoi_is_not_solved_by_a_plan_that_breaks_the_size_rule(tmp_path):
     """Without the size facts, moving d1 then d2 onto it would be a shorter way to clear
     pad1; the planner's plan never puts a disc on a smaller one."""
     sol = solve_scene(open_scene("hanoi:4"))
+    assert sol.solved
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
     width = {i.name: float(i.size[0]) for i in sol.scene.items}
-    for step in sol.steps:
-        if step.name == "place" and step.args[1].startswith("d"):
-            assert width[step.args[1]] > width[step.args[0]], step
+    on_discs = [s for s in sol.steps if s.name == "place" and s.args[1].startswith("d")]
+    assert on_discs        # 4 discs cannot move without one going onto another
+    for step in on_discs:
+        assert width[step.args[1]] > width[step.args[0]], step
 
 
 @pytest.mark.parametrize("spec, says", [("hanoi:0", "takes 1 to 12 discs"),

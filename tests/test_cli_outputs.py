@@ -129,7 +129,8 @@ def test_an_output_onto_a_device_is_written_through_never_removed(tmp_path):
     output and left a regular file in its place. A device or a pipe is written through."""
     null = Path("/dev/null")
     if not stat.S_ISCHR(null.stat().st_mode):
-        pytest.skip("/dev/null is not a character device here")
+        pytest.skip("UNTESTED: outputs written through a device (--plan-file /dev/null): "
+                    "/dev/null is not a character device here")
     link = tmp_path / "devnull"
     link.symlink_to(null)
     d, p = _task(tmp_path)

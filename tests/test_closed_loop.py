@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from utamp.domains import vocabulary as V
-from utamp.domains.problem import utamp_task
 from utamp.execution import plan_solution, solve_scene
+from utamp.execution.problem import utamp_task
 from utamp.geometry import Box, Pose, perceive
+from utamp.run import execute
 from utamp.scene import load_scene, scene_path
 from utamp.search import solve
-from utamp.sim import execute
 
 from .conftest import assert_plan_valid
 

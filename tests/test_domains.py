@@ -11,7 +11,8 @@ import re
 
 import pytest
 
-from utamp.domains import domain_text, static_facts
+from utamp.domains import domain_text
+from utamp.execution.problem import static_facts
 from utamp.geometry import legal_placements
 from utamp.search import solve
 from utamp.search.ground import ground

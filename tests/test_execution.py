@@ -9,14 +9,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from utamp.execution import solve_scene
 from utamp.geometry import Box, perceive
+from utamp.run import execute
 from utamp.scene import load_scene, scene_path, shipped_scenes
 
-from .conftest import assert_plan_valid
+from .conftest import assert_fd_finds_no_plan, assert_plan_valid, sized
 
 
 def reperceived(solution) -> set[str]:
@@ -74,21 +75,24 @@ def test_hand_origin_never_inside_another_box(name):
     the held object, belongs to the simulator): along every trajectory the hand's origin
     stays out of every other object and support, at their current poses."""
     sol = solve_scene(load_scene(scene_path(name)), samples=120)
+    assert sol.solved and sol.actions, sol.status
     boxes = {b.name: b for b in sol.scene.boxes if b.kind in ("object", "support")}
     world = {n: b.pose for n, b in boxes.items()}
     for a, tr in zip(sol.actions, sol.trajectories, strict=True):
         if tr is not None:
-            for p in tr.positions:
-                for n, b in boxes.items():
-                    if n != a.obj:
-                        assert not Box(n, b.size, world[n]).contains(p, eps=-1e-6), (
-                            a.step, a.kind, a.obj, n)
+            for n, b in boxes.items():
+                if n != a.obj:     # every sample at once, in the box's frame (Box.contains)
+                    local = (tr.positions - world[n].position) @ world[n].rotation
+                    inside = np.all(np.abs(local) <= b.size / 2.0 - 1e-6, axis=1)
+                    assert not inside.any(), (a.step, a.kind, a.obj, n,
+                                              tr.positions[inside][0])
         if a.kind == "release":
             world[a.obj] = a.object_pose
 
 
-def test_second_move_starts_where_the_first_left():
+def test_second_move_starts_where_the_first_left(tmp_path):
     sol = solve_scene(load_scene(scene_path("shelf")))
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
     moves = [a for a in sol.actions if a.kind == "moveF" and a.obj == "b2"]
     releases = [a for a in sol.actions if a.kind == "release" and a.obj == "b2"]
     assert len(moves) == 2
@@ -97,6 +101,7 @@ def test_second_move_starts_where_the_first_left():
 
 def test_solution_json(tmp_path):
     sol = solve_scene(load_scene(scene_path("stack")))
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
     obj = json.loads(json.dumps(sol.to_json()))
     assert obj["paper_notation"] == ["Pk(b1,table1)", "Pl(b1,b2)"]
     assert len(obj["tamp_actions"]) == 4 and obj["trajectories"][1] is None
@@ -126,24 +131,28 @@ def _shelf_scene(cols: int, blocks: list[int], goal_space: int, mover: int) -> s
     return "\n".join(lines)
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=sized(25), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(3, 6).flatmap(lambda n: st.tuples(
     st.just(n), st.lists(st.integers(0, n - 1), min_size=1, max_size=n - 1, unique=True),
     st.integers(0, n - 1))))
 def test_random_shelves(args):
-    """Random shelves and goals: when a plan exists it is valid and replaying its poses
-    puts the block in the goal space as perceived again."""
+    """Random shelves and goals: when a plan exists it is valid, replaying its poses puts
+    the block in the goal space as perceived again, and the simulator executes it without a
+    failed check; when none is found, Fast Downward finds none either."""
     cols, blocks, goal = args
-    if goal in blocks[1:]:
-        return  # the goal space holds another block: not a move we ask for
+    assume(goal not in blocks[1:])  # the goal space holds another block: not asked for
     scene = load_scene(_shelf_scene(cols, blocks, goal, 0))
     sol = solve_scene(scene)
-    if not sol.solved:
+    if not sol.solved:       # Fast Downward, independently, finds no plan either
         assert sol.status == "unsolvable"
+        assert_fd_finds_no_plan(sol.task.domain, sol.task.problem)
         return
     with tempfile.TemporaryDirectory() as tmp:
         assert_plan_valid(Path(tmp), sol.task.domain, sol.task.problem, sol.plan)
     assert f"(oc in s{goal} b0)" in reperceived(sol)
+    r = execute(scene, sol)
+    assert r.ok and r.goal_reached, str(r.failure)
 
 
 def _table_scene(positions: list[tuple[float, float]], top: int, bottom: int) -> str:
@@ -159,7 +168,8 @@ def _table_scene(positions: list[tuple[float, float]], top: int, bottom: int) ->
     return "\n".join(lines)
 
 
-@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=sized(20), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3)), min_size=2, max_size=4,
                 unique=True), st.data())
 def test_random_stacks(cells, data):

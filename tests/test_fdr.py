@@ -23,7 +23,7 @@ from utamp.search.pddl import load, parse_domain, parse_problem
 from utamp.search.sas import read_sas
 from utamp.search.solve import solve_task
 
-from .conftest import assert_plan_valid
+from .conftest import assert_plan_valid, sized
 from .strategies import _render, bfs, strips_tasks
 
 DATA = Path(__file__).parent / "data" / "fdr"
@@ -34,7 +34,7 @@ ELSEWHERE = {"dinner-midstate": (MIDSTATE / "domain.pddl", MIDSTATE / "problem.p
              **{t: (REFERENCE / "reference-domain.pddl", REFERENCE / f"{t}.pddl")
                 for t in ("container_nonmono", "hybrid_dinner_mini")}}
 TASKS = sorted(d.name for d in DATA.iterdir() if (d / "output.sas.gz").exists())
-SETTINGS = settings(max_examples=150, deadline=None,
+SETTINGS = settings(max_examples=sized(150), deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
@@ -87,11 +87,12 @@ def test_conditional_effects_fall_back_to_strips(tmp_path):
     assert_plan_valid(tmp_path, *_files("rooms"), res.plan)
 
 
-def test_dinner_midstate_needs_no_more_expansions_than_fd():
+def test_dinner_midstate_needs_no_more_expansions_than_fd(tmp_path):
     """The replan the STRIPS encoding times out on (461k expansions): FD needs 7,362."""
     res = solve(*_files("dinner-midstate"), encoding="fdr", time_limit=60)
     assert res.solved
     assert res.stats["expanded"] <= 7362
+    assert_plan_valid(tmp_path, *_files("dinner-midstate"), res.plan)
 
 
 # ---- random tasks: mutex groups hold, plans valid, unsolvable stays unsolvable ----------

@@ -9,8 +9,9 @@ import random
 import pytest
 
 from . import fuzzkit as F
-from .conftest import val_binary
+from .conftest import sized, val_binary
 
+# cases per kind in the thorough profile; the quick default runs a quarter (conftest.sized)
 PER_KIND = {"pddl": 1600, "sas": 1200, "plan": 1200, "scene": 600, "cli": 1200}
 
 
@@ -24,7 +25,7 @@ def test_fuzz_sample(tmp_path, seeds, kind):
     rng = random.Random(f"ci-{kind}")
     val = val_binary()
     broken, reached = [], set()
-    for i in range(PER_KIND[kind]):
+    for i in range(sized(PER_KIND[kind])):
         case = F.make_case(kind, rng, seeds)
         folder = tmp_path / str(i)
         folder.mkdir()

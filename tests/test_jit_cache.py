@@ -16,18 +16,6 @@ from utamp.search import jit_notice
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def test_quiet_keeps_a_cold_compile_silent_and_a_warm_run_says_nothing(tmp_path):
-    """(The notice itself is checked on the read-only install below, also a cold run.)"""
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
-    cmd = [sys.executable, "-m", "utamp.cli", "plan", "--example", "gripper:2", "--json"]
-    cold = subprocess.run([*cmd, "--quiet"], capture_output=True, text=True, env=env,
-                          timeout=600)
-    assert cold.returncode == 0 and cold.stderr == "", cold.stderr
-    warm = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
-    assert warm.returncode == 0 and "compil" not in warm.stderr, warm.stderr
-    assert json.loads(warm.stdout)["stats"]["jit_s"] < json.loads(cold.stdout)["stats"]["jit_s"]
-
-
 def _unshare() -> list[str] | None:
     """A private mount namespace (to mount the package read-only); as root, or as an
     unprivileged user where user namespaces are allowed."""
@@ -41,34 +29,49 @@ def _unshare() -> list[str] | None:
     return None
 
 
-def test_a_read_only_install_caches_in_a_per_user_folder_and_runs_warm(tmp_path):
+def test_cold_runs_quiet_is_silent_and_a_read_only_install_caches_per_user(tmp_path):
+    """Two cold compiles side by side (one core each): ``--quiet`` keeps a cold compile
+    silent and the warm run after it says nothing; a read-only install (mounted so in a
+    private mount namespace) says it compiles, caches in the user's folder, and runs warm
+    the second time."""
+    env_quiet = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    cmd = [sys.executable, "-m", "utamp.cli", "plan", "--example", "gripper:2", "--json"]
+    quiet = subprocess.Popen([*cmd, "--quiet"], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=env_quiet)
     unshare = _unshare()
+    if unshare is not None:
+        pkg = tmp_path / "site"
+        shutil.copytree(ROOT / "utamp", pkg / "utamp",
+                        ignore=shutil.ignore_patterns("__pycache__", "*.nbi", "*.nbc"))
+        home = tmp_path / "home"
+        home.mkdir()
+        env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+        env.update(PYTHONPATH=str(pkg), HOME=str(home), XDG_CACHE_HOME=str(home / ".cache"),
+                   UTAMP_PKG=str(pkg))
+        script = ('mount --bind "$UTAMP_PKG" "$UTAMP_PKG" && '
+                  'mount -o remount,bind,ro "$UTAMP_PKG" && '
+                  f'exec {sys.executable} -m utamp.cli plan --example gripper:3 --json')
+        runs = [subprocess.run([*unshare, "sh", "-c", script], capture_output=True,
+                               text=True, env=env, timeout=900, cwd=tmp_path)]
+    out, err = quiet.communicate(timeout=900)
+    assert quiet.returncode == 0 and err == "", err
+    warm = subprocess.run(cmd, capture_output=True, text=True, env=env_quiet, timeout=600)
+    assert warm.returncode == 0 and "compil" not in warm.stderr, warm.stderr
+    assert json.loads(warm.stdout)["stats"]["jit_s"] < json.loads(out)["stats"]["jit_s"]
     if unshare is None:
-        pytest.skip("no unshare with mount namespaces here: cannot mount read-only")
-    pkg = tmp_path / "site"
-    shutil.copytree(ROOT / "utamp", pkg / "utamp",
-                    ignore=shutil.ignore_patterns("__pycache__", "*.nbi", "*.nbc"))
-    home = tmp_path / "home"
-    home.mkdir()
-    env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
-    env.update(PYTHONPATH=str(pkg), HOME=str(home), XDG_CACHE_HOME=str(home / ".cache"),
-               UTAMP_PKG=str(pkg))
-    script = ('mount --bind "$UTAMP_PKG" "$UTAMP_PKG" && '
-              'mount -o remount,bind,ro "$UTAMP_PKG" && '
-              f'exec {sys.executable} -m utamp.cli plan --example gripper:3 --json')
-    runs = []
-    for _ in range(2):
-        out = subprocess.run([*unshare, "sh", "-c", script], capture_output=True, text=True,
-                             env=env, timeout=900, cwd=tmp_path)
-        assert out.returncode == 0, out.stderr
-        runs.append(out)
-    cold, warm = (json.loads(r.stdout)["stats"]["jit_s"] for r in runs)
+        pytest.skip("UNTESTED: a read-only install caching kernels per user: no unshare with "
+                    "mount namespaces here, so nothing can be mounted read-only")
+    runs.append(subprocess.run([*unshare, "sh", "-c", script], capture_output=True,
+                               text=True, env=env, timeout=900, cwd=tmp_path))
+    for r in runs:
+        assert r.returncode == 0, r.stderr
+    cold, warm_s = (json.loads(r.stdout)["stats"]["jit_s"] for r in runs)
     first = runs[0].stderr.splitlines()[0]
     assert first.startswith("utamp: compiling the planner's kernels, once: ~20 s")
     assert str(home / ".cache" / "numba") in first               # where it says it caches
     assert "search kernels compiled:" in runs[0].stderr
     assert "compil" not in runs[1].stderr, runs[1].stderr
-    assert warm < cold / 4, (cold, warm)
+    assert warm_s < cold / 4, (cold, warm_s)
     assert not list((pkg / "utamp").rglob("*.nbi"))               # nothing in the package
     assert list((home / ".cache" / "numba").rglob("*.nbi"))
 

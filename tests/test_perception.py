@@ -17,6 +17,7 @@ from utamp.geometry import (
     tabletop_parts,
 )
 
+from .conftest import sized
 from .geometry_strategies import tabletop_scenes
 
 PI = np.pi
@@ -100,7 +101,7 @@ def test_bad_scenes():
         Box("k", np.ones(3), Pose.identity(), "ghost")
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=sized(60), deadline=None)
 @given(tabletop_scenes())
 def test_perceived_relations_are_consistent(scene):
     objects, parts = scene
@@ -120,7 +121,7 @@ def test_perceived_relations_are_consistent(scene):
         assert under and under[0].startswith("table")
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=sized(60), deadline=None)
 @given(tabletop_scenes(), st.data())
 def test_small_moves_in_free_room_keep_relations(scene, data):
     objects, parts = scene

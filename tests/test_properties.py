@@ -14,10 +14,10 @@ from utamp.search.ground import ground
 from utamp.search.heuristic import evaluate_facts
 from utamp.search.pddl import load
 
-from .conftest import assert_plan_valid
+from .conftest import assert_plan_valid, sized
 from .strategies import bfs, goal_holds, relaxed_solvable, strips_tasks
 
-SETTINGS = settings(max_examples=150, deadline=None,
+SETTINGS = settings(max_examples=sized(150), deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 
@@ -76,7 +76,7 @@ def test_h_zero_at_goal_and_infinite_exactly_when_relaxed_unsolvable(task):
                 assert (h == 0) == (not pref)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=sized(200), deadline=None)
 @given(st.lists(st.integers(0, 300), min_size=1, max_size=60))
 def test_fd_heap_pops_in_key_order(keys):
     """The h_add queue after FD's switch: libstdc++'s binary heap, by cost alone."""
@@ -94,7 +94,7 @@ def test_fd_heap_pops_in_key_order(keys):
     assert out == sorted(keys)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=sized(200), deadline=None)
 @given(st.lists(st.integers(0, 40), min_size=1, max_size=60))
 def test_switch_to_heap_keeps_each_keys_push_order(keys):
     """FD's BucketQueue hands its entries to the heap sorted by key and, within a key, in

@@ -20,6 +20,9 @@ from utamp.search.pddl import parse_domain, parse_problem
 from utamp.search.sas import read_sas
 from utamp.search.solve import solve_task
 
+from .conftest import sized
+from .fuzzkit import read_sas_plainly, replay_sas
+
 _NUMBERS = re.compile(r"^-?\d+( -?\d+)*$")
 
 
@@ -36,7 +39,7 @@ def _mutations(lines):
                      st.sampled_from([-7, -2, -1, 1, 2, 3, 50, 2**31, 10**12]))
 
 
-@settings(max_examples=200, deadline=None,
+@settings(max_examples=sized(200), deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(data=st.data())
 def test_a_mutated_sas_file_is_read_or_refused_by_line(tmp_path, sas_lines, data):
@@ -53,6 +56,8 @@ def test_a_mutated_sas_file_is_read_or_refused_by_line(tmp_path, sas_lines, data
         return
     res = solve_task(task, time_limit=5)
     assert res.status in ("solved", "unsolvable", "timeout")
+    if res.solved:       # the plan holds in the mutated file, read apart from utamp's reader
+        assert replay_sas(read_sas_plainly(path.read_text()), res.plan) is None
 
 
 def test_an_out_of_range_goal_value_names_its_line(tmp_path, sas_lines):

@@ -14,6 +14,8 @@ from hypothesis import strategies as st
 from utamp.cli import main
 from utamp.scene import SceneError, load_scene, scene_path
 
+from .conftest import sized
+
 STACK = Path(scene_path("stack")).read_text()
 
 
@@ -46,10 +48,10 @@ _VALUES = st.one_of(
     st.dictionaries(st.sampled_from(["a", "b"]), st.integers(), max_size=2))
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=sized(150), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(_KEYS), _VALUES)
 def test_a_mutated_scene_loads_or_names_its_key(key, value):
-    start, _ = key
+    start, path = key
     lines = STACK.splitlines()
     i = next(k for k, x in enumerate(lines) if x.startswith(start))
     name = lines[i].split("=")[0].strip()
@@ -64,6 +66,9 @@ def test_a_mutated_scene_loads_or_names_its_key(key, value):
     except SceneError as exc:
         msg = exc.format()
         assert msg.startswith("<scene>: ") and "\n" not in msg
+        # the key the bad value was given to is named, or, for a value that is fine alone
+        # but breaks the layout (an object moved into the table), the object by its name
+        assert path in msg or (path.startswith("object[0]") and "object b1:" in msg), msg
         return
     assert scene.name and scene.task.goal
 

@@ -7,7 +7,7 @@ import json
 import pytest
 
 from utamp.cli import main
-from utamp.domains.problem import paper_notation, utamp_task
+from utamp.execution.problem import paper_notation, utamp_task
 from utamp.scene import load_scene, scene_path, shipped_scenes
 from utamp.search import solve
 
@@ -103,6 +103,8 @@ def test_demo_cli(tmp_path, capsys):
     assert main(["demo", "--quiet", "--json", str(out)]) == 0
     obj = json.loads(out.read_text())
     assert obj["scene"] == "green-blocks" and obj["status"] == "solved"
+    task = utamp_task(load_scene(scene_path("green-blocks")))   # the demo's own task
+    assert_plan_valid(tmp_path, task.domain, task.problem, obj["plan"])
     assert len(obj["tamp_actions"]) == 2 * len(obj["plan"])
     assert capsys.readouterr().out.strip().splitlines()[-1].startswith("; cost = ")
 

@@ -13,9 +13,11 @@ from hypothesis import strategies as st
 from utamp.execution import Trajectory, solve_scene, spline_trajectory
 from utamp.execution.tamp import tamp_actions
 from utamp.geometry import Pose
+from utamp.run import execute
 from utamp.scene import load_scene, scene_path, shipped_scenes
-from utamp.sim import execute, hand_parts
+from utamp.sim import hand_parts
 
+from .conftest import sized
 from .test_execution import _table_scene
 
 
@@ -139,7 +141,7 @@ def test_simulate_cli_with_picture(tmp_path, capsys):
     assert "ok" in capsys.readouterr().out
 
 
-@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=sized(15), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 3)), min_size=3, max_size=4,
                 unique=True), st.data())
 def test_an_object_nudged_into_the_hand_path_is_reported(cells, data):

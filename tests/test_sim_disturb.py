@@ -7,10 +7,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-import utamp.sim.loop as loop
+import utamp.run.loop as loop
 from utamp.execution import solve_scene
+from utamp.run import execute
 from utamp.scene import load_scene, scene_path
-from utamp.sim import execute
 from utamp.sim.disturb import SHIFT, YAW
 
 
@@ -125,7 +125,7 @@ def test_simulate_cli_rejects_bad_options(tmp_path, capsys):
 
 def test_the_push_keeps_objects_supported_and_clear(dinner):
     scene, sol = dinner
-    from utamp.sim.verify import solids_of
+    from utamp.sim.checks import solids_of
     from utamp.sim.world import World
     for seed in range(5):
         r = execute(scene, sol, disturb=2, seed=seed)

@@ -6,18 +6,16 @@ import dataclasses
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 from utamp.execution import Trajectory, solve_scene, spline_trajectory
 from utamp.execution.tamp import tamp_actions
+from utamp.geometry.motion import RESOLUTION, densify
+from utamp.run import execute
 from utamp.scene import load_scene, scene_path
 from utamp.search.plan import as_steps
-from utamp.sim import execute
-from utamp.sim.motion import RESOLUTION, densify
 from utamp.sim.walls import container_walls
 
-from .test_execution import _shelf_scene, _table_scene
+from .test_execution import _table_scene
 
 
 def _copy(sol, **kw):
@@ -113,22 +111,6 @@ def test_densify_bounds_every_step():
     assert np.allclose(d.positions[[0, -1]], t.positions[[0, -1]])
     # the given samples are kept, in order
     assert all(np.isclose(d.positions, p).all(axis=1).any() for p in t.positions)
-
-
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.integers(3, 6).flatmap(lambda n: st.tuples(
-    st.just(n), st.lists(st.integers(0, n - 1), min_size=1, max_size=n - 1, unique=True),
-    st.integers(0, n - 1))))
-def test_random_shelves_execute_ok(args):
-    """Random shelves and goals: every plan found executes without a failed check."""
-    cols, blocks, goal = args
-    if goal in blocks[1:]:
-        return
-    scene = load_scene(_shelf_scene(cols, blocks, goal, 0))
-    sol = solve_scene(scene)
-    if sol.solved:
-        r = execute(scene, sol)
-        assert r.ok, str(r.failure)
 
 
 @pytest.mark.parametrize("name", ["green-blocks", "dinner-for-two"])

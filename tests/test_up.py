@@ -6,7 +6,8 @@ from pathlib import Path
 
 import pytest
 
-up = pytest.importorskip("unified_planning")
+up = pytest.importorskip("unified_planning",
+                         reason="UNTESTED: the UP engine (unified-planning is not installed)")
 
 from unified_planning.engines import PlanGenerationResultStatus as Status  # noqa: E402
 from unified_planning.engines import ValidationResultStatus  # noqa: E402
@@ -186,7 +187,7 @@ def test_selected_by_problem_kind_when_preferred():
 
 @pytest.mark.parametrize("family,args", [("blocksworld", (12, 1)), ("logistics", (4, 2, 12, 2, 3)),
                                          ("visitall", (5, 5, 2, 0.1, 4))])
-def test_read_through_up_it_plans_exactly_as_on_the_file(family, args):
+def test_read_through_up_it_plans_exactly_as_on_the_file(family, args, tmp_path):
     """The writer keeps the file's order of objects, facts and actions, so UP's problem is
     grounded and searched as the file is: the same plan, the same expansions."""
     from utamp.search import solve
@@ -199,6 +200,7 @@ def test_read_through_up_it_plans_exactly_as_on_the_file(family, args):
            for a in result.plan.actions]
     assert via == direct.plan
     assert int(result.metrics["expanded"]) == direct.stats["expanded"]
+    _check(problem, result, tmp_path)        # and the plan is valid (VAL, lifted, UP)
 
 
 def test_names_pddl_cannot_hold_are_renamed_and_mapped_back(tmp_path):

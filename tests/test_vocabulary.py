@@ -17,6 +17,8 @@ from utamp.scene import load_scene, scene_path
 from utamp.search import parse_domain
 from utamp.search.plan import Step, as_steps
 
+from .conftest import assert_plan_valid
+
 
 @pytest.fixture(scope="module")
 def domain():
@@ -64,12 +66,13 @@ def test_every_action_has_roles_naming_its_parameters(domain):
             assert ("oc", ("in", "hand", "air")) in add
 
 
-def test_steps_of_a_real_plan_read_by_role():
+def test_steps_of_a_real_plan_read_by_role(tmp_path):
     """dinner-for-two's plan: each pick's grasp is one of the problem's isgrasp facts, each
     place puts down what the last pick took, and its object is the step's second word."""
     scene = load_scene(scene_path("dinner-for-two"))
     sol = solve_scene(scene)
     assert sol.solved
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
     problem = sol.task.problem
     held = None
     for s in sol.steps:

@@ -19,6 +19,9 @@ STATUS_EXIT = {"solved": E.EXIT_PLAN_FOUND, "unsolvable": E.EXIT_UNSOLVABLE,
                "timeout": E.EXIT_OUT_OF_TIME, "memory": E.EXIT_OUT_OF_MEMORY}
 
 
+# utamp.run.METHODS, named here so that parsing the command line imports none of it
+METHOD_CHOICES = ("utamp", "agnostic")
+
 def _write_atomic(path: str, text: str) -> None:
     """Write all of ``text`` or nothing: a temporary file renamed into place. The file gets
     the mode an earlier file of that name had (:func:`_claim_outputs` noted it), else the
@@ -305,7 +308,7 @@ def _with_scene(name: str, work):
 
 def cmd_solve(args) -> int:
     _claim_outputs(args.verb, {"--json": args.json})
-    from .execution import solve_scene
+    from .run import solve_scene
     t0 = time.perf_counter()
     scene, sol = _with_scene(args.scene, lambda sc: solve_scene(
         sc, time_limit=_time_left(args), progress=not args.quiet,
@@ -344,8 +347,7 @@ def cmd_solve(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from .execution import solve_scene
-    from .sim import execute
+    from .run import execute, solve_scene
     if args.disturb < 0:
         print("utamp simulate: --disturb must be at least 0", file=sys.stderr)
         return E.EXIT_USAGE
@@ -423,7 +425,7 @@ def cmd_warm_up(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from .domains.problem import utamp_task
+    from .execution.problem import utamp_task
     out = Path(args.output)
     try:
         if out.exists() and not out.is_dir():
@@ -442,7 +444,7 @@ def cmd_export(args) -> int:
 
 
 def _method_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--method", choices=["utamp", "agnostic"], default="utamp",
+    p.add_argument("--method", choices=METHOD_CHOICES, default="utamp",
                    help="utamp: motion constraints as symbols (the paper's method); "
                         "agnostic: plan without them, refine in the simulator, learn what "
                         "failed and replan (the baseline; docs/benchmarks-tamp.md)")

@@ -18,7 +18,7 @@ link_sweeps), plus the rail's travel. The Panda's checked links are at least 5.4
 (the narrowest width of their collision meshes, link 7's; tests/test_arm.py measures it),
 so with 4 cm between queries and 1 mm of tolerance no solid thicker than a millimetre can
 be passed through unseen: a part a thick and a solid w thick overlap by more than t at
-some query whenever a + w - 2t >= s (utamp.sim.motion).
+some query whenever a + w - 2t >= s (utamp.geometry.motion).
 
 With a rail (scene ``[robot] rail``), the base slides along the world's y between the
 rail's bounds and stays level with the hand: at each sample its y is the hand's, clipped.
@@ -33,10 +33,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
-from ..execution import Trajectory
 from ..geometry import Box, Pose
+from ..geometry.motion import RESOLUTION, TOLERANCE, Trajectory
 from ..scene.model import Scene
-from ..sim.motion import RESOLUTION
 from . import kernels as K
 from .panda import (
     ANGLE_TOL,
@@ -409,7 +408,6 @@ class Arm:
         ob = self.obstacles
         if ob is None or not len(Q):
             return None
-        from ..sim.world import TOLERANCE
         acc = np.inf                       # query the first sample, then by travel
         last = len(Q) - 1
         for k in range(len(Q)):

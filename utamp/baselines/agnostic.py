@@ -38,8 +38,9 @@ from dataclasses import dataclass, field
 from importlib import resources
 
 from ..domains import vocabulary as V
-from ..domains.problem import UTampTask, utamp_task
-from ..execution.solution import SCENE_ENCODING, Solution, plan_solution
+from ..execution.problem import UTampTask, utamp_task
+from ..execution.solution import Solution, plan_solution
+from ..execution.solve import SCENE_ENCODING
 from ..execution.tamp import TampCursor
 from ..execution.trajectory import spline_trajectory
 from ..geometry import isopposite, legal_grasps

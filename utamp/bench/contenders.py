@@ -24,6 +24,8 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
+from .runner import receive, send
+
 FD_SEARCH = "let(h, ff(), lazy_greedy([h], preferred=[h]))"
 
 
@@ -86,43 +88,6 @@ def _read_plan(path: Path) -> list[str]:
             if ln.strip().startswith("(")]
 
 
-_WARM = {"done": False}
-
-
-def warm_in_process() -> None:
-    """Load the kernels and solve a small task once a process, outside any timer: the
-    in-process contender is utamp as a TAMP program calls it, already running."""
-    if _WARM["done"]:
-        return
-    from utamp.examples import classic
-    from utamp.search import solve
-    solve(classic.domain_text("gripper"), classic.gripper(3))
-    solve(classic.domain_text("gripper"), classic.gripper(3), encoding="strips")
-    _WARM["done"] = True
-
-
-def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
-                        encoding: str = "fdr") -> dict:
-    from utamp.errors import PlanningError, UnsupportedFeature
-    from utamp.search import solve
-    warm_in_process()
-    t0 = time.perf_counter()
-    try:
-        res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
-    except PlanningError as exc:    # as the CLI's exit 34 / 31: the run's result
-        status = "unsupported" if isinstance(exc, UnsupportedFeature) else "bad input"
-        return dict(status=status, wall_s=time.perf_counter() - t0, plan=[],
-                    error=exc.format().rsplit("/", 1)[-1][:300])
-    wall = time.perf_counter() - t0
-    s = res.stats
-    keys = ("expanded", "evaluated", "evaluations", "generated", "registered",
-            "ground_actions", "reachable_actions", "parse_s", "ground_s", "translate_s",
-            "search_s", "evals_per_s", "search_bytes", "variables", "facts", "encoding",
-            "encoding_note", "open_entries", "open_bytes", "registry_bytes", "state_bytes")
-    return dict(status=res.status, wall_s=wall, plan=res.plan,
-                **{k: s.get(k) for k in keys})
-
-
 class WarmRunner:
     """The sweep's in-process utamp runs, sent to one warm process of their own
     (:mod:`utamp.bench.runner`), started on first use and again after a timeout."""
@@ -143,7 +108,6 @@ class WarmRunner:
         import pickle
         import select
 
-        from .runner import receive
         assert self.proc is not None and self.proc.stdout is not None
         ready, _, _ = select.select([self.proc.stdout], [], [], seconds)
         if not ready:
@@ -154,7 +118,6 @@ class WarmRunner:
             return None
 
     def run(self, domain: str, problem: str, time_limit: float, encoding: str) -> dict:
-        from .runner import send
         self.ensure()
         assert self.proc is not None and self.proc.stdin is not None
         send(self.proc.stdin, dict(domain=domain, problem=problem, limit=time_limit,

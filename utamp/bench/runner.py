@@ -1,5 +1,7 @@
 """``python -m utamp.bench.runner``: a warm, single-threaded process that runs utamp's
 in-process contender for a sweep's worker, one request at a time over its stdin/stdout.
+It holds that contender itself (``run_utamp_inprocess``), so it imports nothing of
+:mod:`utamp.bench.contenders`, which starts it.
 
 Inside a Dask worker process the worker's own threads (its event loop, its statistical
 profiler sampling every 10 ms) take the GIL often enough to make a 5 ms solve 1.5x slower,
@@ -15,6 +17,43 @@ import os
 import pickle
 import sys
 import time
+from pathlib import Path
+
+_WARM = {"done": False}
+
+
+def warm_in_process() -> None:
+    """Load the kernels and solve a small task once a process, outside any timer: the
+    in-process contender is utamp as a TAMP program calls it, already running."""
+    if _WARM["done"]:
+        return
+    from utamp.examples import classic
+    from utamp.search import solve
+    solve(classic.domain_text("gripper"), classic.gripper(3))
+    solve(classic.domain_text("gripper"), classic.gripper(3), encoding="strips")
+    _WARM["done"] = True
+
+
+def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
+                        encoding: str = "fdr") -> dict:
+    from utamp.errors import PlanningError, UnsupportedFeature
+    from utamp.search import solve
+    warm_in_process()
+    t0 = time.perf_counter()
+    try:
+        res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
+    except PlanningError as exc:    # as the CLI's exit 34 / 31: the run's result
+        status = "unsupported" if isinstance(exc, UnsupportedFeature) else "bad input"
+        return dict(status=status, wall_s=time.perf_counter() - t0, plan=[],
+                    error=exc.format().rsplit("/", 1)[-1][:300])
+    wall = time.perf_counter() - t0
+    s = res.stats
+    keys = ("expanded", "evaluated", "evaluations", "generated", "registered",
+            "ground_actions", "reachable_actions", "parse_s", "ground_s", "translate_s",
+            "search_s", "evals_per_s", "search_bytes", "variables", "facts", "encoding",
+            "encoding_note", "open_entries", "open_bytes", "registry_bytes", "state_bytes")
+    return dict(status=res.status, wall_s=wall, plan=res.plan,
+                **{k: s.get(k) for k in keys})
 
 
 def send(fh, obj) -> None:
@@ -34,7 +73,6 @@ def receive(fh):
 def main() -> int:
     out = os.fdopen(os.dup(1), "wb")
     os.dup2(2, 1)                     # a stray print must not corrupt the replies
-    from .contenders import run_utamp_inprocess, warm_in_process
     warm_in_process()
     send(out, {"ready": True})
     while (req := receive(sys.stdin.buffer)) is not None:

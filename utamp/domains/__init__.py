@@ -1,9 +1,9 @@
 """utamp.domains: the U-TAMP PDDL domains (package data) and the static tables they need.
 
 ``domain_text(mode)`` gives the compact domain for a task mode: "support" (Pick, Place),
-"container" (Pick-space, Place-space) or "hybrid" (all four, with clean and cook).
-``static_facts(grasps, placements)`` gives the static facts a problem must carry, computed
-by :mod:`utamp.geometry`.
+"container" (Pick-space, Place-space) or "hybrid" (all four, with clean and cook). The
+static facts a problem carries are computed from geometry, above this package
+(:func:`utamp.execution.problem.static_facts`).
 """
 
 from __future__ import annotations
@@ -56,23 +56,3 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper")
                                    f"{m.group(0)}", text)
         assert n == sum(a in keep for a in ("pick", "place", "pick-space", "place-space"))
     return text
-
-
-def static_facts(grasps=None, placements=None, kin: str = "paper") -> list[str]:
-    """Static facts as PDDL atoms: the task's grasps and placements (default: all legal),
-    opposite sides, equal sides, base2base and the free sides of each grasp; for the
-    "base-or-top" kin test, its table."""
-    from .. import geometry as G  # geometry sits below this package and imports its vocabulary
-    grasps = list(G.legal_grasps() if grasps is None else grasps)
-    placements = list(G.legal_placements() if placements is None else placements)
-    free = G.free_parts_of_grasp()
-    out = [V.isgrasp(*g) for g in grasps]
-    out += [V.allowed_placement(a, b) for a, b in placements]
-    out += [V.isopposite(a, b) for a, b in G.isopposite()]
-    out += [V.isequal(p, p) for p in V.PARTS]
-    out += [V.base2base(*x) for x in G.base2base()]
-    out += [V.grasp_free(*g, tuple(free[g])) for g in grasps]
-    if kin == "base-or-top":
-        out += [V.kin_palm(b, t, p) for b in V.SIDES for t in V.SIDES
-                for p in dict.fromkeys((b, t))]
-    return [str(f) for f in out]

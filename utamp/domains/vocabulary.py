@@ -142,7 +142,7 @@ def cooked(obj: str) -> Fact:
 
 def denied(obj: str, where: str, palm: str) -> Fact:
     """The arm cannot take ``obj`` from ``where`` nor put it there with the palm on side
-    ``palm``: learned when it fails to (utamp.sim.loop), a static fact from then on."""
+    ``palm``: learned when it fails to (utamp.run.loop), a static fact from then on."""
     return Fact("denied", obj, where, palm)
 
 

@@ -12,28 +12,12 @@ overshot them, back into the object just released."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy.interpolate import CubicHermiteSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from ..geometry import Pose
-
-
-@dataclass(frozen=True)
-class Trajectory:
-    times: np.ndarray        # (n,) in [0, 1]
-    positions: np.ndarray    # (n, 3) metres
-    rotations: np.ndarray    # (n, 3, 3)
-
-    def pose(self, i: int) -> Pose:
-        return Pose(self.positions[i], self.rotations[i])
-
-    def to_json(self) -> dict:
-        quats = Rotation.from_matrix(self.rotations).as_quat()  # x, y, z, w
-        return {"t": self.times.tolist(), "position": self.positions.tolist(),
-                "quaternion_xyzw": quats.tolist()}
+from ..geometry.motion import Trajectory
 
 
 def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:

@@ -193,6 +193,10 @@ class _Propositional:
         self.static_rows = np.repeat(np.arange(n), [len(x) for x in self.neg_static])
         self.static_idx = np.array([i for x in self.neg_static for i in x], dtype=np.int64)
         self.applicable = np.zeros(n, dtype=bool)
+        # the actions each atom is a positive precondition of (once per occurrence)
+        self.users: list[list[int]] = [[] for _ in self.atoms]
+        for j, a in zip(self.pre_rows.tolist(), self.pre_idx.tolist(), strict=True):
+            self.users[a].append(j)
 
     def reached(self, rel: dict[str, np.ndarray], radix: int) -> np.ndarray:
         out = np.zeros(len(self.atoms), dtype=bool)
@@ -201,16 +205,32 @@ class _Propositional:
         return out
 
     def step(self, rel: dict[str, np.ndarray], radix: int) -> bool:
-        """Apply every applicable action's adds to ``rel``; whether an atom was new."""
+        """Close the actions without parameters under relaxed application, given ``rel``:
+        add every atom they reach to ``rel``; whether one was new. A counter of unmet
+        preconditions per action and a queue of newly reached atoms: each atom is passed
+        once, so a chain of n actions costs O(n), not n rounds over every action."""
         r = self.reached(rel, radix)
         n = len(self.grounders)
-        sat = np.bincount(self.pre_rows, weights=r[self.pre_idx], minlength=n)
+        unmet = self.npre - np.bincount(self.pre_rows, weights=r[self.pre_idx],
+                                        minlength=n).astype(np.int64)
         blocked = np.bincount(self.static_rows, weights=r[self.static_idx], minlength=n) > 0
-        self.applicable = (sat >= self.npre) & ~blocked & self.eq_ok
-        new = np.zeros(len(self.atoms), dtype=bool)
-        for k in np.flatnonzero(self.applicable):
-            new[self.add[k]] = True
-        new &= ~r
+        ok = ~blocked & self.eq_ok
+        applicable = ok & (unmet <= 0)
+        reached = r.copy()
+        queue = np.flatnonzero(applicable).tolist()
+        unmet_l, ok_l, users = unmet.tolist(), ok.tolist(), self.users
+        while queue:
+            for a in self.add[queue.pop()]:
+                if reached[a]:
+                    continue
+                reached[a] = True
+                for j in users[a]:
+                    unmet_l[j] -= 1
+                    if unmet_l[j] == 0 and ok_l[j]:
+                        applicable[j] = True
+                        queue.append(j)
+        self.applicable = applicable
+        new = reached & ~r
         changed = False
         for pred, (sel, rows) in self.by_pred.items():
             m = new[sel]

@@ -43,3 +43,21 @@ def as_steps(plan) -> list[Step]:
 def ipc_lines(steps) -> list[str]:
     """The plan's IPC lines, one per step."""
     return [str(s) for s in steps]
+
+
+class PlanOutcome:
+    """What a planner's result and a scene's solution share: a ``status`` ("solved",
+    "unsolvable", "timeout", ...) and the plan as ``steps``; ``solved`` and ``plan`` (IPC
+    lines) read them. Mixed into dataclasses that declare the two fields."""
+
+    status: str
+    steps: list[Step]
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    @property
+    def plan(self) -> list[str]:
+        """The plan as IPC lines."""
+        return ipc_lines(self.steps)

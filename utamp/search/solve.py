@@ -9,12 +9,12 @@ from pathlib import Path
 from ..errors import OutOfTime, check_deadline
 from .ground import ground_actions, strips_task
 from .pddl import Domain, Problem, parse_domain, parse_problem
-from .plan import Step, ipc_lines
+from .plan import PlanOutcome, Step
 from .task import GroundTask
 
 
 @dataclass
-class SearchResult:
+class SearchResult(PlanOutcome):
     """``status`` is "solved", "unsolvable", "timeout" or "memory"; ``steps`` the plan as
     (action, arguments) steps, ``plan`` the same as IPC lines."""
 
@@ -22,14 +22,6 @@ class SearchResult:
     steps: list[Step]
     stats: dict = field(default_factory=dict)
     task: GroundTask | None = field(default=None, repr=False)
-
-    @property
-    def solved(self) -> bool:
-        return self.status == "solved"
-
-    @property
-    def plan(self) -> list[str]:
-        return ipc_lines(self.steps)
 
     def plan_text(self) -> str:
         """The plan in IPC format, one action a line, then its (unit) cost."""

@@ -13,11 +13,11 @@ import numpy as np
 
 from ..domains import vocabulary as V
 from ..geometry import Box, Pose
+from ..geometry.motion import densify
 from ..geometry.parts import axis, centroid, normal
 from ..scene.model import Scene
 from ..search.plan import Step
 from .hand import hand_parts
-from .motion import densify
 from .report import Failure, Frame
 from .walls import container_walls
 from .world import TOLERANCE, World, box_corners

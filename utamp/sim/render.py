@@ -17,8 +17,9 @@ import numpy as np
 from ..domains.vocabulary import ROOM_TAG
 from ..geometry import Pose
 from ..scene.model import Scene
+from .checks import solids_of
 from .hand import hand_parts
-from .verify import Report, solids_of
+from .report import Report
 from .world import box_corners, footprint
 
 _COLOURS = {"blue": "#3b6fd8", "cyan": "#34c6d3", "green": "#3fae49", "red": "#d8463b",

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..execution import Solution
+from ..execution.solution import Solution
 from ..geometry import Pose
 from ..scene.model import Scene
 from .disturb import Disturbance, Replan

@@ -24,8 +24,7 @@ import numpy as np
 import pymunk
 
 from ..geometry import Box, Pose
-
-TOLERANCE = 1e-3   # metres of interpenetration that still count as touching
+from ..geometry.motion import TOLERANCE
 
 _UNIT = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)],
                  dtype=float)

@@ -1,11 +1,11 @@
 """Execute a Solution's TAMP actions in a 2.5D kinematic world and verify every step.
 
 ``execute`` is the entry point; the checks live in :mod:`utamp.sim.checks` (one per TAMP
-primitive), the closed loop of pushes and replans in :mod:`utamp.sim.loop`, the report's
+primitive), the closed loop of pushes and replans in :mod:`utamp.run.loop`, the report's
 types in :mod:`utamp.sim.report`. Checks (``utamp.sim.world`` says what a collision is):
 
 - motion: every motion starts where the hand is;
-- collision, at every checked sample (``utamp.sim.motion``: no point moves more than 4 mm
+- collision, at every checked sample (``utamp.geometry.motion``: no point moves more than 4 mm
   between two): palm, fingers and the held object against every other solid — objects,
   supports, tables, the walls of solid containers;
 - grasp, at ``grasp``: the palm's front face lies on the object's palm-part face and each
@@ -30,12 +30,11 @@ from collections.abc import Callable
 import numpy as np
 
 from ..execution import Solution
+from ..geometry.motion import RESOLUTION, TOLERANCE
 from ..scene.model import Scene
-from .checks import Checks, solids_of
+from ..sim.checks import Checks, solids_of
+from ..sim.report import Failure, Frame, Report
 from .loop import ClosedLoop
-from .motion import RESOLUTION
-from .report import Failure, Frame, Report
-from .world import TOLERANCE
 
 __all__ = ["Failure", "Frame", "Report", "execute", "solids_of", "TOLERANCE"]
 

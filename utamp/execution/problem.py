@@ -1,13 +1,14 @@
-"""Scene -> perceived facts -> PDDL problem for the compact U-TAMP domain."""
+"""Scene -> perceived facts and static tables -> PDDL problem for the compact U-TAMP domain."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .. import geometry as G
+from ..domains import domain_text
+from ..domains import vocabulary as V
 from ..geometry import GeometryError, Percept, perceive
 from ..scene.model import Goal, Scene
-from . import domain_text, static_facts
-from . import vocabulary as V
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,25 @@ def held_facts(obj: str, grasp: tuple[str, str, str]) -> list[V.Fact]:
     takes any orientation until placed)."""
     return [V.holding(obj), *(V.oc(p, obj, V.HAND) for p in grasp),
             *(V.oc(p, obj, V.AIR) for p in V.SIDES if p not in grasp)]
+
+
+def static_facts(grasps=None, placements=None, kin: str = "paper") -> list[str]:
+    """Static facts as PDDL atoms: the task's grasps and placements (default: all legal),
+    opposite sides, equal sides, base2base and the free sides of each grasp; for the
+    "base-or-top" kin test, its table."""
+    grasps = list(G.legal_grasps() if grasps is None else grasps)
+    placements = list(G.legal_placements() if placements is None else placements)
+    free = G.free_parts_of_grasp()
+    out = [V.isgrasp(*g) for g in grasps]
+    out += [V.allowed_placement(a, b) for a, b in placements]
+    out += [V.isopposite(a, b) for a, b in G.isopposite()]
+    out += [V.isequal(p, p) for p in V.PARTS]
+    out += [V.base2base(*x) for x in G.base2base()]
+    out += [V.grasp_free(*g, tuple(free[g])) for g in grasps]
+    if kin == "base-or-top":
+        out += [V.kin_palm(b, t, p) for b in V.SIDES for t in V.SIDES
+                for p in dict.fromkeys((b, t))]
+    return [str(f) for f in out]
 
 
 def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,

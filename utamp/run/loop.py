@@ -1,6 +1,7 @@
 """The closed loop above the simulator and the planner: execute, push, perceive, replan.
 
-:class:`ClosedLoop` runs a Solution's TAMP actions through :mod:`utamp.sim.checks`. With
+:class:`ClosedLoop` runs a Solution's TAMP actions through the simulator's checks
+(:mod:`utamp.sim.checks`), which never plan; the replanning is decided here. With
 pushes asked for, it moves objects between actions (:mod:`utamp.sim.disturb`), perceives
 the scene again, remakes the tabletop parts and plans from there to the same goal atoms
 (:func:`utamp.execution.solve_scene`), then executes that plan in turn. At the end the
@@ -19,10 +20,10 @@ from ..execution import Solution, plan_holds, plan_solution, solve_scene
 from ..execution.tamp import home_pose
 from ..geometry import Pose, perceive
 from ..scene.model import Scene
-from .checks import CHECKS, Checks
-from .disturb import Disturbance, Replan, displace, scene_now
-from .hand import hand_parts
-from .report import ArmReplan, Failure
+from ..sim.checks import CHECKS, Checks
+from ..sim.disturb import Disturbance, Replan, displace, scene_now
+from ..sim.hand import hand_parts
+from ..sim.report import ArmReplan, Failure
 
 # the arm's checks (utamp.arm.follow): a motion failing one is denied and planned around
 ARM_CHECKS = ("reach", "joint-limit", "jump", "arm-collision", "gripper")
