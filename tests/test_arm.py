@@ -257,7 +257,6 @@ def test_collision_queries_are_close_enough_for_the_thinnest_link():
     import trimesh
 
     from utamp.arm.follow import ARM_RESOLUTION
-    from utamp.arm.obstacles import FINGER_LINKS
     from utamp.sim.world import TOLERANCE
     a = Panda(np.zeros(3))
     pb = a.pb
@@ -267,7 +266,7 @@ def test_collision_queries_are_close_enough_for_the_thinnest_link():
         dirs /= np.linalg.norm(dirs, axis=1)[:, None]
         widths = {}
         for name, j in a.links.items():
-            if name in FINGER_LINKS:
+            if name in a.model.finger_links:
                 continue
             for shape in pb.getCollisionShapeData(a.robot, j, physicsClientId=a.client):
                 if shape[2] != pb.GEOM_MESH:

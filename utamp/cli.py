@@ -601,17 +601,23 @@ def main(argv: list[str] | None = None) -> int:
     if not parsed:
         return code
     args = parsed[0]
-    if not getattr(args, "quiet", False):
+    notice = not getattr(args, "quiet", False)
+    if notice:
         from .search import jit_notice
         jit_notice.enable()
-    time_limit = getattr(args, "time_limit", None)
-    memory_limit = getattr(args, "memory_limit", None)
-    if _OWN_PROCESS["yes"] and (time_limit or memory_limit) and limits.can_supervise():
-        outputs = [v for o in _OUTPUT_OPTIONS if isinstance(v := getattr(args, o, None), str)]
-        return limits.supervised(lambda: _guarded(lambda: args.func(args)),
-                                 started=_STARTED["at"], time_limit=time_limit,
-                                 memory_mb=memory_limit, outputs=outputs)
-    return _guarded(lambda: args.func(args))
+    try:
+        time_limit = getattr(args, "time_limit", None)
+        memory_limit = getattr(args, "memory_limit", None)
+        if _OWN_PROCESS["yes"] and (time_limit or memory_limit) and limits.can_supervise():
+            outputs = [v for o in _OUTPUT_OPTIONS
+                       if isinstance(v := getattr(args, o, None), str)]
+            return limits.supervised(lambda: _guarded(lambda: args.func(args)),
+                                     started=_STARTED["at"], time_limit=time_limit,
+                                     memory_mb=memory_limit, outputs=outputs)
+        return _guarded(lambda: args.func(args))
+    finally:
+        if notice:       # called from Python, the notice must not outlive the call (its
+            jit_notice.disable()   # stream may be gone: a test's captured stderr)
 
 
 def _quiet_interrupts(unraisable) -> None:

@@ -37,15 +37,12 @@ from ..geometry import Box, Pose
 from ..geometry.motion import RESOLUTION, TOLERANCE, Trajectory
 from ..scene.model import Scene
 from . import kernels as K
-from .panda import (
+from .robot import (
     ANGLE_TOL,
-    FINGER_TRAVEL,
-    HAND_TO_TARGET,
     ITERATIONS,
     POSITION_TOL,
-    REST,
     SOLVE_TOL,
-    Panda,
+    RobotArm,
     angle_between,
     fmt_length,
 )
@@ -127,7 +124,7 @@ class Arm:
     def __init__(self, scene: Scene, solids: list[tuple[Box, str]] | None = None):
         self.scene = scene
         self.rail = scene.robot.rail
-        self.panda = Panda.shared(scene.robot_base, scene.base_yaw)
+        self.panda = RobotArm.shared(scene.robot_base, scene.base_yaw, scene.robot.model)
         self.fixed_base = scene.robot_base.copy()
         self.obstacles = None
         if solids is not None:
@@ -160,7 +157,7 @@ class Arm:
                ) -> np.ndarray:
         """Grasp-target goals (K, 4, 4) in each sample's base frame."""
         Rb = self.panda.base.rotation
-        off = HAND_TO_TARGET.position
+        off = self.panda.hand_to_target.position
         tgt = positions + rotations @ off
         G = np.zeros((len(positions), 4, 4))
         G[:, :3, :3] = Rb.T @ rotations
@@ -195,10 +192,11 @@ class Arm:
         return failure
 
     def gripper(self, width: float, obj: str) -> ArmFailure | None:
-        if width <= 2 * FINGER_TRAVEL + 1e-9:
+        if width <= 2 * self.panda.finger_travel + 1e-9:
             return None
+        opens = fmt_length(2 * self.panda.finger_travel)
         return ArmFailure("gripper", None, f"{obj} is {fmt_length(width)} across its "
-                          f"finger parts; the gripper opens to {fmt_length(2 * FINGER_TRAVEL)}",
+                          f"finger parts; the gripper opens to {opens}",
                           (obj,))
 
     # -- motions -------------------------------------------------------------------------
@@ -291,7 +289,7 @@ class Arm:
         goal = self.panda.local_goal(end)
         rng = np.random.default_rng(1)
         found: list[np.ndarray] = []
-        for s in [REST] + [rng.uniform(c.lower, c.upper) for _ in range(DESCENT_SEEDS)]:
+        for s in [self.panda.rest] + [rng.uniform(c.lower, c.upper) for _ in range(DESCENT_SEEDS)]:
             q, pe, ae = K.solve(c.origins, c.axes, c.tip, c.lower, c.upper, goal, s,
                                 ITERATIONS, SOLVE_TOL)
             if pe <= POSITION_TOL and ae <= ANGLE_TOL and not any(
@@ -335,7 +333,7 @@ class Arm:
         Q = qa + s * (qb - qa)
         B = ba + s * (bb - ba)
         T = K.tool_poses(c.origins, c.axes, c.tip, Q)
-        Rb, inv = self.panda.base.rotation, HAND_TO_TARGET.inverse()
+        Rb, inv = self.panda.base.rotation, self.panda.hand_to_target.inverse()
         R = Rb @ T[:, :3, :3] @ inv.rotation
         P = B + (T[:, :3, 3] @ Rb.T) + R @ inv.position
         return P, R, Q, B

@@ -18,10 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry import Box
-from .panda import Panda, _quat_xyzw
-
-FINGER_LINKS = ("panda_leftfinger", "panda_rightfinger")
-BASE = "panda_link0"
+from .robot import RobotArm, _quat_xyzw
 
 
 @dataclass(frozen=True)
@@ -34,7 +31,7 @@ class Contact:
 class Obstacles:
     """One static pybullet box per solid; objects follow the simulator's world."""
 
-    def __init__(self, arm: Panda, solids: list[tuple[Box, str]]):
+    def __init__(self, arm: RobotArm, solids: list[tuple[Box, str]]):
         pb, c = arm.pb, arm.client
         self.arm = arm
         self.bodies: dict[str, int] = {}
@@ -48,9 +45,9 @@ class Obstacles:
             self.bodies[box.name] = body
             self.names[body] = box.name
             self.enabled[box.name] = True
-        skip = {arm.links[n] for n in FINGER_LINKS if n in arm.links}
+        skip = {arm.links[n] for n in arm.model.finger_links if n in arm.links}
         self.link_names = {j: n for n, j in arm.links.items()}
-        self.link_names[-1] = BASE
+        self.link_names[-1] = arm.model.base_link
         self.checked = {j for j in self.link_names if j not in skip}
         self.touching = self._touching()
 
@@ -59,13 +56,12 @@ class Obstacles:
         touch at the ready pose with the fingers open (the hand and link 7, joined through
         the fixed flange; the two fingers), and every pair with a finger (they slide along
         the hand)."""
-        from .panda import FINGER_TRAVEL, REST
         pb, c, arm = self.arm.pb, self.arm.client, self.arm
-        arm.set_q(REST, 2 * FINGER_TRAVEL)
+        arm.set_q(arm.rest, 2 * arm.finger_travel)
         pb.performCollisionDetection(physicsClientId=c)
         out = {tuple(sorted((cp[3], cp[4]))) for cp in pb.getContactPoints(
             bodyA=arm.robot, bodyB=arm.robot, physicsClientId=c)}
-        fingers = [arm.links[n] for n in FINGER_LINKS if n in arm.links]
+        fingers = [arm.links[n] for n in arm.model.finger_links if n in arm.links]
         out |= {tuple(sorted((f, j))) for f in fingers for j in self.link_names if f != j}
         for a, b in out:                  # and pybullet spends no time on them
             pb.setCollisionFilterPair(arm.robot, arm.robot, a, b, 0, physicsClientId=c)

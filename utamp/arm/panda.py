@@ -1,284 +1,46 @@
-"""The Panda in a headless pybullet world, and inverse kinematics for utamp's hand frame.
-
-Our hand frame (docs/geometry.md): origin at the centre of the palm's contact face,
-approach (palm to object) +z, finger 1 on -y, finger 2 on +y. The Panda's
-``panda_grasptarget`` frame has the same axes (approach +z out of the hand, fingers
-closing along y), its origin between the fingertip pads. ``HAND_TO_TARGET`` puts that
-point ``PAD_DEPTH`` past the contact face along the approach: the pads hold the object
-2 cm deep, where our hand frame's palm face meets it.
-
-The base stands at the scene's ``robot_base`` and faces the tabletop: its yaw turns its +x
-towards ``facing`` (the centre of the scene's objects).
-"""
+"""The Panda by its old names: ``Panda`` is :class:`~utamp.arm.robot.RobotArm` with the
+Panda's model (utamp/scene/robots/panda.toml), and its constants as module names."""
 
 from __future__ import annotations
 
-import functools
-from dataclasses import dataclass
-from pathlib import Path
-
 import numpy as np
 
-from ..geometry.pose import Pose
-from ..geometry.rotations import rotation_from_rpy
-from . import kernels as K
-from .chain import read_chain
+from ..scene.robots import arm_model
+from .robot import (
+    ANGLE_TOL,
+    ITERATIONS,
+    LIMIT_EPS,
+    POSITION_TOL,
+    SOLVE_TOL,
+    IKResult,
+    RobotArm,
+    _quat_xyzw,
+    angle_between,
+    arm_chain,
+    fmt_length,
+    hand_to_tool,
+    skeleton,
+)
 
-PAD_DEPTH = 0.02
-HAND_TO_TARGET = Pose(np.array([0.0, 0.0, PAD_DEPTH]), np.eye(3))
-POSITION_TOL = 1e-3                 # a pose counts as reached within 1 mm ...
-ANGLE_TOL = np.deg2rad(1.0)         # ... and 1 degree
-REST = np.pi * np.array([0.0, -0.25, 0.0, -0.75, 0.0, 0.5, 0.25])   # Franka's "ready" pose
-ARM_JOINTS = 7
-TARGET_LINK = "panda_grasptarget"
-BASE_LINK = "panda_link0"
-URDF = "franka_panda/panda.urdf"
-FINGER_TRAVEL = 0.04           # each finger: the gripper opens to 8 cm
-ITERATIONS = 100               # damped least-squares iterations per seed
-SOLVE_TOL = 1e-6               # the solver stops within 1 micrometre and 1 microradian
-LIMIT_EPS = 1e-3               # radians: a joint this close to a limit is at it
+__all__ = ["ANGLE_TOL", "ARM_JOINTS", "FINGER_TRAVEL", "HAND_TO_TARGET", "ITERATIONS",
+           "LIMIT_EPS", "POSITION_TOL", "REST", "SOLVE_TOL", "IKResult", "Panda",
+           "_quat_xyzw", "angle_between", "fmt_length", "panda_chain", "skeleton"]
 
-
-@dataclass(frozen=True)
-class IKResult:
-    """A configuration for a hand pose (always within the joint limits), and whether it
-    reproduces the pose."""
-
-    q: np.ndarray                   # 7 joint angles
-    reached: bool
-    position_error: float           # metres
-    angle_error: float              # radians
-    reason: str                     # "" when reached, else why not
+_M = arm_model("panda")
+REST: np.ndarray = _M.rest
+FINGER_TRAVEL: float = _M.finger_travel
+HAND_TO_TARGET = hand_to_tool("panda")
+ARM_JOINTS = len(_M.rest)
 
 
-def _quat_xyzw(R: np.ndarray) -> list[float]:
-    from scipy.spatial.transform import Rotation
-    return Rotation.from_matrix(R).as_quat().tolist()
-
-
-def _matrix(q_xyzw) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-    return Rotation.from_quat(q_xyzw).as_matrix()
-
-
-def angle_between(Ra: np.ndarray, Rb: np.ndarray) -> float:
-    c = (np.trace(Ra.T @ Rb) - 1.0) / 2.0
-    return float(np.arccos(np.clip(c, -1.0, 1.0)))
-
-
-@functools.lru_cache(maxsize=1)
-def panda_chain():
-    """The Panda's chain from its URDF (no pybullet client needed)."""
-    import pybullet_data
-    return read_chain(Path(pybullet_data.getDataPath()) / URDF, BASE_LINK, TARGET_LINK)
-
-
-def skeleton(q: np.ndarray, base: np.ndarray, yaw: float) -> np.ndarray:
-    """The arm as points (world frame) for pictures: its base, every joint's origin and
-    the grasp target, for configuration ``q`` with the base at ``base`` turned by
-    ``yaw``."""
-    c = panda_chain()
-    frames = np.empty((len(c.names), 4, 4))
-    tool = K.forward(c.origins, c.axes, c.tip, np.asarray(q, float), frames)
-    local = np.vstack([np.zeros(3), frames[:, :3, 3], tool[:3, 3]])
-    return np.asarray(base, float) + local @ rotation_from_rpy(0.0, 0.0, yaw).T
-
-
-class Panda:
-    """One Panda: its kinematic chain (numba, utamp.arm.kernels) and, for the collision
-    shapes, a pybullet client of its own (``DIRECT``: no window)."""
+class Panda(RobotArm):
+    """A :class:`RobotArm` that is the Panda."""
 
     def __init__(self, base: np.ndarray, facing: np.ndarray | None = None,
-                 yaw: float | None = None) -> None:
-        """At ``base``, its +x turned towards ``facing`` or by ``yaw`` radians."""
-        import pybullet_data
-
-        from . import quiet_pybullet
-        with quiet_pybullet():
-            import pybullet as pb
-        self.pb = pb
-        self.chain = panda_chain()
-        self.lower, self.upper = self.chain.lower, self.chain.upper
-        with quiet_pybullet():
-            self.client = pb.connect(pb.DIRECT)
-        pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
-        base = np.asarray(base, float)
-        if yaw is None:
-            d = (np.zeros(2) if facing is None else np.asarray(facing, float)[:2] - base[:2])
-            yaw = float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0
-        self.yaw = float(yaw)
-        self.base = Pose(base, rotation_from_rpy(0.0, 0.0, yaw))
-        # self-collision on (pybullet leaves out each link's parent); utamp.arm.obstacles
-        # ignores the pairs that touch by construction
-        self.robot = pb.loadURDF(URDF, base.tolist(), _quat_xyzw(self.base.rotation),
-                                 useFixedBase=True, flags=pb.URDF_USE_SELF_COLLISION,
-                                 physicsClientId=self.client)
-        self.links: dict[str, int] = {}
-        self.joints: list[int] = []
-        self.fingers: list[int] = []
-        for j in range(pb.getNumJoints(self.robot, physicsClientId=self.client)):
-            info = pb.getJointInfo(self.robot, j, physicsClientId=self.client)
-            self.links[info[12].decode()] = j
-            if info[1].decode() in self.chain.names:
-                self.joints.append(j)
-            elif info[2] == pb.JOINT_PRISMATIC:
-                self.fingers.append(j)
-        self.target = self.links[TARGET_LINK]
-        self._base_inertia = np.array(pb.getDynamicsInfo(self.robot, -1,
-                                                         physicsClientId=self.client)[3])
-        self._base_quat = _quat_xyzw(self.base.rotation)
-        self._frames = np.empty((ARM_JOINTS, 4, 4))
-        self._restarts = np.zeros((0, ARM_JOINTS))
-        self._fingers_at: float | None = None     # the opening pybullet's fingers are at
-        self.radii = self._link_radii()
-        # the reach: from the shoulder (joint 2, on joint 1's axis) along every link to
-        # the grasp target, an upper bound on how far the target can be from it
-        tool = K.forward(*self._arrays(), np.zeros(ARM_JOINTS), self._frames)
-        pts = [self._frames[i, :3, 3] for i in range(1, ARM_JOINTS)] + [tool[:3, 3]]
-        self.shoulder = self._frames[1, :3, 3].copy()
-        self.tool_offset = float(np.linalg.norm(tool[:3, 3] - self._frames[-1, :3, 3]))
-        self.reach = float(np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1).sum())
-
-    _pool: dict[float, list[Panda]] = {}
-
-    @classmethod
-    def shared(cls, base: np.ndarray, yaw: float) -> Panda:
-        """A Panda turned by ``yaw`` at ``base``, reused if one was released: loading the
-        URDF costs 70 ms, a fifth of checking a paper task. Give it back with
-        :meth:`release`."""
-        free = cls._pool.setdefault(round(float(yaw), 9), [])
-        if free:
-            arm = free.pop()
-            arm.move_base(np.asarray(base, float))
-            arm.set_q(REST)
-            return arm
-        return cls(base, yaw=yaw)
-
-    def release(self) -> None:
-        """Back to the pool of :meth:`shared` (bodies added beside it removed first)."""
-        Panda._pool.setdefault(round(float(self.yaw), 9), []).append(self)
-
-    def close(self) -> None:
-        self.pb.disconnect(self.client)
-
-    def move_base(self, position: np.ndarray) -> None:
-        """Put the base at ``position`` (a rail moves it), its rotation kept. pybullet
-        places a base by its inertial frame, which the URDF puts 5 cm above the link's."""
-        position = np.asarray(position, float)
-        if np.array_equal(position, self.base.position):
-            return
-        base = object.__new__(Pose)          # the rotation is the checked one, kept
-        object.__setattr__(base, "position", position)
-        object.__setattr__(base, "rotation", self.base.rotation)
-        self.base = base
-        com = position + self.base.rotation @ self._base_inertia
-        self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(), self._base_quat,
-                                                physicsClientId=self.client)
-
-    def _link_radii(self) -> np.ndarray:
-        """For each joint's frame, the farthest corner of the bounding boxes of the links
-        it carries rigidly (the last one: the flange, hand and fingers) from its origin,
-        at the ready pose with the fingers open: a bound for utamp.arm.kernels."""
-        pb, c = self.pb, self.client
-        self.set_q(REST, 2 * FINGER_TRAVEL)
-        K.forward(*self._arrays(), REST, self._frames)
-        carried: list[list[int]] = [[j] for j in self.joints]
-        carried[-1] += [j for j in self.links.values() if j > self.joints[-1]]
-        out = np.zeros(ARM_JOINTS)
-        for i, links in enumerate(carried):
-            origin = self.base.apply(self._frames[i, :3, 3])
-            for j in links:
-                lo, hi = (np.array(v) for v in pb.getAABB(self.robot, j, physicsClientId=c))
-                corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                                    for z in (lo[2], hi[2])])
-                out[i] = max(out[i], float(np.linalg.norm(corners - origin, axis=1).max()))
-        return out
-
-    def set_q(self, q: np.ndarray, opening: float | None = None) -> None:
-        """pybullet's copy of the arm at ``q`` (fingers ``opening`` apart, if given)."""
-        idx = self.joints
-        vals = [[v] for v in np.asarray(q, float).tolist()]
-        if opening is not None:
-            half = float(np.clip(opening / 2.0, 0.0, FINGER_TRAVEL))
-            if half != self._fingers_at:        # the fingers stay put through a motion
-                idx = self.joints + self.fingers
-                vals += [[half]] * len(self.fingers)
-                self._fingers_at = half
-        self.pb.resetJointStatesMultiDof(self.robot, idx, vals, physicsClientId=self.client)
-
-    def target_pose(self, q: np.ndarray) -> Pose:
-        """Forward kinematics: where the grasp target is at ``q`` (world frame)."""
-        T = K.forward(*self._arrays(), np.asarray(q, float), self._frames)
-        return self.base @ Pose(T[:3, 3], T[:3, :3])
-
-    def pybullet_target_pose(self, q: np.ndarray) -> Pose:
-        """The same from pybullet's own forward kinematics (an independent check)."""
-        self.set_q(q)
-        st = self.pb.getLinkState(self.robot, self.target, computeForwardKinematics=True,
-                                  physicsClientId=self.client)
-        return Pose(np.array(st[4]), _matrix(st[5]))
-
-    def hand_pose(self, q: np.ndarray) -> Pose:
-        """Forward kinematics in utamp's hand frame."""
-        return self.target_pose(q) @ HAND_TO_TARGET.inverse()
-
-    def _arrays(self):
-        c = self.chain
-        return c.origins, c.axes, c.tip
-
-    def local_goal(self, hand: Pose) -> np.ndarray:
-        """The grasp target's 4x4 goal in the base frame for utamp's hand at ``hand``."""
-        return (self.base.inverse() @ hand @ HAND_TO_TARGET).matrix()
-
-    def shoulder_distance(self, hand: Pose) -> float:
-        """From the shoulder (joint 2) to where the grasp target must go."""
-        return float(np.linalg.norm((hand @ HAND_TO_TARGET).position
-                                    - self.base.apply(self.shoulder)))
-
-    def ik(self, hand: Pose, seed: np.ndarray | None = None, restarts: int = 64) -> IKResult:
-        """A configuration putting utamp's hand at ``hand`` (world frame), within the joint
-        limits, reproducing it to 1 mm and 1 degree. Damped least squares from ``seed``
-        (continuity along a trajectory), then from the ready pose, then from ``restarts``
-        random configurations (seeded: the same answer every time)."""
-        if len(self._restarts) < restarts:
-            rng = np.random.default_rng(0)
-            self._restarts = rng.uniform(self.lower, self.upper, (restarts, ARM_JOINTS))
-        first = np.stack([REST if seed is None else np.asarray(seed, float), REST])
-        seeds = np.concatenate([first, self._restarts[:restarts]])
-        c = self.chain
-        q, pe, ae = K.solve_seeds(c.origins, c.axes, c.tip, c.lower, c.upper,
-                                  self.local_goal(hand), seeds, ITERATIONS,
-                                  SOLVE_TOL, POSITION_TOL, ANGLE_TOL)
-        return self.result(hand, q)
-
-    def at_limits(self, q: np.ndarray) -> list[str]:
-        """The joints of ``q`` at one of their limits, by name."""
-        return [self.chain.names[i] for i in range(ARM_JOINTS)
-                if q[i] <= self.lower[i] + LIMIT_EPS or q[i] >= self.upper[i] - LIMIT_EPS]
-
-    def result(self, hand: Pose, q: np.ndarray) -> IKResult:
-        """``q`` judged against ``hand``, in utamp's hand frame, with the reason when it is
-        not reached."""
-        got = self.hand_pose(q)
-        pe = float(np.linalg.norm(got.position - hand.position))
-        ae = angle_between(got.rotation, hand.rotation)
-        if pe <= POSITION_TOL and ae <= ANGLE_TOL:
-            return IKResult(q, True, pe, ae, "")
-        beyond = self.shoulder_distance(hand) - self.reach
-        if beyond > 0:
-            why = f"not reachable, {fmt_length(beyond)} beyond the arm's reach"
-        else:
-            why = f"not reachable, {fmt_length(pe)} and {np.rad2deg(ae):.0f} deg short"
-            held = self.at_limits(q)
-            if held:
-                why += f" with {', '.join(held)} at its limit"
-        return IKResult(q, False, pe, ae, why)
+                 yaw: float | None = None, model: str = "panda") -> None:
+        super().__init__(base, facing, yaw, model)
 
 
-def fmt_length(metres: float) -> str:
-    """1.2 cm, 4 mm or 1.35 m: the unit a reader takes in at a glance."""
-    if metres >= 1.0:
-        return f"{metres:.2f} m"
-    if metres >= 0.01:
-        return f"{metres * 100:.0f} cm"
-    return f"{metres * 1000:.0f} mm"
+def panda_chain():
+    """The Panda's chain from its URDF (no pybullet client needed)."""
+    return arm_chain("panda")

@@ -202,6 +202,26 @@ def pending_runs(tasks: list[BenchTask], names: list[str], repeats: int,
     return todo, repeats * len(tasks) * len(names) - len(todo)
 
 
+def _probe(scheduler: str) -> None:
+    """A ``tcp://host:port`` that refuses connections is said at once: Dask's client would
+    retry it for its whole 10 s timeout first."""
+    import socket
+    from urllib.parse import urlsplit
+    try:
+        u = urlsplit(scheduler)
+        host, port = u.hostname, u.port
+    except ValueError:
+        return                            # the client's own message says what is wrong
+    if u.scheme != "tcp" or not host or port is None:
+        return
+    try:
+        socket.create_connection((host, port), timeout=5).close()
+    except ConnectionRefusedError as exc:
+        raise SchedulerError(f"the Dask scheduler did not answer: {exc}", scheduler) from None
+    except OSError:
+        return                            # unreachable or slow: the client decides
+
+
 def _client(scheduler: str | None, workers: int | None):
     import logging
 
@@ -211,6 +231,7 @@ def _client(scheduler: str | None, workers: int | None):
     # summary line; they are not printed as log lines.
     logging.getLogger("distributed").setLevel(logging.CRITICAL)
     if scheduler:
+        _probe(scheduler)
         try:
             client = Client(scheduler, timeout="10s")
         except (OSError, TimeoutError) as exc:

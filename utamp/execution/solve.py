@@ -5,11 +5,18 @@ from __future__ import annotations
 
 import time
 
+from ..errors import PDDLError
 from ..geometry import Pose
 from ..scene.model import Scene
 from ..search import solve
 from .problem import utamp_task
 from .solution import Solution, plan_solution
+
+
+class GeneratedTaskError(RuntimeError):
+    """The PDDL utamp wrote from a scene does not parse: a bug of utamp's (the CLI's exit
+    35), never the user's input error."""
+
 
 # The scene pipeline plans on STRIPS by default although "fdr" searches far less (FD's
 # counts; docs/benchmarks.md): measured with 20 pushed runs each (bench/run_sim.py), the
@@ -45,9 +52,13 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         out.stats.update(reason="the time limit was reached while perceiving",
                          perceive_s=t1 - t0, plan_length=0)
         return out
-    res = solve(task.domain, task.problem,
-                time_limit=None if time_limit is None else time_limit - (t1 - t0),
-                progress=progress, encoding=encoding)
+    try:
+        res = solve(task.domain, task.problem,
+                    time_limit=None if time_limit is None else time_limit - (t1 - t0),
+                    progress=progress, encoding=encoding)
+    except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
+        raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
+                                 f"parse: {exc.message}") from None
     t2 = time.perf_counter()
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status, held=held)

@@ -33,6 +33,7 @@ from ..geometry import (
     rotation_from_rpy,
 )
 from ..scene.model import Scene
+from ..scene.robots import NO_ARM, arm_model
 
 
 @dataclass(frozen=True)
@@ -62,17 +63,24 @@ class TampAction:
                 "placement": list(self.placement) if self.placement else None}
 
 
-# where the Panda's ready pose (utamp.arm.panda.REST) holds utamp's hand, in the base's
-# frame: 31 cm in front of it, 51 cm up, palm down (tests/test_arm.py checks it against
-# the arm's forward kinematics)
-READY_HAND = Pose(np.array([0.30689, 0.0, 0.50528]), np.diag([1.0, -1.0, -1.0]))
+def ready_hand(model: str) -> Pose:
+    """Where arm ``model``'s ready pose holds utamp's hand, in the base's frame (its file in
+    utamp/scene/robots/); the floating hand ("none") starts where the Panda's would."""
+    m = arm_model("panda" if model == NO_ARM else model)
+    # rounded at 1e-12 so that quarter turns are exact (cos(pi) leaves 1e-16 residues)
+    return Pose(m.ready_hand, np.round(rotation_from_rpy(*m.ready_hand_rpy), 12) + 0.0)
+
+
+# the Panda's: 31 cm in front of the base, 51 cm up, palm down
+READY_HAND = ready_hand("panda")
 
 
 def home_pose(scene: Scene) -> Pose:
     """Where the hand starts: where the arm's ready pose holds it, the base at the robot
     base turned to face the scene (``Scene.base_yaw``); with or without an arm, so plans
     and trajectories do not depend on whether pybullet is installed."""
-    return Pose(scene.robot_base, rotation_from_rpy(0.0, 0.0, scene.base_yaw)) @ READY_HAND
+    return (Pose(scene.robot_base, rotation_from_rpy(0.0, 0.0, scene.base_yaw))
+            @ ready_hand(scene.robot.model))
 
 
 SAFE_CLEARANCE = 0.1  # metres above the tallest box top for travelling between places

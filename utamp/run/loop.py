@@ -132,6 +132,11 @@ class ClosedLoop:
         if fact in self.denied:
             return None, f
         self.denied.append(fact)
+        if r.support in st.regions and all(b.name != r.support for b in self.pinned):
+            # a denial names a tabletop part: keep that part, by name and place, in every
+            # later perception (parts are otherwise made anew, and the denial would name
+            # a part the next task does not declare)
+            self.pinned = (*self.pinned, st.regions[r.support])
         held = (st.held[0], st.opening[0]) if st.held is not None else None
         t0 = time.perf_counter()
         now = self.current_scene()

@@ -146,6 +146,11 @@ def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> 
                                     f"movable object")
     if goal.relation == "in" and kinds[goal.target] != "space":
         raise SceneError(path, key, f"{goal.target!r} is not a space")
+    if goal.relation == "on" and kinds[goal.target] == "table":
+        raise SceneError(path, key, f"{text!r}: a goal cannot name a table yet (a table is "
+                                    "cut into tabletop parts as objects stand); name a "
+                                    "support, a space or an object, or use "
+                                    f"'{goal.subject} at start'")
     return goal
 
 

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..geometry import Box, Pose, tabletop_parts
 from ..geometry.tabletop import footprint_polygon, overlap_area
+from .robots import arm_names
 
 
 def _stands_on(o: Box, s: Box) -> bool:
@@ -84,14 +85,15 @@ class Task:
     kin: str = "paper"          # the kinematic test: "paper" | "base-or-top" (docs/arm.md)
 
 
-ARM_MODELS = ("panda", "none")
+ARM_MODELS = arm_names()        # the files of utamp/scene/robots/, then "none"
 
 
 @dataclass(frozen=True)
 class Robot:
-    """The arm under the hand (utamp.arm, docs/arm.md): ``model`` "panda" (the default) or
-    "none" (the floating hand alone); ``rail``: the base slides along the world's y
-    between these bounds, level with the hand, instead of standing still."""
+    """The arm under the hand (utamp.arm, docs/arm.md): ``model`` one of ``ARM_MODELS``
+    ("panda", the default) or "none" (the floating hand alone); ``rail``: the base slides
+    along the world's y between these bounds, level with the hand, instead of standing
+    still."""
 
     model: str = "panda"
     rail: tuple[float, float] | None = None

@@ -201,8 +201,8 @@ def _paths(report: Report) -> np.ndarray:
 def _arm_points(scene: Scene, q, base) -> np.ndarray | None:
     if q is None:
         return None
-    from ..arm.panda import skeleton
-    return skeleton(q, base, scene.base_yaw)
+    from ..arm.robot import skeleton
+    return skeleton(q, base, scene.base_yaw, scene.robot.model)
 
 
 def _arm_at(scene: Scene, report: Report, last: bool) -> np.ndarray | None:
@@ -334,16 +334,16 @@ def export_glb(scene: Scene, report: Report, path: str) -> None:
 
 
 def _add_arm(out, scene: Scene, q, base) -> None:
-    """The Panda's collision meshes at configuration ``q`` (pybullet places them)."""
+    """The arm's collision meshes at configuration ``q`` (pybullet places them)."""
     import trimesh
 
-    from ..arm.panda import Panda
-    arm = Panda(scene.robot_base, yaw=scene.base_yaw)
+    from ..arm.robot import RobotArm
+    arm = RobotArm(scene.robot_base, yaw=scene.base_yaw, model=scene.robot.model)
     try:
         arm.move_base(base)
         arm.set_q(q)
         pb, c = arm.pb, arm.client
-        for name, j in [("panda_link0", -1), *arm.links.items()]:
+        for name, j in [(arm.model.base_link, -1), *arm.links.items()]:
             for shape in pb.getCollisionShapeData(arm.robot, j, physicsClientId=c):
                 if shape[2] != pb.GEOM_MESH:
                     continue
