@@ -7,9 +7,10 @@
    alternating 1, 2, 1, 2, ... for ``--rounds`` rounds, each into a fresh store. Target:
    2 workers take at most 0.6x the wall time of 1.
 2. **Agreement.** Per task, FD ÷ utamp from the 1-worker sweeps against the same ratio in
-   the docs/benchmarks.json this run starts from (the bespoke runner's figures), and from a
-   sweep in that runner's order (``--order grouped``: each planner's repeats of a task
-   back to back, medians of 3), with their geometric mean and spread.
+   the docs/benchmarks.json this run starts from (``bench/run_bench.py``'s sweep, its
+   repeats interleaved), and from a sweep in grouped order (``--order grouped``: each
+   planner's repeats of a task back to back, medians of 3), with their geometric mean and
+   spread.
 3. **The UP engine's overhead.** ``OneshotPlanner(name="utamp").solve`` on problems read
    by UP's PDDL reader against ``utamp.search.solve`` on the same PDDL files, interleaved,
    medians of ``--up-repeats``.
@@ -152,18 +153,18 @@ def report(w: dict, up: list, args) -> str:
          f"| 2 | {', '.join(f'{x:.1f}' for x in w['walls'][2])} | {two:.1f} |", "",
          f"2 workers ÷ 1 worker: **{two / one:.2f}×** (target ≤ 0.6×).", "",
          "## Agreement with docs/benchmarks.md", "",
-         "FD ÷ utamp per task against the ratio the bespoke runner wrote into "
-         f"docs/benchmarks.json (measured {w['then_date']}; FD and utamp medians of 3, "
-         "each planner's three repeats back to back), on the "
+         "FD ÷ utamp per task against the ratio `bench/run_bench.py`'s sweep wrote into "
+         f"docs/benchmarks.json (measured {w['then_date']}; FD and utamp medians of its "
+         "repeats, interleaved), on the "
          f"{len(per)} tasks all solved:", "",
          f"- the interleaved 1-worker sweeps above (median of {args.rounds}): sweep ÷ docs "
          f"geometric mean **{gmean(agree):.2f}×** (range {min(agree):.2f}×–"
          f"{max(agree):.2f}×);",
-         "- a sweep in the runner's order (`--order grouped`, 3 repeats, 1 worker): "
+         "- a sweep in grouped order (`--order grouped`, 3 repeats, 1 worker): "
          f"**{gmean(agree_g):.2f}×** (range {min(agree_g):.2f}×–{max(agree_g):.2f}×).",
          "",
          "| task | FD ÷ utamp, interleaved sweep | grouped sweep | docs/benchmarks.md "
-         "(bespoke runner) | interleaved ÷ docs | grouped ÷ docs |",
+         "(run_bench.py's sweep) | interleaved ÷ docs | grouped ÷ docs |",
          "|---|---|---|---|---|---|"]
     for t, now, g, then in per:
         L.append(f"| {t} | {now:.1f}× | {g:.1f}× | {then:.1f}× | {now / then:.2f} | "

@@ -15,10 +15,11 @@ from __future__ import annotations
 import random
 
 
-def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | None = None
-                       ) -> str:
+def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | None = None,
+                       kin: str | None = None) -> str:
     """One scene (TOML text) of the module's distribution; ``robot``: a ``[robot]``
-    section's body (e.g. ``'model = "none"'``), or None to leave it out."""
+    section's body (e.g. ``'model = "none"'``), or None to leave it out; ``kin``: the
+    task's kinematic test, or None for the default."""
     rng = random.Random(seed)
     n = rng.randint(n_min, n_max)
     pos: list[tuple[float, float]] = []
@@ -34,7 +35,8 @@ def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | N
     if robot is not None:
         lines.append(f"[robot]\n{robot}\n")
     lines.append("[task]\nmode = \"support\"\ngoal = [" +
-                 ", ".join(f'"{g}"' for g in goal) + ', "hand empty"]\n')
+                 ", ".join(f'"{g}"' for g in goal) + ', "hand empty"]\n' +
+                 (f'kin = "{kin}"\n' if kin else ""))
     lines.append('[[table]]\nname = "table"\nsize = [0.6, 0.8, 0.05]\n'
                  'position = [0.5, 0.0, -0.025]\n')
     for i, ((x, y), s) in enumerate(zip(pos, size, strict=True)):

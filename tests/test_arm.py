@@ -89,12 +89,15 @@ def test_pybullet_agrees_with_the_chain_after_the_rail_moves_the_base():
         a.close()
 
 
-def _far_scene(model: str = "panda") -> str:
-    """One block 2 m from the robot's base, to be stacked on another."""
+def _far_scene(model: str = "panda", kin: str = "paper", size: float = 0.05,
+               x: float = 2.1) -> str:
+    """One block 2 m from the robot's base, to be stacked on another; ``kin = "paper"``
+    plans without the arm test, so that the closed loop meets the arm's refusal."""
+    kin_line = f'kin = "{kin}"' if kin else ""
     return f"""
 [scene]
 name = "far"
-robot_base = [2.1, 0.0, 0.0]
+robot_base = [{x}, 0.0, 0.0]
 [robot]
 model = "{model}"
 [task]
@@ -102,14 +105,15 @@ mode = "support"
 grasps = [["front", "left", "right"]]
 placements = [["under", "on"]]
 goal = ["b1 on b2", "hand empty"]
+{kin_line}
 [[table]]
 name = "table"
 size = [0.6, 0.6, 0.05]
 position = [0.0, 0.0, -0.025]
 [[object]]
 name = "b1"
-size = [0.05, 0.05, 0.05]
-position = [0.1, -0.1, 0.025]
+size = [{size}, {size}, {size}]
+position = [0.1, -0.1, {size / 2}]
 [[object]]
 name = "b2"
 size = [0.05, 0.05, 0.05]
@@ -283,6 +287,36 @@ def test_collision_queries_are_close_enough_for_the_thinnest_link():
     assert thinnest + 0.001 - 2 * TOLERANCE >= ARM_RESOLUTION
 
 
+def test_under_the_arm_test_an_object_beyond_reach_is_refused_before_any_search():
+    scene = load_scene(_far_scene(kin=""))            # the default with an arm: "arm"
+    assert scene.task.kin == "arm"
+    sol = solve_scene(scene)
+    assert sol.status == "unsolvable" and "expanded" not in sol.stats
+    why = sol.stats["reason"]
+    assert why.startswith("the arm cannot pick b1 where it stands: ")
+    assert "beyond the arm's reach" in why and "robot_base" in why
+
+
+def test_under_the_arm_test_an_object_wider_than_the_gripper_is_refused():
+    scene = load_scene(_far_scene(kin="", size=0.1, x=0.55))     # within reach, 10 cm wide
+    sol = solve_scene(scene)
+    assert sol.status == "unsolvable" and "expanded" not in sol.stats
+    assert sol.stats["reason"].startswith("the arm cannot pick b1 where it stands: is "
+                                          "10.0 cm across its finger parts; the gripper "
+                                          "opens to 8.0 cm")
+
+
+def test_the_cli_says_why_an_object_is_out_of_reach(tmp_path, capsys):
+    from utamp.cli import main
+    path = tmp_path / "far.toml"
+    path.write_text(_far_scene(kin=""))
+    assert main(["simulate", str(path), "--quiet"]) == 11
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("utamp: unsolvable: the arm cannot pick b1 where it stands")
+    assert len(err.splitlines()) == 1
+    assert main(["simulate", str(path), "--quiet", "--no-arm"]) == 0
+
+
 def test_the_cli_reports_the_arm_and_exits_unsolvable_when_nothing_is_left(tmp_path, capsys):
     from utamp.cli import main
     path = tmp_path / "far.toml"
@@ -335,3 +369,24 @@ def test_the_stricter_kin_test_keeps_the_palm_on_the_base_side_or_on_top(tmp_pat
     paper = solve_scene(scene(side, "paper"))
     assert paper.solved and {s.args[4] for s in paper.steps} == {"left"}
     assert solve_scene(scene(side, "base-or-top")).status == "unsolvable"
+
+
+def test_a_denial_at_a_tabletop_part_keeps_that_part_for_the_replans(tmp_path):
+    """Found by the random arm tasks (issue 26), planned with the paper's Kin test so that
+    the arm refuses picks: a pick denied at a tabletop part, then a
+    replan after the parts were made anew, wrote a denial naming a part the new task did
+    not declare ('undeclared object table2', exit 31). The loop keeps the part; every task
+    the loop builds parses and grounds, and the goal is reached."""
+    from utamp.search import parse_domain, parse_problem
+
+    from .scene_gen import random_stack_scene
+    scene = load_scene(random_stack_scene(2, 3, 5, kin="paper"))   # no arm test: denials
+    sol = solve_scene(scene)
+    r = execute(scene, sol)
+    assert r.arm_replans, "the case needs a denial to test anything"
+    assert any(rp.denied.split()[2].startswith("table") for rp in r.arm_replans)
+    assert r.ok and r.goal_reached, str(r.failure)
+    for s in r.solutions:
+        dom = parse_domain(s.task.domain)
+        parse_problem(s.task.problem, dom)
+        assert_plan_valid(tmp_path, s.task.domain, s.task.problem, s.plan)

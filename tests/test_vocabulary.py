@@ -34,7 +34,9 @@ def full_domain():
 
 
 def test_every_predicate_has_a_builder_of_its_arity(full_domain):
-    assert V.PREDICATES == dict(full_domain.predicates)
+    from utamp.domains import domain_text
+    arm = dict(parse_domain(domain_text("hybrid", kin="arm")).predicates)
+    assert V.PREDICATES == {**dict(full_domain.predicates), **arm}
     for pred, arity in V.PREDICATES.items():
         builder = getattr(V, pred.replace("-", "_"))
         args = [f"x{i}" for i in range(arity)]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -357,11 +358,17 @@ def cmd_simulate(args) -> int:
         return E.EXIT_USAGE
     _claim_outputs("simulate", {f"--{o}": getattr(args, o) for o in ("png", "gif", "glb",
                                                                        "json")})
-    scene, sol = _with_scene(args.scene,
-                             lambda sc: solve_scene(sc, time_limit=_time_left(args),
-                                                    method=args.method))
+    def plan(sc):
+        if args.no_arm:           # the floating hand alone: planned for it too
+            sc = dataclasses.replace(sc, robot=dataclasses.replace(sc.robot, model="none"))
+        return solve_scene(sc, time_limit=_time_left(args), method=args.method)
+
+    scene, sol = _with_scene(args.scene, plan)
+    scene = sol.scene
     if not sol.solved:
-        print(f"utamp: {sol.status}: nothing to simulate", file=sys.stderr)
+        why = sol.stats.get("reason")
+        print(f"utamp: {sol.status}: " + (why if why else "nothing to simulate"),
+              file=sys.stderr)
         return STATUS_EXIT[sol.status]
 
     def show(done: int, total: int) -> None:

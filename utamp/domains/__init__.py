@@ -34,14 +34,29 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper")
     pick and place also asks that the arm was not found unable to do it
     (``vocabulary.denied``; only then, so the domain is otherwise the paper's). ``kin``:
     "paper" (the palm not opposite the base side) or "base-or-top" (the palm on the base
-    side or on top: a static table, ``vocabulary.kin_palm``; docs/kinematics.md)."""
+    side or on top: a static table, ``vocabulary.kin_palm``; docs/kinematics.md) or "arm"
+    (what the scene's arm can do, computed before planning: ``vocabulary.arm_pick`` and
+    ``arm_place`` facts, utamp.execution.reach; docs/arm.md)."""
     if mode not in MODES:
         raise ValueError(f"unknown mode {mode!r}; choose from {', '.join(MODES)}")
     if kin not in V.KIN_TESTS:
         raise ValueError(f"unknown kin test {kin!r}; choose from {', '.join(V.KIN_TESTS)}")
     text = resources.files("utamp.domains").joinpath("utamp.pddl").read_text()
     keep = MODES[mode]
-    text = _BLOCK.sub(lambda m: m.group(2) if m.group(1) in keep else "", text)
+
+    def block(m: re.Match) -> str:
+        if m.group(1) not in keep:
+            return ""
+        if kin != "arm" or m.group(1) not in V.ARM_TESTS:
+            return m.group(2)
+        body, n = _KIN.subn(V.ARM_TESTS[m.group(1)], m.group(2))
+        assert n == 1, (m.group(1), n)
+        return body
+
+    text = _BLOCK.sub(block, text)
+    if kin == "arm":
+        text = text.replace("(:predicates\n", "(:predicates\n    " +
+                            "\n    ".join(V.ARM_DECLARATIONS) + "\n", 1)
     if kin == "base-or-top":
         # the top: ?o1-force in pick and place (the side opposite the one it rests on);
         # the top of a space's upright contents in pick-space and place-space

@@ -152,9 +152,32 @@ def kin_palm(base_side: str, top: str, palm: str) -> Fact:
     return Fact("kin-palm", base_side, top, palm)
 
 
-KIN_TESTS = ("paper", "base-or-top")
-# the domain's Kin lines and the stricter test's, swapped in by domain_text
+def arm_pick(obj: str, where: str, part: str, where_part: str, palm: str, finger: str
+             ) -> Fact:
+    """The scene's arm can grasp ``obj`` resting on ``where`` (its ``part`` on
+    ``where_part``; ``in in`` for a space) with the palm on ``palm`` and the first finger
+    on ``finger``: the grasp pose and its pre-grasp pose are reached and no link enters a
+    static body (``[task] kin = "arm"``, utamp.execution.reach)."""
+    return Fact("arm-pick", obj, where, part, where_part, palm, finger)
+
+
+def arm_place(obj: str, where: str, part: str, where_part: str, palm: str, finger: str
+              ) -> Fact:
+    """The same for putting ``obj`` down there, held so, through its pre-place pose."""
+    return Fact("arm-place", obj, where, part, where_part, palm, finger)
+
+
+KIN_TESTS = ("paper", "base-or-top", "arm")
+# the domain's Kin lines and the stricter tests', swapped in by domain_text
 KIN_DECLARATION = "(kin-palm ?b ?t ?p - part)"
+ARM_DECLARATIONS = ("(arm-pick ?o ?s - thing ?p ?q ?h ?f - part)",
+                    "(arm-place ?o ?s - thing ?p ?q ?h ?f - part)")
+# each action's arm test, in place of its Kin line (pick-space and place-space: in in)
+ARM_TESTS = {"pick": str(arm_pick("?o1", "?o2", "?o1-o2", "?o2-o1", "?o1-h-p", "?o1-h-f1")),
+             "place": str(arm_place("?o1", "?o2", "?o1-o2", "?o2-o1", "?o1-h-p",
+                                    "?o1-h-f1")),
+             "pick-space": str(arm_pick("?o1", "?o2", IN, IN, "?o1-h-p", "?o1-h-f1")),
+             "place-space": str(arm_place("?o1", "?o2", IN, IN, "?o1-h-p", "?o1-h-f1"))}
 
 
 # the domain's lines for denials, added only when a problem has some (domain_text)
@@ -167,7 +190,7 @@ PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "iso
                               "grasp-free": 6, "can-support": 2, "dishwasher": 1,
                               "microwave": 1,
                               "room": 1, "askew": 1, "cleaned": 1, "cooked": 1,
-                              "denied": 3, "kin-palm": 3}
+                              "denied": 3, "kin-palm": 3, "arm-pick": 6, "arm-place": 6}
 
 # ---------------------------------------------------------------------------- compounds
 
@@ -199,6 +222,38 @@ def relations(facts, part: str) -> dict[str, str]:
 def supports_of(facts, obj: str) -> list[str]:
     """What ``obj`` stands on, read from the ``oc under`` facts among ``facts``."""
     return sorted(f[3] for f in facts if f[:3] == ("oc", "under", obj) and f[3] != AIR)
+
+
+def force_sides(facts) -> dict[str, set[str]]:
+    """Each thing's support surfaces, read from the ``force`` facts among ``facts``."""
+    out: dict[str, set[str]] = {}
+    for f in facts:
+        if f[0] == "force":
+            out.setdefault(f[1], set()).add(f[2])
+    return out
+
+
+def fits_on(facts) -> set[tuple[str, str]]:
+    """(support, object) pairs of the ``can-support`` facts among ``facts``."""
+    return {(f[1], f[2]) for f in facts if f[0] == "can-support"}
+
+
+def resting(facts, objects) -> dict[str, tuple[str, str, str]]:
+    """Where each of ``objects`` rests, from the ``oc`` pairs among ``facts``: object ->
+    (support, the object's part on it, the support's part under it), the support's part
+    being one of its support surfaces (``force``: a box on top of ``o1`` touches it too)."""
+    touch = {(f[2], f[3]): f[1] for f in facts if f[0] == "oc"}
+    force = force_sides(facts)
+    return {o1: (o2, part, touch[(o2, o1)]) for (o1, o2), part in touch.items()
+            if o1 in objects and o2 not in (AIR, HAND) and (o2, o1) in touch
+            and touch[(o2, o1)] in force.get(o2, ())}
+
+
+def arm_allows(facts, obj: str, where: str | None = None, place: bool = False) -> bool:
+    """Is there an ``arm-pick`` (``arm-place``) fact of ``obj`` (at ``where``)?"""
+    pred = "arm-place" if place else "arm-pick"
+    return any(f[0] == pred and f[1] == obj and (where is None or f[2] == where)
+               for f in facts)
 
 
 # scene tags that become static facts of the tagged item

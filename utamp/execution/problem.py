@@ -9,6 +9,8 @@ from ..domains import domain_text
 from ..domains import vocabulary as V
 from ..geometry import GeometryError, Percept, perceive
 from ..scene.model import Goal, Scene
+from ..scene.robots import NO_ARM
+from .reach import ArmFacts, arm_facts, mirrored
 
 
 @dataclass(frozen=True)
@@ -17,6 +19,10 @@ class UTampTask:
     problem: str      # PDDL text
     percept: Percept
     goal_atoms: tuple[str, ...]
+    kin: str = "paper"                    # the kinematic test the task was built with
+    arm: ArmFacts | None = None           # kin "arm": the arm's facts, their cost, and
+    #                                       the objects no pick can take where they stand
+    note: str = ""                        # why the test differs from the scene's, if it does
 
 
 def goal_facts(goal: Goal, percept: Percept) -> list[V.Fact]:
@@ -87,7 +93,19 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     init = [*map(str, hand), *percept.pddl()]
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
-    init += static_facts(scene.task.grasps, scene.task.placements, scene.task.kin)
+    kin, note, arm = scene.task.kin, "", None
+    grasps = scene.task.grasps
+    if kin == "arm":
+        from ..arm import available
+        missing = available() if scene.robot.model != NO_ARM else "the scene has no arm"
+        if missing:
+            kin, note = "paper", f"the arm test needs the arm ({missing}): the paper's Kin"
+        else:
+            grasps = tuple(mirrored(grasps))
+            arm = arm_facts(scene, percept, grasps, scene.task.placements)
+    init += static_facts(grasps, scene.task.placements, kin)
+    if arm is not None:
+        init += [str(f) for f in arm.facts]
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
     if goal_atoms is not None:
@@ -102,8 +120,8 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
-    return UTampTask(domain_text(scene.task.mode, bool(denied), scene.task.kin), problem,
-                     percept, tuple(goal))
+    return UTampTask(domain_text(scene.task.mode, bool(denied), kin), problem,
+                     percept, tuple(goal), kin, arm, note)
 
 
 def paper_notation(step: str) -> str:

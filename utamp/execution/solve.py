@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 
+from ..domains import vocabulary as V
 from ..errors import PDDLError
 from ..geometry import Pose
 from ..scene.model import Scene
@@ -47,6 +48,12 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     t0 = time.perf_counter()
     task = utamp_task(scene, goal_atoms, known, held, tuple(denied))
     t1 = time.perf_counter()
+    refused = _out_of_reach(scene, task) if goal_atoms is None and held is None else ""
+    if refused:
+        out = plan_solution(scene, task, None, status="unsolvable")
+        out.stats.update(reason=refused, perceive_s=t1 - t0, plan_length=0,
+                         **_arm_stats(task))
+        return out
     if time_limit is not None and t1 - t0 >= time_limit:   # the limit covers perception
         out = plan_solution(scene, task, None, status="timeout")
         out.stats.update(reason="the time limit was reached while perceiving",
@@ -63,5 +70,44 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status, held=held)
     out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
-                     plan_length=len(res.plan))
+                     plan_length=len(res.plan), **_arm_stats(task))
+    if task.note:
+        out.stats["kin_note"] = task.note
     return out
+
+
+_WHAT_TO_CHANGE = ('move robot_base nearer, give the [robot] a rail, or choose '
+                   'model = "none" (the floating hand)')
+
+
+def _out_of_reach(scene: Scene, task) -> str:
+    """Under the arm test, a goal the arm cannot begin or end, said before any search: an
+    object to move that no grasp takes where it stands, or a target it cannot be put on
+    or in. Empty when there is none."""
+    arm = task.arm
+    if arm is None:
+        return ""
+    init = set(task.problem.split("(:init", 1)[1].split("(:goal", 1)[0].split("\n"))
+    init = {a.strip() for a in init}
+    for g in scene.task.goal:
+        if g.relation not in ("on", "in"):
+            continue
+        mine = [a for a in task.goal_atoms if f" {g.subject} " in f" {a.strip('()')} "]
+        if mine and all(a in init for a in mine):
+            continue                                   # already holds: nothing to do
+        if g.subject in arm.stuck:
+            return (f"the arm cannot pick {g.subject} where it stands: "
+                    f"{arm.stuck[g.subject]} ({_WHAT_TO_CHANGE})")
+        if (g.subject, g.target) in arm.unplaceable and not V.arm_allows(
+                arm.facts, g.subject, g.target, place=True):
+            return (f"the arm cannot put {g.subject} {g.relation} {g.target}: "
+                    f"{arm.unplaceable[(g.subject, g.target)]} ({_WHAT_TO_CHANGE})")
+    return ""
+
+
+def _arm_stats(task) -> dict:
+    if task.arm is None:
+        return {"kin": task.kin}
+    a = task.arm
+    return {"kin": task.kin, "arm_facts": len(a.facts), "arm_facts_s": a.seconds,
+            "arm_poses_asked": a.asked, "arm_poses_computed": a.computed}

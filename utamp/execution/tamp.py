@@ -135,12 +135,14 @@ def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose
 def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
                  retreat: Pose | None = None,
                  held: tuple[str, tuple[str, str, str]] | None = None,
+                 as_named: bool = False,
                  ) -> tuple[list[TampAction], dict[str, Pose]]:
     """The TAMP actions of ``plan`` and the object poses at its end. The hand starts at
     ``hand`` (default: ``home_pose``), backing off through ``retreat`` first if given (when
     a plan continues from where another one left the hand), holding ``held`` (object,
-    grasp sides) if given."""
-    cursor = TampCursor(scene, hand, retreat, held)
+    grasp sides) if given. ``as_named``: each grasp made as the plan names it (the arm
+    test asked the arm of exactly that grasp), not in the jaw order nearer home."""
+    cursor = TampCursor(scene, hand, retreat, held, as_named)
     out = [a for k, step in enumerate(plan) for a in cursor.advance(k, step)]
     return out, cursor.object_poses()
 
@@ -151,7 +153,9 @@ class TampCursor:
     (the agnostic baseline's refinement) copies it instead of starting again."""
 
     def __init__(self, scene: Scene, hand: Pose | None = None, retreat: Pose | None = None,
-                 held: tuple[str, tuple[str, str, str]] | None = None):
+                 held: tuple[str, tuple[str, str, str]] | None = None,
+                 as_named: bool = False):
+        self.as_named = as_named
         boxes = {b.name: b for b in scene.boxes}
         self.objects = {n for n, b in boxes.items() if b.kind == "object"}
         self.world = {n: b.pose for n, b in boxes.items()}
@@ -180,7 +184,8 @@ class TampCursor:
         r = V.read_step(name, a)
         o1, o2, g, pl = r.obj, r.support, r.grasp, r.placement
         if r.roles.picks:
-            g = jaw_order(self.home, world[o1], g, size[o1])
+            if not self.as_named:
+                g = jaw_order(self.home, world[o1], g, size[o1])
             end = hand_pose_grasping(world[o1], g, size[o1])
             pre = pre_grasp_pose(world[o1], g, size[o1])
             via = motion_waypoints(hand, retreat, pre, end, self.height)

@@ -10,13 +10,14 @@ perpendicular to the palm x 2 finger orders: the 24 rotations of a cube.
 
 from __future__ import annotations
 
+import functools
 from functools import cache
 
 import numpy as np
 
 from .errors import GeometryError
 from .parts import SIDES, centroid, check_part, normal, opposite, part_from_normal
-from .pose import Pose
+from .pose import Pose, frozen
 
 Grasp = tuple[str, str, str]  # (palm, finger1, finger2)
 
@@ -54,7 +55,16 @@ def grasp_rotation(palm: str, finger1: str, finger2: str) -> np.ndarray:
 
 def grasp_pose(palm: str, finger1: str, finger2: str, size) -> Pose:
     """1ξh: the hand pose in the object frame for this grasp of a box of ``size``."""
-    return Pose(centroid(palm, size), grasp_rotation(palm, finger1, finger2))
+    return _grasp_pose(palm, finger1, finger2, tuple(float(s) for s in np.ravel(size)))
+
+
+@functools.lru_cache(maxsize=4096)
+def _grasp_pose(palm: str, finger1: str, finger2: str, size: tuple[float, ...]) -> Pose:
+    # poses are immutable, and a task asks for the same few grasps of the same few sizes
+    # thousands of times (the arm's feasibility pass)
+    return frozen(Pose(centroid(palm, np.array(size)), grasp_rotation(palm, finger1,
+                                                                     finger2)))
+
 
 
 def grasp_from_pose(hand_in_object: Pose) -> Grasp:

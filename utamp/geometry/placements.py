@@ -14,13 +14,14 @@ rows of the paper's placement table (tests/test_geometry.py).
 
 from __future__ import annotations
 
+import functools
 from functools import cache
 
 import numpy as np
 
 from .errors import GeometryError
 from .parts import SIDES, axis, check_part, check_size, normal
-from .pose import Pose
+from .pose import Pose, frozen
 
 Placement = tuple[str, str]  # (part1 of the placed object, part2 of the support)
 
@@ -68,8 +69,15 @@ def placement_rotation(part1: str, part2: str) -> np.ndarray:
 def placement_pose(part1: str, part2: str, size1, size2) -> Pose:
     """2ξ1: the pose of o1 (size ``size1``) in the frame of its support o2 (``size2``)."""
     s1, s2 = check_size(size1, "size1"), check_size(size2, "size2")
+    return _placement_pose(part1, part2, tuple(s1.tolist()), tuple(s2.tolist()))
+
+
+@functools.lru_cache(maxsize=4096)
+def _placement_pose(part1: str, part2: str, size1: tuple[float, ...],
+                    size2: tuple[float, ...]) -> Pose:
+    s1, s2 = np.array(size1), np.array(size2)
     R = placement_rotation(part1, part2)
     if part1 == "in":
-        return Pose(np.zeros(3), R)
+        return frozen(Pose(np.zeros(3), R))
     gap = (s2[axis(part2)] + s1[axis(part1)]) / 2.0
-    return Pose(normal(part2) * gap, R)
+    return frozen(Pose(normal(part2) * gap, R))

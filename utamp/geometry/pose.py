@@ -41,14 +41,24 @@ class Pose:
     def rpy(self) -> tuple[float, float, float]:
         return rpy_from_rotation(self.rotation)
 
+    @staticmethod
+    def _of_checked(position: np.ndarray, rotation: np.ndarray) -> Pose:
+        """A pose made from parts of checked poses (a composition, an inverse): their
+        product is a rotation and finite, so the check, the dearest part of making a pose
+        in the arm's feasibility pass, is not made again. The same values either way."""
+        p = object.__new__(Pose)
+        object.__setattr__(p, "position", position)
+        object.__setattr__(p, "rotation", rotation)
+        return p
+
     def __matmul__(self, other: Pose) -> Pose:
         """Composition: (a ξ b) @ (b ξ c) = a ξ c."""
-        return Pose(self.position + self.rotation @ other.position,
-                    self.rotation @ other.rotation)
+        return Pose._of_checked(self.position + self.rotation @ other.position,
+                                self.rotation @ other.rotation)
 
     def inverse(self) -> Pose:
         Rt = self.rotation.T
-        return Pose(-Rt @ self.position, Rt)
+        return Pose._of_checked(-Rt @ self.position, Rt)
 
     def apply(self, points) -> np.ndarray:
         """Points given in frame b, expressed in frame a (one point or an (n, 3) array)."""
@@ -64,3 +74,10 @@ class Pose:
     def isclose(self, other: Pose, atol: float = 1e-9) -> bool:
         return bool(np.allclose(self.position, other.position, atol=atol)
                     and np.allclose(self.rotation, other.rotation, atol=atol))
+
+
+def frozen(p: Pose) -> Pose:
+    """``p`` with arrays that cannot be written: for a pose shared through a cache."""
+    p.position.setflags(write=False)
+    p.rotation.setflags(write=False)
+    return p

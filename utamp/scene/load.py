@@ -18,6 +18,7 @@ from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rota
 from ..geometry.collision import boxes_overlap
 from ..geometry.parts import PARTS
 from .model import ARM_MODELS, Goal, Item, Robot, Scene, Task
+from .robots import NO_ARM
 
 KINDS = {"table": "table", "object": "object", "support": "support", "space": "space"}
 MODES = ("support", "container", "hybrid")
@@ -214,8 +215,10 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
             raise SceneError(path, f"object {o.name}", "is off the table")
         if not supported:
             raise SceneError(path, f"object {o.name}", "floats: nothing is under it")
+    robot = _robot(path, data.get("robot", {}))
     task = _task(path, data["task"], {i.name for i in items},
-                 {i.name: i.kind for i in items})
+                 {i.name: i.kind for i in items},
+                 "paper" if robot.model == NO_ARM else "arm")
     name = _pddl_name(path, "scene.name", sc["name"])
     prefix = _pddl_name(path, "scene.tabletop_prefix", sc.get("tabletop_prefix", "table"))
     free = sc.get("free_tabletop_parts", False)
@@ -231,7 +234,6 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
     if not isinstance(description, str):
         raise SceneError(path, "scene.description", f"expected a string, got "
                                                     f"{_short(description)}")
-    robot = _robot(path, data.get("robot", {}))
     try:
         return Scene(name=name, path=path, robot=robot,
                      robot_base=_vec(path, "scene.robot_base", sc["robot_base"]),
@@ -291,12 +293,14 @@ def _overlap_xy(o: Item, s: Item) -> bool:
     return bool(np.all(d < (o.size[:2] + s.size[:2]) / 2))
 
 
-def _task(path: str, t, names: set[str], kinds: dict[str, str]) -> Task:
+def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str) -> Task:
+    """The ``[task]`` table; ``kin`` defaults to ``kin_default`` ("arm" with an arm: what
+    the arm can do, computed; "paper" for the floating hand)."""
     if not isinstance(t, dict):
         raise SceneError(path, "task", "expected a table")
     _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal", "kin"},
                 {"mode", "goal"})
-    kin = t.get("kin", "paper")
+    kin = t.get("kin", kin_default)
     if kin not in KIN_TESTS:
         raise SceneError(path, "task.kin", f"expected one of {', '.join(KIN_TESTS)}, got "
                                            f"{_short(kin)}")

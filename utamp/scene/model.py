@@ -82,7 +82,8 @@ class Task:
     grasps: tuple[tuple[str, str, str], ...]
     placements: tuple[tuple[str, str], ...]
     goal: tuple[Goal, ...]
-    kin: str = "paper"          # the kinematic test: "paper" | "base-or-top" (docs/arm.md)
+    kin: str = "paper"          # the kinematic test: "paper" | "base-or-top" | "arm" (the
+    #                             default with an arm: what it can do, docs/arm.md)
 
 
 ARM_MODELS = arm_names()        # the files of utamp/scene/robots/, then "none"

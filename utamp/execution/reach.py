@@ -1,0 +1,171 @@
+"""The arm's feasibility as static facts of the task (``[task] kin = "arm"``, the default
+with an arm): before grounding, every pick and place the planner could choose is asked of
+the scene's arm (utamp.arm.reach), and only those it can make become ``arm-pick`` /
+``arm-place`` facts, which the domain's pick and place actions require in place of the
+paper's Kin test. The grounder then never makes the others.
+
+A pick of ``o1`` resting on ``o2`` (its part ``a`` on ``o2``'s part ``b``) with grasp
+(palm, finger 1, finger 2) is feasible when the gripper opens across the finger parts and
+the arm reaches both the grasp pose and the pre-grasp pose (utamp.geometry.kinematics,
+as execution computes them). Where ``o1`` stands at the start, the pose is its perceived
+pose; anywhere else, the pose a placement there gives. A place is asked the same of the
+placed pose and its pre-place pose. Supports are taken where they stand now: a pick from
+or a place onto an object that was moved since is judged at that object's current pose,
+and the closed loop's denials handle what this misses (docs/arm.md measures how often).
+
+Execution makes a grasp as the plan names it under this test (no jaw mirror: the mirror is
+a grasp of its own in the task, asked of the arm in its own right).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..domains import vocabulary as V
+from ..geometry import (
+    Box,
+    Percept,
+    Pose,
+    hand_pose_grasping,
+    object_pose_placed,
+    pre_grasp_pose,
+    pre_place_pose,
+)
+from ..geometry.parts import axis
+from ..scene.model import Scene
+from .tamp import in_space_pose
+
+
+@dataclass
+class ArmFacts:
+    facts: list[V.Fact] = field(default_factory=list)
+    # per object: why no pick where it stands is feasible (absent when one is)
+    stuck: dict[str, str] = field(default_factory=dict)
+    # per (object, support): why no place there is feasible (absent when one is)
+    unplaceable: dict[tuple[str, str], str] = field(default_factory=dict)
+    seconds: float = 0.0
+    asked: int = 0
+    computed: int = 0
+
+
+def mirrored(grasps) -> list[tuple[str, str, str]]:
+    """The grasps and their mirrors (palm, finger 2, finger 1): a parallel gripper turned
+    half round its approach axis grips alike, so under the arm test both are grasps of the
+    task, each asked of the arm."""
+    out = list(dict.fromkeys(grasps))
+    out += [m for g in out if (m := (g[0], g[2], g[1])) not in out]
+    return out
+
+
+def _width(size: np.ndarray, finger: str) -> float:
+    return float(size[int(np.argmax(np.abs(axis(finger))))])
+
+
+def arm_facts(scene: Scene, percept: Percept, grasps, placements,
+              exclude: tuple[str, ...] = ()) -> ArmFacts:
+    """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
+    ``grasps`` (mirrors included by the caller) and ``placements``."""
+    from ..arm.reach import PoseChecker
+    t0 = time.perf_counter()
+    boxes = {b.name: b for b in scene.boxes}
+    static = [i.box() for i in scene.items if i.kind in ("table", "support")]
+    checker = PoseChecker.shared(scene, static)
+    asked0, computed0 = checker.asked, checker.computed
+    opens = checker.opens()
+    out = ArmFacts()
+    facts = percept.facts
+    force = V.force_sides(facts)
+    fits = V.fits_on(facts)
+    objects = [n for n, b in boxes.items() if b.kind == "object" and n not in exclude]
+    # where each object stands now: (support, its part, the support's part)
+    start = {o1: s for o1, s in V.resting(facts, set(objects)).items() if s[0] in boxes}
+    for o1, s in percept.absorbed.items():
+        if o1 in objects:
+            start[o1] = (s, V.IN, V.IN)
+
+    def judge(label: str, pose: Pose, pre: Pose, g) -> str:
+        if _width(boxes_size[o1], g[1]) > opens + 1e-9:
+            return (f"is {_cm(_width(boxes_size[o1], g[1]))} across its finger parts; the "
+                    f"gripper opens to {_cm(opens)}")
+        a = checker.check(pre, "pre-" + label)
+        if not a.ok:
+            return a.reason
+        a = checker.check(pose, label, a.q)     # a few cm on: seeded from the pre-pose
+        return a.reason
+
+    boxes_size = {n: b.size for n, b in boxes.items()}
+    placed: set[tuple[str, str]] = set()
+    placed_why: dict[tuple[str, str], str] = {}
+    for o1 in objects:
+        b1 = boxes[o1]
+        reasons: list[str] = []
+        here = start.get(o1)
+        # picks where it stands, at its perceived pose
+        if here is not None:
+            o2, a, b = here
+            for g in grasps:
+                if here[1] != V.IN and a in g:
+                    continue                     # a grasp part on the contact face
+                why = judge("grasp", hand_pose_grasping(b1.pose, g, b1.size),
+                            pre_grasp_pose(b1.pose, g, b1.size), g)
+                if why:
+                    reasons.append(why)
+                else:
+                    out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+            if not V.arm_allows(out.facts, o1):
+                out.stuck[o1] = _nearest(reasons)
+        # places (and picks from there) anywhere it could be put
+        for o2, parts in force.items():
+            if o2 == o1 or o2 not in boxes or (o2, o1) not in fits and V.IN not in parts:
+                continue
+            b2 = boxes[o2]
+            # into a space the placement is in/in whatever the task lists (Place-space
+            # asks no allowed-placement)
+            for a, b in ([V.IN_SPACE] if V.IN in parts else placements):
+                if b not in parts:
+                    continue
+                if b == V.IN:
+                    target = in_space_pose(b2.pose, b2.size, b1.size)
+                else:
+                    target = object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
+                for g in grasps:
+                    if b != V.IN and a in g:
+                        continue
+                    hand = hand_pose_grasping(target, g, b1.size)
+                    pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
+                           pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
+                    why = judge("place", hand, pre, g)
+                    if why:
+                        placed_why.setdefault((o1, o2), why)
+                    else:
+                        placed.add((o1, o2))
+                        out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
+                        if here != (o2, a, b):
+                            # picked again from there: the pose the place left it at
+                            if not judge("grasp", hand,
+                                         pre_grasp_pose(target, g, b1.size), g):
+                                out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+    out.unplaceable = {k: v for k, v in placed_why.items() if k not in placed}
+    out.facts = list(dict.fromkeys(out.facts))
+    out.seconds = time.perf_counter() - t0
+    out.asked = checker.asked - asked0
+    out.computed = checker.computed - computed0
+    return out
+
+
+def _cm(m: float) -> str:
+    return f"{m * 100:.1f} cm"
+
+
+def _nearest(reasons: list[str]) -> str:
+    """Of the reasons no grasp works, the one to show: the least far beyond the reach,
+    else the first."""
+    if not reasons:
+        return "no grasp the task allows leaves its finger and palm parts free"
+    return reasons[0]
+
+
+__all__ = ["ArmFacts", "Box", "arm_facts", "mirrored"]
