@@ -60,7 +60,7 @@ from utamp.execution.tamp import READY_HAND  # noqa: E402
 from utamp.run import execute  # noqa: E402
 from utamp.scene import load_scene, scene_path  # noqa: E402
 
-from .conftest import assert_plan_valid  # noqa: E402
+from .conftest import assert_fd_finds_no_plan, assert_plan_valid, sized  # noqa: E402
 
 
 def test_the_ready_pose_holds_the_hand_where_the_home_pose_says():
@@ -390,3 +390,36 @@ def test_a_denial_at_a_tabletop_part_keeps_that_part_for_the_replans(tmp_path):
         dom = parse_domain(s.task.domain)
         parse_problem(s.task.problem, dom)
         assert_plan_valid(tmp_path, s.task.domain, s.task.problem, s.plan)
+
+
+@settings(max_examples=sized(20), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10**6))
+def test_every_pose_a_plan_under_the_arm_test_chooses_is_reached_by_ik(seed):
+    """Random tabletop tasks a user would write (tests/scene_gen.py, 3-4 cubes, the default
+    arm and test): every grasp, place and pre-pose of the plan is reached by the arm's IK
+    (64 restarts, as the follower) from where its base stands, and each pick and place
+    the plan makes had its arm fact in the task."""
+    from utamp.domains import vocabulary as V
+
+    from .scene_gen import random_stack_scene
+    scene = load_scene(random_stack_scene(seed, 3, 4))
+    sol = solve_scene(scene, time_limit=60)
+    assert sol.status in ("solved", "unsolvable"), sol.status
+    if not sol.solved:                 # refused or proved: FD agrees there is no plan
+        assert_fd_finds_no_plan(sol.task.domain, sol.task.problem)
+        return
+    init = sol.task.problem
+    for s in sol.steps:
+        r = V.read_step(s.name, s.args)
+        if r.roles.picks or r.roles.places:
+            make = V.arm_pick if r.roles.picks else V.arm_place
+            assert str(make(r.obj, r.support, *r.placement, *r.grasp[:2])) in init, s
+    arm = Panda(scene.robot_base, yaw=scene.base_yaw)
+    try:
+        for a in sol.actions:
+            if a.kind in ("moveF", "moveH"):
+                for pose in (a.pre, a.hand_end):
+                    assert arm.ik(pose).reached, (a.step, a.kind, arm.ik(pose).reason)
+    finally:
+        arm.close()

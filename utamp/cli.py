@@ -105,6 +105,17 @@ def _seconds(text: str) -> float:
     return _positive(text, "seconds")
 
 
+def _seed(text: str) -> int:
+    """A seed: a whole number from 0 to 2^31 - 1 (argparse type)."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if not 0 <= n < 2**31:
+        raise argparse.ArgumentTypeError(f"expected 0 to 2^31 - 1, got {n}")
+    return n
+
+
 def _megabytes(text: str) -> float:
     return _positive(text, "MiB")
 
@@ -425,9 +436,16 @@ def cmd_warm_up(args) -> int:
     t0 = time.perf_counter()
     fdr.warm_up()
     lazy_search.warm_up()
+    arm = ""
+    from .arm import available
+    if available() is None:                # the arm's kernels too, where it is installed
+        from .arm.robot import warm_kernels
+        warm_kernels()
+        arm = " and the arm's"
     if not args.quiet:
-        print(f"utamp: the planner's kernels are ready ({time.perf_counter() - t0:.1f} s); "
-              f"cached in {cache_folder()}", file=sys.stderr)
+        print(f"utamp: the planner's{arm} kernels are ready "
+              f"({time.perf_counter() - t0:.1f} s); cached in {cache_folder()}",
+              file=sys.stderr)
     return 0
 
 
@@ -521,7 +539,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "trajectories")
     si.add_argument("--disturb", type=int, default=0, metavar="N",
                     help="push an object N times between actions, then replan")
-    si.add_argument("--seed", type=int, default=0, help="seed of the disturbances")
+    si.add_argument("--seed", type=_seed, default=0,
+                    help="seed of the disturbances (0 to 2^31 - 1)")
     si.add_argument("--replan-limit", type=_seconds, default=10.0, metavar="S",
                     help="search time limit of each replan (default 10)")
     si.add_argument("--no-arm", action="store_true",

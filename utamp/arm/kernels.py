@@ -274,3 +274,17 @@ def link_sweeps(origins, axes, tip, Q, radii):
         out[k] = worst
         fa[:] = fb
     return out
+
+
+def warm_up(origins, axes, tip, lower, upper) -> None:
+    """Call every kernel once on a chain's own arrays, so that numba compiles (or loads)
+    them now: ``utamp warm-up``, and the first arm of a process under the compile notice."""
+    q = np.clip(np.zeros(len(lower)), lower, upper)
+    frames = np.empty((len(lower), 4, 4))
+    goal = forward(origins, axes, tip, q, frames).copy()
+    solve(origins, axes, tip, lower, upper, goal, q, 2, 1e-6)
+    solve_seeds(origins, axes, tip, lower, upper, goal, q[None], 2, 1e-6, 1e-3, 1e-2)
+    track(origins, axes, tip, lower, upper, goal[None], q, 2, 1e-6, 1, 1e-3, 1e-2)
+    Q = np.stack([q, q])
+    tool_poses(origins, axes, tip, Q)
+    link_sweeps(origins, axes, tip, Q, np.ones(len(lower)))

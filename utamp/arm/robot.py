@@ -66,6 +66,21 @@ def arm_chain(model: str = "panda"):
     return read_chain(Path(pybullet_data.getDataPath()) / m.urdf, m.base_link, m.tool_link)
 
 
+_WARM: set[str] = set()
+
+
+def warm_kernels(model: str = "panda") -> None:
+    """The arm's numba kernels compiled (or loaded from the cache) once a process, under
+    the compile notice the CLI shows (``utamp.search.jit_notice``, label "arm")."""
+    if model in _WARM:
+        return
+    from ..search import jit_notice
+    c = arm_chain(model)
+    with jit_notice.watch("arm"):
+        K.warm_up(c.origins, c.axes, c.tip, c.lower, c.upper)
+    _WARM.add(model)
+
+
 def hand_to_tool(model: str = "panda") -> Pose:
     """The arm's tool frame in utamp's hand frame (same axes, shifted)."""
     return Pose(arm_model(model).tool_offset, np.eye(3))
@@ -102,6 +117,7 @@ class RobotArm:
         self.hand_to_target = hand_to_tool(model)
         self.chain = arm_chain(model)
         self.n_joints = len(self.chain.names)
+        warm_kernels(model)
         self.lower, self.upper = self.chain.lower, self.chain.upper
         with quiet_pybullet():
             self.client = pb.connect(pb.DIRECT)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from pathlib import Path
@@ -17,6 +18,9 @@ class BenchUsage(PlanningError):
 
     exit_code = 2
 
+
+# each worker is a process with its own semaphores; beyond a few a core they only queue
+MAX_WORKERS = 4 * (os.cpu_count() or 1)
 
 def _utamp_version() -> str:
     from .. import __version__
@@ -40,11 +44,17 @@ def cmd_run(args) -> int:
     names = planners(args.planners)
     if args.repeats < 1:
         raise BenchUsage("--repeats must be at least 1", "--repeats")
-    if args.timeout <= 0:
-        raise BenchUsage("--timeout must be positive", "--timeout")
-    if args.workers is not None and (args.workers < 1 or args.scheduler):
-        raise BenchUsage("--workers must be at least 1, and is for the local cluster only "
-                         "(not with --scheduler)", "--workers")
+    if not math.isfinite(args.timeout) or args.timeout <= 0:
+        raise BenchUsage(f"--timeout must be a positive, finite number of seconds, got "
+                         f"{args.timeout}", "--timeout")
+    if args.scheduler is not None and not args.scheduler.strip():
+        raise BenchUsage("--scheduler needs an address (tcp://HOST:PORT); leave it out for "
+                         "a local cluster", "--scheduler")
+    if args.workers is not None and (not 1 <= args.workers <= MAX_WORKERS
+                                     or args.scheduler):
+        raise BenchUsage(f"--workers must be from 1 to {MAX_WORKERS} (4 a core of this "
+                         "machine), and is for the local cluster only (not with "
+                         "--scheduler)", "--workers")
     tasks = read_suites(args.suite)
     store = Store(args.store, _utamp_version())
     try:
@@ -119,8 +129,9 @@ def add_parser(sub) -> None:
     r.add_argument("--scheduler", metavar="ADDRESS",
                    help="a running Dask scheduler (tcp://host:8786); default: a local "
                         "cluster of one single-threaded worker per core")
-    r.add_argument("--workers", type=int, help="workers of the local cluster "
-                   f"(default: {os.cpu_count()}, the cores)")
+    r.add_argument("--workers", type=int,
+                   help=f"1 to {MAX_WORKERS} (4 a core): workers of the local cluster "
+                        f"(default: {os.cpu_count()}, the cores)")
     r.add_argument("--store", default=DEFAULT_STORE, help="the SQLite results store")
     r.add_argument("--verbose", action="store_true", help="a line per finished run")
     r.add_argument("--quiet", action="store_true", help="no progress bar and no summary")

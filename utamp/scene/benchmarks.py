@@ -364,7 +364,10 @@ def benchmark_scene(spec: str) -> str | None:
     if name not in BENCHMARKS:
         return None
     b = BENCHMARKS[name]
-    size, _, seed = rest.partition(":")
+    size, sep, seed = rest.partition(":")
+    if (":" in spec and not size) or (sep and not seed):
+        raise ValueError(f"write {name}, {name}:SIZE" + (f" or {name}:SIZE:SEED" if b.seeded
+                                                            else "") + f", not {spec!r}")
     try:
         n = int(size) if size else b.default
         k = int(seed) if seed else 0

@@ -261,9 +261,10 @@ def _robot(path: str, t) -> Robot:
             raise SceneError(path, "robot.rail", f"expected [low, high] in metres along y, "
                                                  f"got {_short(r)}")
         lo, hi = float(r[0]), float(r[1])
-        if not (np.isfinite(lo) and np.isfinite(hi)) or lo > hi or hi - lo > LIMIT_M:
-            raise SceneError(path, "robot.rail", f"expected low <= high, finite, got "
-                                                 f"{_short(r)}")
+        if not (np.isfinite(lo) and np.isfinite(hi)) or lo > hi or \
+                max(abs(lo), abs(hi)) > LIMIT_M:
+            raise SceneError(path, "robot.rail", f"expected low <= high, each within "
+                                                 f"±{LIMIT_M:g} m, got {_short(r)}")
         rail = (lo, hi)
     return Robot(model, rail)
 
