@@ -340,3 +340,31 @@ def test_a_sweep_on_a_running_scheduler_and_its_workers(tmp_path):
         for p in procs:
             os.killpg(p.pid, signal.SIGKILL)
             p.wait()
+
+
+def test_a_foreign_sqlite_file_is_refused_and_left_as_it_was(tmp_path):
+    path = tmp_path / "notes.sqlite"
+    db = sqlite3.connect(path)
+    db.execute("create table notes (x)")
+    db.commit()
+    db.close()
+    before = path.read_bytes()
+    s = _suite(tmp_path)
+    out = _bench("run", str(s), "--planners", "utamp", "--store", str(path), cwd=tmp_path)
+    _one_line_error(out, 31, "not a utamp results store", "left as it was")
+    assert path.read_bytes() == before
+
+
+def test_damaged_rows_are_named_and_left_out_and_an_unknown_reference_is_refused(tmp_path):
+    st = Store(tmp_path / "s.sqlite", "test")
+    st.add(_row("t1", "utamp", 0, "solved", 1.0))
+    st.add(_row("t1", "fd", 0, "solved", 2.0))
+    st.db.execute("update runs set stats = '{not json' where planner = 'fd'")
+    st.db.commit()
+    st.close()
+    out = _bench("report", str(tmp_path / "s.sqlite"), cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "1 damaged row(s) left out of the report: t1 fd #0 (stats)" in out.stderr
+    assert "| t1 |" in out.stdout
+    out = _bench("report", str(tmp_path / "s.sqlite"), "--reference", "lama", cwd=tmp_path)
+    _one_line_error(out, 2, "no runs of 'lama' in the store; its planners: fd, utamp")

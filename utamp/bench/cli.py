@@ -86,6 +86,19 @@ def cmd_report(args) -> int:
         rows = list(store.rows())
     finally:
         store.close()
+    if args.reference is not None:
+        known = sorted({r["planner"] for r in rows})
+        if args.reference not in known:
+            raise BenchUsage(f"no runs of {args.reference!r} in the store; its planners: "
+                             f"{', '.join(known) or 'none'}", "--reference")
+    damaged = [r for r in rows if r.get("damaged")]
+    if damaged:
+        rows = [r for r in rows if not r.get("damaged")]
+        names = "; ".join(f"{r['task']} {r['planner']} #{r['repeat']} ({r['damaged']})"
+                          for r in damaged[:5])
+        print(f"utamp bench: {len(damaged)} damaged row(s) left out of the report: {names}"
+              + (" ..." if len(damaged) > 5 else ""), file=sys.stderr)
+    ref = args.reference or "utamp"     # given: it is in the store; else utamp, or the first
     plots: list[str] = []
     if args.output:
         out = Path(args.output)
@@ -94,11 +107,11 @@ def cmd_report(args) -> int:
         except OSError as exc:
             raise BenchUsage(f"cannot make the folder: {exc.strerror}", args.output) from None
         try:
-            plots = plot(rows, out, args.reference)
+            plots = plot(rows, out, ref)
         except ImportError:
             print("utamp bench: matplotlib is not installed, no plots (pip install "
                   "'utamp[sweep]')", file=sys.stderr)
-    text = markdown(rows, os.path.basename(args.store), args.reference, plots)
+    text = markdown(rows, os.path.basename(args.store), ref, plots)
     if args.output:
         tmp = Path(args.output) / ".report.md.tmp"
         tmp.write_text(text)
@@ -141,6 +154,6 @@ def add_parser(sub) -> None:
     p.add_argument("store", help="a store written by utamp bench run")
     p.add_argument("-o", "--output", metavar="DIR", help="also write DIR/report.md and the "
                    "plots (times.png, coverage.png)")
-    p.add_argument("--reference", default="utamp", help="the planner the ratios divide by "
+    p.add_argument("--reference", default=None, help="the planner the ratios divide by "
                    "(default utamp, else the first in the store)")
     p.set_defaults(func=cmd_report)

@@ -41,8 +41,17 @@ class Store:
         self.path = str(path)
         if not writing and not Path(path).exists():
             raise StoreError("no such store", self.path)
+        existed = Path(path).exists() and Path(path).stat().st_size > 0
         try:
             self.db = sqlite3.connect(self.path, timeout=30)
+            if existed:                  # a file of another program is left as it was
+                tables = {r[0] for r in self.db.execute(
+                    "select name from sqlite_master where type = 'table'")}
+                if not {"meta", "runs"} <= tables:
+                    self.db.close()
+                    raise StoreError("not a utamp results store (it has "
+                                     f"{', '.join(sorted(tables)) or 'no'} tables); left as "
+                                     "it was: give a new --store", self.path)
             if writing:
                 self.db.executescript(_CREATE)
             meta = dict(self.db.execute("select key, value from meta").fetchall())
@@ -77,11 +86,22 @@ class Store:
                             f"({', '.join('?' * len(COLUMNS))})", vals)
 
     def rows(self) -> Iterator[dict]:
+        """Every run; a row whose JSON columns do not parse comes with ``damaged`` naming
+        them (and those columns empty), for the report to count and name, not to crash on."""
         cur = self.db.execute(f"select {', '.join(COLUMNS)} from runs order by rowid")
         for vals in cur:
             row = dict(zip(COLUMNS, vals, strict=True))
-            row["versions"] = json.loads(row["versions"] or "{}")
-            row["stats"] = json.loads(row["stats"] or "{}")
+            bad = []
+            for c in ("versions", "stats"):
+                try:
+                    row[c] = json.loads(row[c] or "{}")
+                    if not isinstance(row[c], dict):
+                        raise ValueError(c)
+                except (ValueError, TypeError):
+                    row[c] = {}
+                    bad.append(c)
+            if bad:
+                row["damaged"] = ", ".join(bad)
             yield row
 
     def close(self) -> None:
