@@ -44,3 +44,23 @@ def test_a_rail_beyond_the_documented_range_is_refused(rail, tmp_path, capsys):
                     .replace('[robot]\nmodel = "none"', f'[robot]\nmodel = "none"\nrail = {rail}'))
     assert main(["solve", str(path), "--quiet"]) == 31
     assert "robot.rail: expected low <= high, each within ±1000 m" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv", [["solve", "stack", "--json", "/proc/utamp-nope.json"],
+                                  ["simulate", "stack", "--png", "/proc/utamp-nope.png"],
+                                  ["export-pddl", "stack", "-o", "/proc/utamp-nope"]])
+def test_an_output_place_that_takes_no_file_is_said_before_any_work(argv, capsys):
+    """/proc takes no new file, whoever asks (root too): exit 2 naming the option, before
+    any planning (nothing on stdout)."""
+    got = main([*argv, "--quiet"] if argv[0] != "export-pddl" else argv)
+    out = capsys.readouterr()
+    assert got == 2 and out.out == "", out
+    assert out.err.startswith(f"utamp {argv[0]}: {argv[2]} ") and "cannot" in out.err
+
+
+def test_a_full_device_is_exit_31_in_one_line(capsys):
+    if not Path("/dev/full").exists():
+        pytest.skip("UNTESTED: a write that fails half-way: there is no /dev/full here")
+    assert main(["solve", "stack", "--quiet", "--json", "/dev/full"]) == 31
+    err = capsys.readouterr().err.strip()
+    assert err == "utamp: error: /dev/full: could not write it: No space left on device"

@@ -33,12 +33,20 @@ def _write_atomic(path: str, text: str) -> None:
     _produce_atomic(path, write)
 
 
+class OutputError(E.PlanningError):
+    """An output that could not be written where the user asked (exit 31)."""
+
+
 def _produce_atomic(path: str, write) -> None:
     """``write(tmp)`` makes the file at a temporary path beside ``path``, which is then
     renamed into place (pictures and glTF too: a run stopped half-way leaves nothing)."""
     target = Path(path)
     if str(target) in _SPECIAL:       # /dev/null, a terminal, a pipe: written through
-        write(str(target))
+        try:
+            write(str(target))
+        except OSError as exc:        # /dev/full
+            raise OutputError(f"could not write it: {exc.strerror or exc}",
+                              str(target)) from None
         return
     fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
                                prefix=limits.temp_name(target), suffix=".tmp")
@@ -47,6 +55,10 @@ def _produce_atomic(path: str, write) -> None:
         write(tmp)
         os.chmod(tmp, _OLD_MODES.get(str(target), _new_file_mode()))
         os.replace(tmp, target)
+    except OSError as exc:             # a full disk, a folder gone: the place, not a bug
+        Path(tmp).unlink(missing_ok=True)
+        raise OutputError(f"could not write it: {exc.strerror or exc}; nothing was written",
+                          str(target)) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
@@ -91,6 +103,13 @@ def _claim(verb: str, opt: str, p: Path) -> None:
         raise SystemExit(f"utamp {verb}: {opt} {path}: no such directory {str(parent)!r}")
     if p.is_dir():
         raise SystemExit(f"utamp {verb}: {opt} {path}: is a directory, not a file")
+    try:                 # the folder takes a new file (the writer's temporary one)?
+        fd, probe = tempfile.mkstemp(dir=parent, prefix=limits.temp_name(p), suffix=".tmp")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise SystemExit(f"utamp {verb}: {opt} {path}: cannot write in {str(parent)!r}: "
+                         f"{exc.strerror or exc}") from None
     if p.exists() or p.is_symlink():
         try:
             _OLD_MODES[path] = p.stat().st_mode & 0o7777
@@ -369,6 +388,13 @@ def cmd_simulate(args) -> int:
         return E.EXIT_USAGE
     _claim_outputs("simulate", {f"--{o}": getattr(args, o) for o in ("png", "gif", "glb",
                                                                        "json")})
+    if args.png or args.gif:        # said before the run, not after it (GLB needs neither)
+        import importlib.util
+        missing = [m for m in ("matplotlib", "PIL") if importlib.util.find_spec(m) is None]
+        if missing:
+            print("utamp simulate: --png and --gif need matplotlib and pillow: pip install "
+                  "'utamp[sim]'", file=sys.stderr)
+            return E.EXIT_USAGE
     def plan(sc):
         if args.no_arm:           # the floating hand alone: planned for it too
             sc = dataclasses.replace(sc, robot=dataclasses.replace(sc.robot, model="none"))
@@ -457,11 +483,15 @@ def cmd_export(args) -> int:
             raise SystemExit(f"utamp export-pddl: -o {out}: is a file, not a directory")
     except OSError as exc:
         raise SystemExit(f"utamp export-pddl: -o {out}: {exc.strerror or exc}") from None
-    if out.is_dir():
-        for name in ("domain.pddl", "problem.pddl"):
-            _claim_outputs("export-pddl", {"-o": str(out / name)})
+    if not out.is_dir():            # made before the work, so that a place we may not
+        try:                        # write in is said at once
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise SystemExit(f"utamp export-pddl: -o {out}: cannot make the folder: "
+                             f"{exc.strerror or exc}") from None
+    for name in ("domain.pddl", "problem.pddl"):
+        _claim_outputs("export-pddl", {"-o": str(out / name)})
     scene, task = _with_scene(args.scene, utamp_task)
-    out.mkdir(parents=True, exist_ok=True)
     _write_atomic(str(out / "domain.pddl"), task.domain)
     _write_atomic(str(out / "problem.pddl"), task.problem)
     print(f"wrote {out / 'domain.pddl'} and {out / 'problem.pddl'} ({scene.name})")
