@@ -81,3 +81,22 @@ def test_the_notice_is_off_unless_enabled():
     with jit_notice.watch("search"):
         pass                                # no numba import, nothing printed
     assert jit_notice._STATE["stream"] is None
+
+
+def test_with_no_writable_install_nor_home_the_cache_goes_to_a_temporary_folder(
+        tmp_path, monkeypatch, capsys):
+    """The folder a read-only install used by a user without a writable home falls back
+    to (numba would otherwise stop with "no locator available", exit 35)."""
+    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", "/proc/utamp-no-home")     # takes no file
+    real = jit_notice._writable                  # the install counts as read-only
+    monkeypatch.setattr(jit_notice, "_writable", lambda folder: not str(folder).startswith(
+        ("/proc", str(ROOT))) and real(folder))
+    monkeypatch.setattr("tempfile.tempdir", str(tmp_path))
+    got = jit_notice.ensure_cache_folder()
+    assert got == str(tmp_path / f"utamp-numba-cache-{os.getuid()}")
+    assert os.environ["NUMBA_CACHE_DIR"] == got
+    err = capsys.readouterr().err
+    assert "the compiled kernels are cached in" in err and got in err
+    monkeypatch.delenv("NUMBA_CACHE_DIR")
+

@@ -13,7 +13,12 @@ arm base's frame. Everything here is allocation-light and per-state Python-free.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..search.jit_notice import ensure_cache_folder
+
+ensure_cache_folder()   # before numba is imported (a read-only install, no writable home)
+
+from numba import njit  # noqa: E402
 
 DAMPING = 1e-6          # lambda^2 of the damped least squares
 MAX_STEP = 0.3          # radians: the largest joint step of one iteration (2-norm)

@@ -115,3 +115,41 @@ def cache_folder() -> str:
     except OSError:
         from numba.misc.appdirs import AppDirs
         return AppDirs(appname="numba", appauthor=False).user_cache_dir
+
+
+def _writable(folder: Path) -> bool:
+    """Can a file be made in ``folder`` (made first if missing)?"""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".utamp-write-probe-{os.getpid()}"
+        probe.touch()
+        probe.unlink()
+        return True
+    except OSError:
+        return False
+
+
+def ensure_cache_folder(stream: TextIO | None = None) -> str | None:
+    """Before numba is imported: where neither the package's ``__pycache__`` nor numba's
+    per-user folder takes a file (a read-only install used by a user without a writable
+    home) and ``NUMBA_CACHE_DIR`` is unset, numba would fail with "no locator available";
+    the kernels are then cached in a folder of the system's temporary directory,
+    ``NUMBA_CACHE_DIR`` is set to it, and that is said once on ``stream`` (stderr).
+    Returns the folder chosen, or None when nothing needed choosing."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return None
+    here = Path(__file__).resolve().parent
+    if _writable(here / "__pycache__"):
+        return None
+    home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "numba"
+    if _writable(home):
+        return None
+    import tempfile
+    folder = Path(tempfile.gettempdir()) / f"utamp-numba-cache-{os.getuid()}"
+    if not _writable(folder):
+        return None                   # nowhere at all: numba says so itself
+    os.environ["NUMBA_CACHE_DIR"] = str(folder)
+    print(f"utamp: neither the install ({here}) nor {home} is writable: the compiled "
+          f"kernels are cached in {folder} (set NUMBA_CACHE_DIR to choose)",
+          file=stream or sys.stderr)
+    return str(folder)
