@@ -8,6 +8,7 @@ case it was running and restarted after it. Every broken promise is kept, files 
 under ``--keep`` for a regression case.
 
     python3 bench/fuzz.py --cases 100000 [--workers 2] [--seed 0] [--out docs/fuzz.json]
+                          [--kinds surface,cli]
 """
 
 from __future__ import annotations
@@ -27,7 +28,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-SHARE = {"pddl": 0.30, "sas": 0.20, "plan": 0.20, "scene": 0.15, "cli": 0.15}
+SHARE = {"pddl": 0.25, "sas": 0.15, "plan": 0.15, "scene": 0.15, "cli": 0.15,
+         "surface": 0.15}
 STALL_S = 60.0
 RSS_CAP = 6 * 2**30
 
@@ -95,7 +97,9 @@ class Job:
 
 def campaign(a) -> dict:
     Path(a.keep).mkdir(parents=True, exist_ok=True)
-    counts = {k: int(a.cases * s) for k, s in SHARE.items()}
+    share = {k: SHARE[k] for k in a.kinds}
+    total = sum(share.values())
+    counts = {k: int(a.cases * s / total) for k, s in share.items()}
     counts["pddl"] += a.cases - sum(counts.values())
     blocks = []
     for kind, n in counts.items():
@@ -104,7 +108,7 @@ def campaign(a) -> dict:
     pending = [Job(*b, a) for b in blocks]
     active: list[Job] = []
     stats = {k: {"cases": 0, "exit": collections.Counter(), "problems": collections.Counter(),
-                 "val_judged": 0} for k in SHARE}
+                 "val_judged": 0} for k in share}
     findings = []
     t0 = last_report = time.time()
     while pending or active:
@@ -195,6 +199,9 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", default="docs/fuzz.json")
+    ap.add_argument("--kinds", type=lambda s: [k for k in s.split(",") if k],
+                    default=list(SHARE), help=f"comma-separated, of {', '.join(SHARE)} "
+                                              "(default all, in fixed shares)")
     ap.add_argument("--keep", default=str(Path(tempfile.gettempdir()) / "utamp-fuzz-findings"))
     ap.add_argument("--reproduce", metavar="KIND:INDEX")
     ap.add_argument("--worker", nargs=3, metavar=("KIND", "START", "STOP"),

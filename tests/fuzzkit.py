@@ -31,11 +31,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 DATA = Path(__file__).parent / "data"
-KINDS = ("pddl", "sas", "plan", "scene", "cli")
+KINDS = ("pddl", "sas", "plan", "scene", "cli", "surface")
 DOCUMENTED = {0, 1, 2, 11, 12, 22, 23, 31, 34}
 ALLOWED = {"pddl": {0, 11, 12, 22, 23, 31, 34}, "sas": {0, 11, 12, 22, 23, 31, 34},
            "plan": {0, 1, 31, 34}, "scene": {0, 1, 11, 12, 22, 23, 31, 34},
-           "cli": DOCUMENTED}
+           "cli": DOCUMENTED, "surface": DOCUMENTED | {40}}
 LIMIT = "2"          # --time-limit of every planning case: the campaign must not stall
 
 PDDL_TOKENS = ["(", ")", "()", ":action", ":parameters", ":precondition", ":effect", "and",
@@ -264,7 +264,136 @@ def make_case(kind: str, rng: random.Random, seeds: Seeds) -> Case:
         return Case(kind, argv, {"s.toml": m}, f"{name} {verb}")
     if kind == "cli":
         return _cli_case(rng, seeds)
+    if kind == "surface":
+        return _surface_case(rng, seeds)
     raise ValueError(kind)
+
+
+# ---- the newer surfaces (issue 26): [robot] tables, output paths, bench run and report
+# options, stores, NAME:SIZE families. Every case ends before any long work: a sweep's
+# options always hold one bad value (a valid sweep starts a Dask cluster, seconds a case),
+# scenes are exported (export-pddl) or solved with a time limit.
+
+_ROBOT_VALUES = ['"panda"', '"none"', '"PANDA"', '""', '"ur5"', "1", "true", "[]",
+                 '"panda "', '"../panda"', '"panda.toml"']
+_RAILS = ["[-1.0, 1.0]", "[1.0, -1.0]", "[0, 0]", "[1e300, 1e300]", "[-1e309, 1]", "[nan, 1]",
+          "[inf, inf]", "[1]", "[1, 2, 3]", "[\"a\", 1]", "[true, 1]", "1", "[]",
+          "[-1000, 1000]", "[-1000.5, 0]", "[0, 2000]", "{a = 1}", "[[1], [2]]"]
+_PATHS = ["out.json", "/proc/utamp-x.json", "/sys/utamp-x", "/", ".", "sub", "sub/",
+          "missing/dir/out", "/dev/null", "/dev/full", "x" * 300, "a\x00b", "\xe9.json",
+          "devnull", "sub/out.png", "", "-", "/proc/self/fd/1", "..", "nosuch/"]
+_FAMILIES = ["hanoi", "hanoi:3", "hanoi:0", "hanoi:13", "hanoi:", "hanoi:3:", "hanoi::1",
+             "kitchen:2:5", "kitchen:2:-1", "kitchen:2:2147483648", "kitchen:", "kitchen:x",
+             "sort-clutter:2", "sort-clutter:1e3", "blocks-world:4", "non-monotonic:1",
+             "non-monotonic:99", "hanoi:3:1", ":3", "hanoi:+3", "hanoi: 3", "kitchen:02",
+             "hanoi:3:0x1", "nosuch:3", "hanoi:3:1:2"]
+_BENCH_BAD = [("--timeout", ["nan", "inf", "-inf", "0", "-1", "x", "1e400", ""]),
+              ("--workers", ["0", "-1", "1000", "999999999999", "x", "1.5", ""]),
+              ("--scheduler", ["", " ", "tcp://127.0.0.1:9", "nosuch://x", "tcp://", "::"]),
+              ("--repeats", ["0", "-1", "x", ""]),
+              ("--planners", ["", "nosuch", "utamp,", ",", "utamp,nosuch", "fd,fd"]),
+              ("--store", ["foreign.sqlite", "sub", "/proc/x.sqlite", "junk.sqlite",
+                           "missing/dir/s.sqlite"])]
+
+
+def _surface_case(rng: random.Random, seeds: Seeds) -> Case:
+    files = {"sub/": b"", "devnull@": b"/dev/null", "junk.sqlite": b"not a database " * 40,
+             "foreign.sqlite": FOREIGN_SQLITE, "damaged.sqlite": DAMAGED_SQLITE,
+             "suite.txt": b"d.pddl p.pddl\n", "d.pddl": seeds.pddl[0].domain,
+             "p.pddl": seeds.pddl[0].problem}
+    which = rng.random()
+    if which < 0.3:                                  # a scene's [robot] table
+        name, data = rng.choice(seeds.scenes[:3])
+        text = data.decode()
+        lines = ["[robot]"]
+        if rng.random() < 0.8:
+            lines.append(f"model = {rng.choice(_ROBOT_VALUES)}")
+        if rng.random() < 0.7:
+            lines.append(f"rail = {rng.choice(_RAILS)}")
+        if rng.random() < 0.1:
+            lines.append(f"{rng.choice(['speed', 'Model', 'rail '])} = 1")
+        import re as _re
+        text = _re.sub(r"\[robot\]\nmodel = \"none\"\n", "\n".join(lines) + "\n", text)
+        if rng.random() < 0.5:
+            text = text.replace("[task]\n", '[task]\nkin = "paper"\n', 1)
+        files["s.toml"] = text.encode()
+        verb = rng.choice(["export-pddl", "export-pddl", "solve"])
+        argv = (["export-pddl", "s.toml", "-o", "exported"] if verb == "export-pddl" else
+                ["solve", "s.toml", "--quiet", "--time-limit", LIMIT])
+        return Case("surface", argv, files, f"[robot] {name} {verb}")
+    if which < 0.55:                                 # output paths
+        verb = rng.choice(["solve", "simulate", "export-pddl", "plan", "translate"])
+        path = rng.choice(_PATHS)
+        if verb == "export-pddl":
+            argv = ["export-pddl", rng.choice(["stack", "hanoi:2"]), "-o", path]
+        elif verb in ("plan", "translate"):
+            opt = "--plan-file" if verb == "plan" else "-o"
+            argv = [verb, "d.pddl", "p.pddl", opt, path, "--quiet"]
+        else:
+            opt = rng.choice(["--json", "--png", "--gif", "--glb"]) if verb == "simulate" \
+                else "--json"
+            argv = [verb, "stack", opt, path, "--quiet", "--time-limit", LIMIT]
+        return Case("surface", argv, files, f"output {verb}")
+    if which < 0.75:                                 # families
+        argv = ["export-pddl", rng.choice(_FAMILIES), "-o", "exported"]
+        return Case("surface", argv, files, "family")
+    if which < 0.9:                                  # bench run, one value bad at least
+        argv = ["bench", "run", "suite.txt", "--planners", "utamp", "--store", "s.sqlite"]
+        for _ in range(rng.randint(1, 3)):
+            opt, values = rng.choice(_BENCH_BAD)
+            argv += [opt, rng.choice(values)]
+        argv += ["--timeout", rng.choice(["nan", "0", "-1"])] if rng.random() < 0.3 else []
+        if not _surely_bad(argv):
+            argv += ["--repeats", "0"]
+        return Case("surface", argv, files, "bench run")
+    store = rng.choice(["damaged.sqlite", "foreign.sqlite", "junk.sqlite", "nosuch.sqlite",
+                        "sub", "/proc/x.sqlite"])
+    argv = ["bench", "report", store]
+    if rng.random() < 0.5:
+        argv += ["--reference", rng.choice(["utamp", "fd", "lama", "", "x" * 200])]
+    if rng.random() < 0.4:
+        argv += ["-o", rng.choice(_PATHS)]
+    return Case("surface", argv, files, "bench report")
+
+
+def _surely_bad(argv: list[str]) -> bool:
+    """Does a ``bench run`` argv hold a value refused before any run starts?"""
+    bad = {"--timeout": {"nan", "inf", "-inf", "0", "-1", "x", "1e400", ""},
+           "--workers": {"0", "-1", "1000", "999999999999", "x", "1.5", ""},
+           "--scheduler": {"", " ", "tcp://127.0.0.1:9", "nosuch://x", "tcp://", "::"},
+           "--repeats": {"0", "-1", "x", ""},
+           "--planners": {"", "nosuch", ",", "utamp,nosuch"},
+           "--store": {"foreign.sqlite", "sub", "/proc/x.sqlite", "junk.sqlite",
+                       "missing/dir/s.sqlite"}}
+    return any(a in bad and b in bad[a] for a, b in zip(argv, argv[1:], strict=False))
+
+
+def _sqlite_bytes(build) -> bytes:
+    import sqlite3
+    import tempfile as _tf
+    with _tf.TemporaryDirectory() as d:
+        path = Path(d) / "s.sqlite"
+        db = sqlite3.connect(path)
+        build(db)
+        db.commit()
+        db.close()
+        return path.read_bytes()
+
+
+FOREIGN_SQLITE = _sqlite_bytes(lambda db: db.execute("create table notes (x)"))
+
+
+def _damaged(db) -> None:
+    from utamp.bench.store import _CREATE, COLUMNS
+    db.executescript(_CREATE)
+    db.executemany("insert into meta values (?, ?)", [("schema", "1"), ("utamp", "0.1.0")])
+    row = dict(task="t", planner="utamp", repeat=0, task_sha="x", status="solved",
+               wall_s=1.0, versions="{bad", stats="[1, 2]")
+    db.execute(f"insert into runs ({', '.join(COLUMNS)}) values "
+               f"({', '.join('?' * len(COLUMNS))})", [row.get(c) for c in COLUMNS])
+
+
+DAMAGED_SQLITE = _sqlite_bytes(_damaged)
 
 
 TOML_TOKENS = ["[scene]", "[task]", "[[boxes]]", "[[tables]]", "=", "\"\"", "[]", "{}", "1",
@@ -354,6 +483,8 @@ def judge(o: Outcome, folder: Path, val: str | None) -> str | None:
         return f"exit {o.code} not documented for {kind}"
     if kind == "cli":
         return None
+    if kind == "surface":
+        return _check_surface(o, folder)
     if o.code in (31, 34):
         # warnings (a requirement not declared, as FD warns) may come first
         lines = [x for x in o.err.splitlines() if x.strip() and ": warning: " not in x]
@@ -381,6 +512,22 @@ def judge(o: Outcome, folder: Path, val: str | None) -> str | None:
         return _check_validate(o, folder, val)
     if o.code == 0 and kind == "scene":
         return _check_scene_plan(o, folder, val)
+    return None
+
+
+def _check_surface(o: Outcome, folder: Path) -> str | None:
+    """The newer surfaces' promises: a refusal is one line saying ``utamp`` and what, a
+    foreign store is left byte for byte, nothing is half-written."""
+    quiet_status = "--quiet" in o.case.argv and o.code in (11, 12, 22, 23)  # by code alone
+    if o.code != 0 and not quiet_status:
+        lines = [x for x in o.err.splitlines() if x.strip() and not x.startswith(
+            ("executing:", "usage:", " ", "utamp bench: ", "drawing "))]
+        if not lines or not lines[-1].startswith("utamp"):
+            return f"exit {o.code} without a one-line reason"
+    if (folder / "foreign.sqlite").read_bytes() != FOREIGN_SQLITE:
+        return "a foreign SQLite file was changed"
+    if list(folder.rglob(".*.tmp")):
+        return "a temporary file was left"
     return None
 
 

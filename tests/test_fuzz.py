@@ -12,7 +12,8 @@ from . import fuzzkit as F
 from .conftest import sized, val_binary
 
 # cases per kind in the thorough profile; the quick default runs a quarter (conftest.sized)
-PER_KIND = {"pddl": 1600, "sas": 1200, "plan": 1200, "scene": 600, "cli": 1200}
+PER_KIND = {"pddl": 1600, "sas": 1200, "plan": 1200, "scene": 600, "cli": 1200,
+            "surface": 800}
 
 
 @pytest.fixture(scope="module")
@@ -36,4 +37,4 @@ def test_fuzz_sample(tmp_path, seeds, kind):
                           f"{o.err.strip()[-300:]}")
     assert not broken, "\n".join(broken[:10])
     # the sample must reach past the parser: some mutants are still solved or validated
-    assert 0 in reached or kind == "cli", reached
+    assert 0 in reached or kind in ("cli", "surface"), reached

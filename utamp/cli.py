@@ -82,6 +82,8 @@ def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
     for opt, path in outputs.items():
         if not path:
             continue
+        if "\x00" in path:
+            raise SystemExit(f"utamp {verb}: {opt} {path!r}: a path cannot hold a NUL byte")
         try:
             _claim(verb, opt, Path(path))
         except OSError as exc:     # a name too long, a folder we may not search

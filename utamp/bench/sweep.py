@@ -38,6 +38,12 @@ class SchedulerError(PlanningError):
     exit_code = EXIT_NO_SCHEDULER
 
 
+class SchedulerAddressError(PlanningError):
+    """``--scheduler`` names no address Dask can read (a usage error, exit 2)."""
+
+    exit_code = EXIT_USAGE
+
+
 class SweepInterrupted(Exception):
     """Ctrl-C during a sweep: what was stored stays; the same command resumes."""
 
@@ -238,7 +244,8 @@ def _client(scheduler: str | None, workers: int | None):
             raise SchedulerError(f"the Dask scheduler did not answer: {exc}",
                                  scheduler) from None
         except ValueError as exc:
-            raise SchedulerError(f"not a scheduler address: {exc}", scheduler) from None
+            raise SchedulerAddressError(f"not a scheduler address: {exc}",
+                                        scheduler) from None
         wait = float(os.environ.get("UTAMP_BENCH_WORKER_WAIT", "60"))
         try:
             client.wait_for_workers(1, timeout=wait)
