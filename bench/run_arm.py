@@ -19,6 +19,7 @@ degree, and the median time of each per pose.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import platform
 import statistics
@@ -39,15 +40,21 @@ TASKS = ["green-blocks-panda", "dinner-for-two-panda"]
 
 def measure(name: str, repeats: int) -> dict:
     scene = load_scene(scene_path(name))
+    paper = dataclasses.replace(scene, task=dataclasses.replace(scene.task, kin="paper"))
+    t = time.perf_counter()
     sol = solve_scene(scene)
+    first_plan_s = time.perf_counter() - t
     t = time.perf_counter()
     first = execute(scene, sol)
     first_s = time.perf_counter() - t
-    plan, arm, bare = [], [], []
+    plan, arm, bare, plan_paper = [], [], [], []
     for _ in range(repeats):
         t = time.perf_counter()
         sol = solve_scene(scene)
         plan.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        solve_scene(paper)
+        plan_paper.append(time.perf_counter() - t)
         t = time.perf_counter()
         r = execute(scene, sol)
         arm.append(time.perf_counter() - t)
@@ -56,8 +63,12 @@ def measure(name: str, repeats: int) -> dict:
         b = execute(scene, sol, arm=False)
         bare.append(time.perf_counter() - t)
         assert b.ok
-    p, a, n = (statistics.median(x) for x in (plan, arm, bare))
-    return {"task": name, "plan_length": len(sol.plan), "motions": len(r.joint_paths),
+    p, a, n, pp = (statistics.median(x) for x in (plan, arm, bare, plan_paper))
+    return {"task": name, "kin": sol.task.kin, "plan_paper_s": pp, "plan_over_paper": p / pp,
+            "first_plan_s": first_plan_s, "arm_facts_s": sol.stats.get("arm_facts_s"),
+            "arm_ms_per_sample": 1e3 * (r.arm["ik_s"] + r.arm["collision_s"]) /
+            max(1, r.arm["samples"]),
+            "plan_length": len(sol.plan), "motions": len(r.joint_paths),
             "plan_s": p, "check_arm_s": a, "check_no_arm_s": n, "first_check_arm_s": first_s,
             "first_ok": first.ok, "samples_arm": r.samples, "samples_no_arm": b.samples,
             "ik_s": r.arm["ik_s"], "collision_s": r.arm["collision_s"],
@@ -138,6 +149,16 @@ def main() -> int:
                      f"| {r['arm_over_plan']:.2f} | {r['check_over_plan']:.2f} | "
                      f"{r['ik_s']:.3f} | {r['collision_s']:.3f} | {r['collision_queries']} | "
                      f"{r['detours']} | {r['first_check_arm_s']:.2f} |")
+    lines += ["", "## Planning with the arm test against the paper's", "",
+              "The same scene planned with `kin = \"arm\"` (the default with an arm: the arm's "
+              "feasibility facts, computed once a process and kept) and with `kin = \"paper\"`, "
+              "interleaved; the first planning of the process (the facts computed) apart.", "",
+              "| task | arm test s | paper's s | arm ÷ paper | first planning s (facts s) | "
+              "IK + arm collision ms a sample |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['task']} | {r['plan_s']:.3f} | {r['plan_paper_s']:.3f} | "
+                     f"{r['plan_over_paper']:.2f} | {r['first_plan_s']:.3f} "
+                     f"({r['arm_facts_s'] or 0:.3f}) | {r['arm_ms_per_sample']:.3f} |")
     if ik is not None:
         lines += ["", "## Inverse kinematics on random reachable poses", "",
                   f"{ik['poses']} poses (seed {ik['seed']}; bench/run_arm.py says how they "
