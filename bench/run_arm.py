@@ -44,6 +44,7 @@ def measure(name: str, repeats: int) -> dict:
     t = time.perf_counter()
     sol = solve_scene(scene)
     first_plan_s = time.perf_counter() - t
+    first_facts_s = sol.stats.get("arm_facts_s")
     t = time.perf_counter()
     first = execute(scene, sol)
     first_s = time.perf_counter() - t
@@ -65,7 +66,7 @@ def measure(name: str, repeats: int) -> dict:
         assert b.ok
     p, a, n, pp = (statistics.median(x) for x in (plan, arm, bare, plan_paper))
     return {"task": name, "kin": sol.task.kin, "plan_paper_s": pp, "plan_over_paper": p / pp,
-            "first_plan_s": first_plan_s, "arm_facts_s": sol.stats.get("arm_facts_s"),
+            "first_plan_s": first_plan_s, "arm_facts_s": first_facts_s,
             "arm_ms_per_sample": 1e3 * (r.arm["ik_s"] + r.arm["collision_s"]) /
             max(1, r.arm["samples"]),
             "plan_length": len(sol.plan), "motions": len(r.joint_paths),

@@ -47,6 +47,7 @@ class PoseChecker:
     scene: Scene
     static: list[Box]
     answers: dict = field(default_factory=dict)
+    memo: dict = field(default_factory=dict)      # the task's judgements (execution.reach)
     asked: int = 0
     computed: int = 0
 

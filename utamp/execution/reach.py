@@ -97,6 +97,18 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements,
         return a.reason
 
     boxes_size = {n: b.size for n, b in boxes.items()}
+    # judgements by geometry alone (the boxes' rounded poses and sizes, the parts, the
+    # grasp), kept with the checker: a replan, or the same scene again, recomputes only
+    # the pairs that moved
+    geo = {n: (tuple(np.round(b.pose.position, 6)), tuple(np.round(b.pose.rotation, 6).ravel()),
+               tuple(np.round(b.size, 6))) for n, b in boxes.items()}
+    memo = checker.memo
+
+    def cached(key, compute):
+        got = memo.get(key)
+        if got is None:
+            got = memo[key] = compute()
+        return got
     placed: set[tuple[str, str]] = set()
     placed_why: dict[tuple[str, str], str] = {}
     for o1 in objects:
@@ -109,8 +121,9 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements,
             for g in grasps:
                 if here[1] != V.IN and a in g:
                     continue                     # a grasp part on the contact face
-                why = judge("grasp", hand_pose_grasping(b1.pose, g, b1.size),
-                            pre_grasp_pose(b1.pose, g, b1.size), g)
+                why = cached(("grasp", geo[o1], g), lambda g=g, b1=b1: judge(
+                    "grasp", hand_pose_grasping(b1.pose, g, b1.size),
+                    pre_grasp_pose(b1.pose, g, b1.size), g))
                 if why:
                     reasons.append(why)
                 else:
@@ -127,27 +140,36 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements,
             for a, b in ([V.IN_SPACE] if V.IN in parts else placements):
                 if b not in parts:
                     continue
-                if b == V.IN:
-                    target = in_space_pose(b2.pose, b2.size, b1.size)
-                else:
-                    target = object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
-                for g in grasps:
-                    if b != V.IN and a in g:
-                        continue
-                    hand = hand_pose_grasping(target, g, b1.size)
-                    pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
-                           pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
-                    why = judge("place", hand, pre, g)
+
+                def place_and_repick(a=a, b=b, b2=b2, b1=b1):
+                    """(why no place, why no pick again from there) per grasp."""
+                    if b == V.IN:
+                        target = in_space_pose(b2.pose, b2.size, b1.size)
+                    else:
+                        target = object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
+                    res = {}
+                    for g in grasps:
+                        if b != V.IN and a in g:
+                            continue
+                        hand = hand_pose_grasping(target, g, b1.size)
+                        pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
+                               pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
+                        why = judge("place", hand, pre, g)
+                        # picked again from there: the pose the place left it at
+                        again = "" if why else judge(
+                            "grasp", hand, pre_grasp_pose(target, g, b1.size), g)
+                        res[g] = (why, again)
+                    return res
+
+                for g, (why, again) in cached(("place", geo[o1][2], geo[o2], a, b,
+                                               tuple(grasps)), place_and_repick).items():
                     if why:
                         placed_why.setdefault((o1, o2), why)
-                    else:
-                        placed.add((o1, o2))
-                        out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
-                        if here != (o2, a, b):
-                            # picked again from there: the pose the place left it at
-                            if not judge("grasp", hand,
-                                         pre_grasp_pose(target, g, b1.size), g):
-                                out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+                        continue
+                    placed.add((o1, o2))
+                    out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
+                    if here != (o2, a, b) and not again:
+                        out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
     out.unplaceable = {k: v for k, v in placed_why.items() if k not in placed}
     out.facts = list(dict.fromkeys(out.facts))
     out.seconds = time.perf_counter() - t0
