@@ -304,6 +304,7 @@ def test_under_the_arm_test_an_object_wider_than_the_gripper_is_refused():
     assert sol.stats["reason"].startswith("the arm cannot pick b1 where it stands: is "
                                           "10.0 cm across its finger parts; the gripper "
                                           "opens to 8.0 cm")
+    assert "allow more [task] grasps" in sol.stats["reason"]
 
 
 def test_the_cli_says_why_an_object_is_out_of_reach(tmp_path, capsys):

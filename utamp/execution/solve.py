@@ -80,6 +80,10 @@ _WHAT_TO_CHANGE = ('move robot_base nearer, give the [robot] a rail, or choose '
                    'model = "none" (the floating hand)')
 
 
+_WIDER = ('no grasp the task allows fits the gripper: allow more [task] grasps, make it '
+          'smaller, or choose model = "none" (the floating hand)')
+
+
 def _out_of_reach(scene: Scene, task) -> str:
     """Under the arm test, a goal the arm cannot begin or end, said before any search: an
     object to move that no grasp takes where it stands, or a target it cannot be put on
@@ -96,8 +100,9 @@ def _out_of_reach(scene: Scene, task) -> str:
         if mine and all(a in init for a in mine):
             continue                                   # already holds: nothing to do
         if g.subject in arm.stuck:
-            return (f"the arm cannot pick {g.subject} where it stands: "
-                    f"{arm.stuck[g.subject]} ({_WHAT_TO_CHANGE})")
+            why = arm.stuck[g.subject]
+            change = (_WIDER if "across its finger parts" in why else _WHAT_TO_CHANGE)
+            return f"the arm cannot pick {g.subject} where it stands: {why} ({change})"
         if (g.subject, g.target) in arm.unplaceable and not V.arm_allows(
                 arm.facts, g.subject, g.target, place=True):
             return (f"the arm cannot put {g.subject} {g.relation} {g.target}: "
