@@ -100,7 +100,7 @@ def campaign(a) -> dict:
     share = {k: SHARE[k] for k in a.kinds}
     total = sum(share.values())
     counts = {k: int(a.cases * s / total) for k, s in share.items()}
-    counts["pddl"] += a.cases - sum(counts.values())
+    counts[next(iter(counts))] += a.cases - sum(counts.values())
     blocks = []
     for kind, n in counts.items():
         per = max(1, -(-n // a.workers))

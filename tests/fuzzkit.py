@@ -281,7 +281,8 @@ _RAILS = ["[-1.0, 1.0]", "[1.0, -1.0]", "[0, 0]", "[1e300, 1e300]", "[-1e309, 1]
           "[-1000, 1000]", "[-1000.5, 0]", "[0, 2000]", "{a = 1}", "[[1], [2]]"]
 _PATHS = ["out.json", "/proc/utamp-x.json", "/sys/utamp-x", "/", ".", "sub", "sub/",
           "missing/dir/out", "/dev/null", "/dev/full", "x" * 300, "a\x00b", "\xe9.json",
-          "devnull", "sub/out.png", "", "-", "/proc/self/fd/1", "..", "nosuch/"]
+          "devnull", "sub/out.png", "", "-", "..", "nosuch/"]
+# (not /dev/stdout: the campaign's workers answer on their stdout)
 _FAMILIES = ["hanoi", "hanoi:3", "hanoi:0", "hanoi:13", "hanoi:", "hanoi:3:", "hanoi::1",
              "kitchen:2:5", "kitchen:2:-1", "kitchen:2:2147483648", "kitchen:", "kitchen:x",
              "sort-clutter:2", "sort-clutter:1e3", "blocks-world:4", "non-monotonic:1",

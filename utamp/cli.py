@@ -479,6 +479,9 @@ def cmd_warm_up(args) -> int:
 
 def cmd_export(args) -> int:
     from .execution.problem import utamp_task
+    if "\x00" in args.output:
+        raise SystemExit(f"utamp export-pddl: -o {args.output!r}: a path cannot hold a NUL "
+                         "byte")
     out = Path(args.output)
     try:
         if out.exists() and not out.is_dir():
@@ -649,6 +652,10 @@ def main(argv: list[str] | None = None) -> int:
     limits are the planner's own checks."""
     if not _OWN_PROCESS["yes"]:
         _STARTED["at"] = time.perf_counter()
+    if argv is not None and any("\x00" in a for a in argv):   # only from Python: no
+        print("utamp: error: an argument holds a NUL byte, which no file name or value "
+              "can", file=sys.stderr)                            # process receives one
+        return E.EXIT_USAGE
     parsed: list = []
 
     def parse() -> int:
