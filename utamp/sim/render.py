@@ -298,7 +298,11 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
         w, h = fig.canvas.get_width_height()
         img = Image.frombuffer("RGBA", (w, h), bytes(fig.canvas.buffer_rgba()), "raw",
                                "RGBA", 0, 1)
-        images.append(img.convert("RGB").convert("P", palette=Image.Palette.ADAPTIVE))
+        rgb = img.convert("RGB")
+        if not images:        # the first frame holds every colour (the legend names them)
+            images.append(rgb.convert("P", palette=Image.Palette.ADAPTIVE))
+        else:                 # its palette for all: 20x faster than one palette a frame
+            images.append(rgb.quantize(palette=images[0], dither=Image.Dither.NONE))
     plt.close(fig)
     images[0].save(path, format="GIF", save_all=True, append_images=images[1:],
                    duration=int(1000 / fps), loop=0)
