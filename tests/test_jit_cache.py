@@ -14,6 +14,7 @@ import pytest
 from utamp.search import jit_notice
 
 ROOT = Path(__file__).resolve().parent.parent
+CACHE_AT_START = os.environ.get("NUMBA_CACHE_DIR")
 
 
 def _unshare() -> list[str] | None:
@@ -87,7 +88,7 @@ def test_with_no_writable_install_nor_home_the_cache_goes_to_a_temporary_folder(
         tmp_path, monkeypatch, capsys):
     """The folder a read-only install used by a user without a writable home falls back
     to (numba would otherwise stop with "no locator available", exit 35)."""
-    monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
+    monkeypatch.setenv("NUMBA_CACHE_DIR", "")          # unset for it; restored after
     monkeypatch.setenv("XDG_CACHE_HOME", "/proc/utamp-no-home")     # takes no file
     real = jit_notice._writable                  # the install counts as read-only
     monkeypatch.setattr(jit_notice, "_writable", lambda folder: not str(folder).startswith(
@@ -98,5 +99,10 @@ def test_with_no_writable_install_nor_home_the_cache_goes_to_a_temporary_folder(
     assert os.environ["NUMBA_CACHE_DIR"] == got
     err = capsys.readouterr().err
     assert "the compiled kernels are cached in" in err and got in err
-    monkeypatch.delenv("NUMBA_CACHE_DIR")
 
+
+
+def test_the_fallback_test_leaves_no_cache_folder_behind():
+    """(It once left NUMBA_CACHE_DIR set for the tests after it: every subprocess after it
+    compiled the kernels cold, 26 s for one plan.)"""
+    assert os.environ.get("NUMBA_CACHE_DIR") == CACHE_AT_START
