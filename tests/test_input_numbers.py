@@ -64,3 +64,14 @@ def test_a_full_device_is_exit_31_in_one_line(capsys):
     assert main(["solve", "stack", "--quiet", "--json", "/dev/full"]) == 31
     err = capsys.readouterr().err.strip()
     assert err == "utamp: error: /dev/full: could not write it: No space left on device"
+
+
+def test_utamp_alone_prints_its_help_and_version_says_it(capsys):
+    assert main([]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("usage: utamp") and "simulate" in err and "export-pddl" in err
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code == 0
+    from utamp import __version__
+    assert capsys.readouterr().out.strip() == f"utamp {__version__}"

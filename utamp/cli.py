@@ -520,6 +520,8 @@ def _limit_options(p: argparse.ArgumentParser) -> None:
 def build_parser() -> argparse.ArgumentParser:
     from .search.registry import REGISTRY as HEURISTIC_REGISTRY
     ap = argparse.ArgumentParser(prog="utamp", description="Unified task and motion planning.")
+    from . import __version__
+    ap.add_argument("--version", action="version", version=f"utamp {__version__}")
     sub = ap.add_subparsers(dest="verb", required=True)
     p = sub.add_parser("plan", help="plan for a PDDL domain and problem (lazy GBFS, h_FF)")
     p.add_argument("domain", nargs="?", help="domain file")
@@ -659,6 +661,10 @@ def main(argv: list[str] | None = None) -> int:
     parsed: list = []
 
     def parse() -> int:
+        args = sys.argv[1:] if argv is None else argv
+        if not args:               # `utamp` alone: the help, as a usage error
+            build_parser().print_help(sys.stderr)
+            return E.EXIT_USAGE
         parsed.append(build_parser().parse_args(argv))
         return 0
 
