@@ -82,8 +82,6 @@ def _claim_outputs(verb: str, outputs: dict[str, str | None]) -> None:
     for opt, path in outputs.items():
         if not path:
             continue
-        if "\x00" in path:
-            raise SystemExit(f"utamp {verb}: {opt} {path!r}: a path cannot hold a NUL byte")
         try:
             _claim(verb, opt, Path(path))
         except OSError as exc:     # a name too long, a folder we may not search
@@ -380,11 +378,11 @@ def cmd_solve(args) -> int:
 
 
 def cmd_simulate(args) -> int:
-    from .run import execute, solve_scene
+    from .run import METHODS, execute, solve_scene
     if args.disturb < 0:
         print("utamp simulate: --disturb must be at least 0", file=sys.stderr)
         return E.EXIT_USAGE
-    if args.disturb and args.method != "utamp":
+    if args.disturb and not METHODS[args.method].continues:
         print("utamp simulate: --disturb replans with U-TAMP; it needs --method utamp",
               file=sys.stderr)
         return E.EXIT_USAGE
@@ -479,9 +477,6 @@ def cmd_warm_up(args) -> int:
 
 def cmd_export(args) -> int:
     from .execution.problem import utamp_task
-    if "\x00" in args.output:
-        raise SystemExit(f"utamp export-pddl: -o {args.output!r}: a path cannot hold a NUL "
-                         "byte")
     out = Path(args.output)
     try:
         if out.exists() and not out.is_dir():

@@ -26,7 +26,6 @@ from .robot import RobotArm, fmt_length
 class PoseAnswer:
     ok: bool
     reason: str = ""              # why not, in the scene's words
-    beyond: float = 0.0           # metres beyond the arm's reach (0: within it)
     q: np.ndarray | None = None   # the configuration found, when ok
 
 
@@ -50,7 +49,6 @@ class PoseChecker:
     memo: dict = field(default_factory=dict)      # the task's judgements (execution.reach)
     asked: int = 0
     computed: int = 0
-
 
     def __post_init__(self) -> None:
         self.arm: RobotArm | None = None
@@ -92,9 +90,7 @@ class PoseChecker:
         if got is None:
             self.computed += 1
             got = self.answers[k] = self._compute(hand, seed)
-        if got.ok or not label:
-            return got
-        return PoseAnswer(False, f"{label} {got.reason}", got.beyond)
+        return got if got.ok else PoseAnswer(False, f"{label} {got.reason}")
 
     def _compute(self, hand: Pose, seed: np.ndarray | None) -> PoseAnswer:
         self._open()
@@ -104,7 +100,7 @@ class PoseChecker:
         beyond = arm.shoulder_distance(hand) - arm.reach
         if beyond > 0:                    # no IK needed: farther than every link reaches
             return PoseAnswer(False, f"not reachable, {fmt_length(beyond)} beyond the "
-                                     "arm's reach", beyond)
+                                     "arm's reach")
         res = arm.ik(hand, seed, restarts=RESTARTS)
         if not res.reached:
             return PoseAnswer(False, res.reason)

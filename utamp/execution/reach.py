@@ -26,7 +26,6 @@ import numpy as np
 
 from ..domains import vocabulary as V
 from ..geometry import (
-    Box,
     Percept,
     Pose,
     hand_pose_grasping,
@@ -36,7 +35,7 @@ from ..geometry import (
 )
 from ..geometry.parts import axis
 from ..scene.model import Scene
-from .tamp import in_space_pose
+from .tamp import in_space_pose, mirror
 
 
 @dataclass
@@ -56,7 +55,7 @@ def mirrored(grasps) -> list[tuple[str, str, str]]:
     half round its approach axis grips alike, so under the arm test both are grasps of the
     task, each asked of the arm."""
     out = list(dict.fromkeys(grasps))
-    out += [m for g in out if (m := (g[0], g[2], g[1])) not in out]
+    out += [m for g in out if (m := mirror(g)) not in out]
     return out
 
 
@@ -64,8 +63,7 @@ def _width(size: np.ndarray, finger: str) -> float:
     return float(size[int(np.argmax(np.abs(axis(finger))))])
 
 
-def arm_facts(scene: Scene, percept: Percept, grasps, placements,
-              exclude: tuple[str, ...] = ()) -> ArmFacts:
+def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
     ``grasps`` (mirrors included by the caller) and ``placements``."""
     from ..arm.reach import PoseChecker
@@ -79,12 +77,14 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements,
     facts = percept.facts
     force = V.force_sides(facts)
     fits = V.fits_on(facts)
-    objects = [n for n, b in boxes.items() if b.kind == "object" and n not in exclude]
+    objects = [n for n, b in boxes.items() if b.kind == "object"]
     # where each object stands now: (support, its part, the support's part)
     start = {o1: s for o1, s in V.resting(facts, set(objects)).items() if s[0] in boxes}
     for o1, s in percept.absorbed.items():
         if o1 in objects:
             start[o1] = (s, V.IN, V.IN)
+
+    boxes_size = {n: b.size for n, b in boxes.items()}
 
     def judge(label: str, pose: Pose, pre: Pose, g) -> str:
         if _width(boxes_size[o1], g[1]) > opens + 1e-9:
@@ -96,7 +96,6 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements,
         a = checker.check(pose, label, a.q)     # a few cm on: seeded from the pre-pose
         return a.reason
 
-    boxes_size = {n: b.size for n, b in boxes.items()}
     # judgements by geometry alone (the boxes' rounded poses and sizes, the parts, the
     # grasp), kept with the checker: a replan, or the same scene again, recomputes only
     # the pairs that moved
@@ -129,7 +128,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements,
                 else:
                     out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
             if not V.arm_allows(out.facts, o1):
-                out.stuck[o1] = _nearest(reasons)
+                out.stuck[o1] = _first_reason(reasons)
         # places (and picks from there) anywhere it could be put
         for o2, parts in force.items():
             if o2 == o1 or o2 not in boxes or (o2, o1) not in fits and V.IN not in parts:
@@ -182,12 +181,11 @@ def _cm(m: float) -> str:
     return f"{m * 100:.1f} cm"
 
 
-def _nearest(reasons: list[str]) -> str:
-    """Of the reasons no grasp works, the one to show: the least far beyond the reach,
-    else the first."""
+def _first_reason(reasons: list[str]) -> str:
+    """Of the reasons no grasp works, the one to show: the first grasp's."""
     if not reasons:
         return "no grasp the task allows leaves its finger and palm parts free"
     return reasons[0]
 
 
-__all__ = ["ArmFacts", "Box", "arm_facts", "mirrored"]
+__all__ = ["ArmFacts", "arm_facts", "mirrored"]

@@ -91,8 +91,7 @@ def _out_of_reach(scene: Scene, task) -> str:
     arm = task.arm
     if arm is None:
         return ""
-    init = set(task.problem.split("(:init", 1)[1].split("(:goal", 1)[0].split("\n"))
-    init = {a.strip() for a in init}
+    init = set(task.percept.pddl())          # goal atoms of on/in are perceived facts
     for g in scene.task.goal:
         if g.relation not in ("on", "in"):
             continue

@@ -118,12 +118,18 @@ def jaw_order(home: Pose, obj: Pose, grasp: tuple[str, str, str], size
     alike. The mirror nearer home keeps an arm's wrist on the side it starts on; for a
     grasp from the front it puts the wrist above the hand, not between the hand and the
     table (docs/arm.md). A tie keeps ``grasp``."""
-    mirror = (grasp[0], grasp[2], grasp[1])
+    mirrored = mirror(grasp)
 
     def nearness(g) -> float:        # the trace grows as the angle between them shrinks
         return float(np.trace(home.rotation.T @ hand_pose_grasping(obj, g, size).rotation))
 
-    return mirror if nearness(mirror) > nearness(grasp) + 1e-9 else grasp
+    return mirrored if nearness(mirrored) > nearness(grasp) + 1e-9 else grasp
+
+
+def mirror(grasp: tuple[str, str, str]) -> tuple[str, str, str]:
+    """(palm, finger 2, finger 1): the same parallel gripper turned half round its
+    approach axis."""
+    return grasp[0], grasp[2], grasp[1]
 
 
 def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose:

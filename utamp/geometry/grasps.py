@@ -10,8 +10,7 @@ perpendicular to the palm x 2 finger orders: the 24 rotations of a cube.
 
 from __future__ import annotations
 
-import functools
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -58,7 +57,7 @@ def grasp_pose(palm: str, finger1: str, finger2: str, size) -> Pose:
     return _grasp_pose(palm, finger1, finger2, tuple(float(s) for s in np.ravel(size)))
 
 
-@functools.lru_cache(maxsize=4096)
+@lru_cache(maxsize=4096)
 def _grasp_pose(palm: str, finger1: str, finger2: str, size: tuple[float, ...]) -> Pose:
     # poses are immutable, and a task asks for the same few grasps of the same few sizes
     # thousands of times (the arm's feasibility pass)

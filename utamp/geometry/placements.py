@@ -14,8 +14,7 @@ rows of the paper's placement table (tests/test_geometry.py).
 
 from __future__ import annotations
 
-import functools
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -72,7 +71,7 @@ def placement_pose(part1: str, part2: str, size1, size2) -> Pose:
     return _placement_pose(part1, part2, tuple(s1.tolist()), tuple(s2.tolist()))
 
 
-@functools.lru_cache(maxsize=4096)
+@lru_cache(maxsize=4096)
 def _placement_pose(part1: str, part2: str, size1: tuple[float, ...],
                     size2: tuple[float, ...]) -> Pose:
     s1, s2 = np.array(size1), np.array(size2)
