@@ -59,6 +59,8 @@ BAD_SCENES = [
      "scene.robot_base: expected a list of 3"),
     (("[scene]", "[scene"), "TOML syntax"),
     ((B2, "position = [0.0, 0.2, 0.3]"), "object b2: floats"),
+    # on the floor's height but over a table sunk 2 cm: the floor is not under it
+    (("position = [0.0, 0.0, -0.025]", "position = [0.0, 0.0, -0.045]"), "object b1: floats"),
     # resting on an edge (lowest corner on the table): valid geometry, but not perceivable
     ((B2, "position = [0.0, 0.2, 0.032763]\nrpy = [0.4, 0, 0]"), "b2 is tilted"),
 ]

@@ -205,7 +205,11 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
     tables = [i for i in items if i.kind == "table"]
     for o in (i for i in items if i.kind == "object"):
         low = o.pose.position[2] - float(np.abs(o.pose.rotation[2]) @ o.size) / 2
-        supported = low <= 1e-6 or any(
+        # the floor (z = 0) holds it only where no table stands under it
+        under_table = any(bool(np.all(np.abs(o.pose.position[:2] - t.pose.position[:2])
+                                      < (o.size[:2] + t.size[:2]) / 2))
+                          and t.pose.position[2] < o.pose.position[2] for t in tables)
+        supported = (low <= 1e-6 and not under_table) or any(
             abs(low - (t.pose.position[2] + t.size[2] / 2)) < 1e-4 for t in tables) or any(
             _overlap_xy(o, s) for s in items if s.kind in ("support", "object", "space")
             and s is not o)
