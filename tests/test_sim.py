@@ -28,11 +28,26 @@ def stack():
 
 @pytest.mark.parametrize("name", shipped_scenes())
 def test_shipped_solutions_execute_ok(name):
+    """Every shipped scene executes as planned; the -panda ones with the Panda following
+    the hand (its checks ran, none failed: no arm replan)."""
     sol = solve_scene(load_scene(scene_path(name)), samples=20)
     report = execute(sol.scene, sol)
     assert report.ok, str(report.failure)
     moves = sum(a.kind in ("moveF", "moveH") for a in sol.actions)
     assert report.samples >= 20 * moves
+    assert not report.arm_replans, [str(r) for r in report.arm_replans]
+    if name.endswith("-panda"):
+        assert report.arm["model"] == "panda" and sol.stats["kin"] == "arm", report.arm
+        assert report.arm["samples"] >= report.samples / 2, report.arm
+
+
+def test_every_hand_only_scene_has_a_panda_twin():
+    names = set(shipped_scenes())
+    for n in names:
+        robot = load_scene(scene_path(n)).robot.model
+        assert (robot == "none") == (not n.endswith("-panda")), (n, robot)
+        if robot == "none":
+            assert f"{n}-panda" in names, n
 
 
 def test_hand_parts_open_to_the_object():

@@ -14,6 +14,7 @@ from __future__ import annotations
 import random
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 from ..domains.vocabulary import DISHWASHER_TAG, MICROWAVE_TAG, ROOM_TAG
@@ -36,15 +37,38 @@ def _entry(kind: str, name: str, size, position, tags=(), rpy=None) -> str:
 
 # these scenes are laid out for the floating hand (docs/arm.md, "The shipped scenes")
 FLOATING_HAND = (
-    "\n# The floating hand alone: laid out for utamp's hand, not an arm; a Panda at\n"
-    "# robot_base fails on it (docs/arm.md, \"The shipped scenes\", says where).\n"
+    "\n# The floating hand alone: laid out for utamp's hand, as the paper's figures are; the\n"
+    "# scene of this name with -panda is the task laid out for the Panda (docs/arm.md).\n"
     "[robot]\nmodel = \"none\"\n")
+
+
+# the Panda's layouts (docs/arm.md, "The shipped scenes"): the base on a 15 cm carriage
+# (where the arm cannot hold the hand level and pointing away, 30 to 45 cm above its base,
+# lies above every pose), on a rail along the rows, 50 to 70 cm from the boxes it works on;
+# blocks 9 cm tall, so that the hand and the wrist, holding one from the front at half its
+# height, stay clear of the table and of the block below
+PANDA_Z = 0.15
+PANDA_BLOCK = 0.09
+PANDA_SUFFIX = "-panda"
+
+
+def _panda(rail: tuple[float, float] | None) -> str:
+    on = " on a rail" if rail else ""
+    return (f"\n# Laid out for the Panda{on} (docs/arm.md, \"The shipped scenes\").\n"
+            f"[robot]\nmodel = \"panda\"\n" + (f"rail = {_vec(rail)}\n" if rail else ""))
 
 
 def _header(name: str, description: str, mode: str, goal: list[str], *,
             robot_base=(1.0, 0.0, 0.05), grasps=(("front", "left", "right"),),
             placements=(("under", "on"),), free_parts: bool = False,
-            margin: float = 0.0, comment: str = "") -> str:
+            margin: float = 0.0, comment: str = "", panda: bool = False,
+            rail: tuple[float, float] | None = None) -> str:
+    """A scene's header; ``panda``: for the Panda (the name gains -panda), on ``rail``
+    when given; else for the floating hand alone."""
+    if panda:                                   # hanoi-4 -> hanoi-panda-4
+        family, dash, size = name.rpartition("-")
+        name = (f"{family}{PANDA_SUFFIX}-{size}" if dash and size.isdigit()
+                else name + PANDA_SUFFIX)
     g = ",\n        ".join(f'"{x}"' for x in goal)
     gr = ", ".join("[" + ", ".join(f'"{p}"' for p in x) + "]" for x in grasps)
     pl = ", ".join("[" + ", ".join(f'"{p}"' for p in x) + "]" for x in placements)
@@ -54,7 +78,7 @@ def _header(name: str, description: str, mode: str, goal: list[str], *,
             f"robot_base = {_vec(robot_base)}\n"
             + ("free_tabletop_parts = true\n" if free_parts else "")
             + (f"tabletop_margin = {margin}\n" if margin else "")
-            + FLOATING_HAND
+            + (_panda(rail) if panda else FLOATING_HAND)
             + f'\n[task]\nmode = "{mode}"\ngrasps = [{gr}]\n'
             + (f"placements = [{pl}]\n" if mode != "container" else "")
             + f"goal = [{g}]\n\n")
@@ -66,18 +90,29 @@ def _header(name: str, description: str, mode: str, goal: list[str], *,
 DISC_H = 0.035
 
 
-def hanoi(n: int = 6) -> str:
+# the Panda's grasps where boxes stand in stacks: from above, the fingers either way (its
+# hand is 20 cm wide across the fingers: held from the front, a block's neighbours on the
+# table are in its way, and a thin disc's descent runs the wrist into its limit)
+FROM_ABOVE = (("on", "left", "right"), ("on", "front", "back"))
+
+
+def hanoi(n: int = 6, panda: bool = False, base_x: float = 0.9) -> str:
     """P1, Towers of Hanoi: ``n`` discs (boxes of decreasing square footprint) stacked on
     the first of three pads go to the third; a disc rests only on a pad or a larger disc
-    (``can-support``, from the sizes). The optimum is 2^n − 1 moves."""
+    (``can-support``, from the sizes). The optimum is 2^n − 1 moves. ``panda``: for the
+    Panda at ``base_x``, grasping from above, the discs 3 to 7.5 cm wide (its gripper opens
+    to 8 cm)."""
     width = [0.04 + 0.015 * k for k in range(n)]          # disc 1 smallest
+    if panda:
+        width = [0.03 + 0.045 * k / max(n - 1, 1) for k in range(n)]
     pad = width[-1] + 0.03
     gap = pad + 0.1
     goal = [f"d{n} on pad3"] + [f"d{k} on d{k + 1}" for k in range(1, n)] + ["hand empty"]
     out = [_header(f"hanoi-{n}" if n != 6 else "hanoi",
                    f"Towers of Hanoi with {n} discs: move the stack from pad1 to pad3, a "
                    "disc only ever on a larger one.", "support", goal,
-                   robot_base=(0.9, 0.0, 0.0),
+                   robot_base=(base_x, 0.0, PANDA_Z) if panda else (0.9, 0.0, 0.0),
+                   panda=panda, grasps=FROM_ABOVE if panda else (("front", "left", "right"),),
                    comment=f"Benchmark P1 (Lagriffoul et al. 2018): Towers of Hanoi, {n} "
                    "discs."),
            _entry("table", "table", (0.6, 3 * gap + 0.2, 0.05), (0.4, 0.0, -0.025))]
@@ -106,13 +141,15 @@ BLOCK = 0.05
 CELL = 0.1      # a container space is a 10 cm cube; a block, a 5 cm cube in its centre
 
 
-def non_monotonic(n: int = 3) -> str:
+def non_monotonic(n: int = 3, panda: bool = False) -> str:
     """P4, non-monotonic: ``n`` green blocks go from their places on the left to target
     places on the right; a red blocker stands in front of each green block and a yellow one
     in front of each target place, grasps are from the front only, and every blocker must
     end where it started: each is moved away and back. Container mode (spaces), as the
     paper's Task 1, which is this problem for 3 green and 4 blockers a side: Place-space
-    checks the hand room at the target, Place on a support does not."""
+    checks the hand room at the target, Place on a support does not. ``panda``: for the
+    Panda on a rail along the rows, the blocks 9 cm tall."""
+    h = PANDA_BLOCK if panda else BLOCK
     # row 1 (x = 0.1): red, spare, yellow places with a hand-room space between any two;
     # row 2 (x = 0.0) behind it: green places behind the red, targets behind the yellow;
     # row 0 (x = 0.2): hand room in front of everything
@@ -128,7 +165,9 @@ def non_monotonic(n: int = 3) -> str:
     out = [_header("non-monotonic" if n == 3 else f"non-monotonic-{n}",
                    f"Move the {n} green blocks from behind the red ones to the targets "
                    "behind the yellow ones; red and yellow blocks end where they started.",
-                   "container", goal, robot_base=(1.0, 0.0, 0.05),
+                   "container", goal,
+                   robot_base=(0.7, 0.0, PANDA_Z) if panda else (1.0, 0.0, 0.05),
+                   panda=panda, rail=(ys[-1], ys[0]) if panda else None,
                    comment=f"Benchmark P4 (Lagriffoul et al. 2018): non-monotonic, {n} "
                    "green blocks."),
            _entry("table", "table", (0.5, CELL * ncol + 0.2, 0.05), (0.1, 0.0, -0.025))]
@@ -145,12 +184,11 @@ def non_monotonic(n: int = 3) -> str:
         out.append(_entry("space", f"room0-{c}", (CELL,) * 3, (0.2, y, CELL / 2),
                           (ROOM_TAG,)))
     for k in range(1, n + 1):
-        out.append(_entry("object", f"g{k}", (BLOCK,) * 3, (0.0, where[f"sgreen{k}"],
-                                                            BLOCK / 2), ("green", "block")))
-        out.append(_entry("object", f"r{k}", (BLOCK,) * 3, (0.1, where[f"sred{k}"],
-                                                            BLOCK / 2), ("red", "block")))
-        out.append(_entry("object", f"y{k}", (BLOCK,) * 3, (0.1, where[f"syellow{k}"],
-                                                            BLOCK / 2), ("yellow", "block")))
+        for name, x, cell, colour in ((f"g{k}", 0.0, f"sgreen{k}", "green"),
+                                      (f"r{k}", 0.1, f"sred{k}", "red"),
+                                      (f"y{k}", 0.1, f"syellow{k}", "yellow")):
+            out.append(_entry("object", name, (BLOCK, BLOCK, h), (x, where[cell], h / 2),
+                              (colour, "block")))
     return "\n".join(out)
 
 
@@ -159,12 +197,15 @@ def non_monotonic(n: int = 3) -> str:
 LETTERS = "abcdefghij"
 
 
-def blocks_world(n: int = 8, seed: int = 0) -> str:
+def blocks_world(n: int = 8, seed: int = 0, panda: bool = False, base_x: float = 0.9
+                 ) -> str:
     """P2, blocks world: ``n`` lettered blocks stand in two stacks on two trays (letters
     dealt alternately from a seeded shuffle); they go into one stack on the second tray in
     alphabetical order, ``a`` at the bottom. Blocks may be put down anywhere on the table
     between the trays (free tabletop parts). The suite's obstacle over the table, which
-    allows stacks of at most two there, is not modelled (docs/benchmarks-tamp.md)."""
+    allows stacks of at most two there, is not modelled (docs/benchmarks-tamp.md).
+    ``panda``: for the Panda at ``base_x``, grasping from above."""
+    h = BLOCK
     names = list(LETTERS[:n])
     order = names[:]
     random.Random(f"blocks-{n}" + (f"-{seed}" if seed else "")).shuffle(order)
@@ -173,8 +214,10 @@ def blocks_world(n: int = 8, seed: int = 0) -> str:
     goal.append("hand empty")
     out = [_header("blocks-world" if n == 8 else f"blocks-world-{n}",
                    f"Stack the {n} lettered blocks on tray2 in alphabetical order, a at the "
-                   "bottom.", "support", goal, robot_base=(0.9, 0.0, 0.0), free_parts=True,
-                   margin=0.03,
+                   "bottom.", "support", goal,
+                   robot_base=(base_x, 0.0, PANDA_Z) if panda else (0.9, 0.0, 0.0),
+                   free_parts=True, margin=0.03, panda=panda,
+                   grasps=FROM_ABOVE if panda else (("front", "left", "right"),),
                    comment=f"Benchmark P2 (Lagriffoul et al. 2018): blocks world, {n} "
                    "blocks."),
            _entry("table", "table", (0.15, 0.9, 0.05), (0.4, 0.0, -0.025))]
@@ -182,8 +225,8 @@ def blocks_world(n: int = 8, seed: int = 0) -> str:
         out.append(_entry("support", f"tray{t}", (0.08, 0.08, BLOCK), (0.4, y, -BLOCK / 2),
                           ("grey",)))
         for level, name in enumerate(stacks[t - 1]):
-            out.append(_entry("object", name, (BLOCK,) * 3,
-                              (0.4, y, BLOCK / 2 + level * BLOCK),
+            out.append(_entry("object", name, (BLOCK, BLOCK, h),
+                              (0.4, y, h / 2 + level * h),
                               (_RAINBOW[LETTERS.index(name) % len(_RAINBOW)], "block")))
     return "\n".join(out)
 
@@ -215,13 +258,17 @@ def _cell_rows(out: list[str], table: str, x_back: float, y0: float, names: list
     return where
 
 
-def sort_clutter(n: int = 7, seed: int = 0) -> str:
+def sort_clutter(n: int = 7, seed: int = 0, panda: bool = False,
+                 base_x: float = 0.95) -> str:
     """P3, sort clutter: ``n`` blue and ``n`` green sticks (4 x 4 x 20 cm, upright, at a
     seeded random yaw) stand among ``2n`` red ones on two tables, two rows on each, the
     colours dealt by a seeded shuffle; the blue ones go to places on a third table, the
     green ones to places on a fourth. Grasps from the front or the sides, never the top.
     Container mode, as the paper's Task 1: the hand needs the cells beside and in front of
-    a stick empty, so a red stick in front of a blue one must be moved first."""
+    a stick empty, so a red stick in front of a blue one must be moved first. ``panda``:
+    for the Panda on a rail along the tables, its base at ``base_x``, and the places'
+    tables beside the clutter's (along the rail) rather than behind them: the arm folds
+    into itself nearer than 40 cm and does not reach the back 90 cm away."""
     rng = random.Random(f"clutter-{n}" + (f"-{seed}" if seed else ""))
     colours = ["blue"] * n + ["green"] * n + ["red"] * (2 * n)
     rng.shuffle(colours)
@@ -237,13 +284,16 @@ def sort_clutter(n: int = 7, seed: int = 0) -> str:
     out = [_header("sort-clutter" if n == 7 else f"sort-clutter-{n}",
                    f"Put the {n} blue sticks on the third table and the {n} green ones on "
                    "the fourth; the red ones are in the way.", "container", goal,
-                   robot_base=(1.2, 0.0, 0.05),
+                   robot_base=(base_x, 0.0, PANDA_Z) if panda else (1.2, 0.0, 0.05),
+                   panda=panda, rail=(-2 * span - 0.15, 2 * span + 0.15) if panda else None,
                    grasps=(("front", "left", "right"), ("left", "front", "back"),
                            ("right", "front", "back")),
                    comment=f"Benchmark P3 (Lagriffoul et al. 2018): sort clutter, N = {n}.")]
     # tables 1 and 2 (the clutter, two rows each) in front; 3 and 4 (the places) behind
+    beside = 1.5 * span + 0.1                  # the Panda's: the places' tables further out
+    places_x, places_y = (0.45, beside) if panda else (0.1, span / 2 + 0.05)
     for t, (x, y) in {1: (0.45, span / 2 + 0.05), 2: (0.45, -span / 2 - 0.05),
-                      3: (0.1, span / 2 + 0.05), 4: (0.1, -span / 2 - 0.05)}.items():
+                      3: (places_x, places_y), 4: (places_x, -places_y)}.items():
         depth = 3 * cw + 0.05 if t <= 2 else 2 * cw + 0.05
         out.append(_entry("table", f"table{t}", (depth, span + 0.05, 0.05), (x, y, -0.025)))
     k = 0
@@ -257,9 +307,11 @@ def sort_clutter(n: int = 7, seed: int = 0) -> str:
                 rows[r][c] = names[k]
                 sticks.append((names[k], where[cells[r][c]]))
                 k += 1
-    for t, prefix, y0 in ((3, "sblue", span + 0.05 - cw / 2 - 0.025),
-                          (4, "sgreen", -0.05 - cw / 2 - 0.025)):
-        _cell_rows(out, f"t{t}", 0.05, y0, [[f"{prefix}{i + 1}" for i in range(n)]])
+    shift = places_y - (span / 2 + 0.05)
+    for t, prefix, y0 in ((3, "sblue", span + 0.05 - cw / 2 - 0.025 + shift),
+                          (4, "sgreen", -0.05 - cw / 2 - 0.025 - shift)):
+        _cell_rows(out, f"t{t}", 0.35 if panda else 0.05, y0,
+                   [[f"{prefix}{i + 1}" for i in range(n)]])
     for name, (x, y) in sticks:
         colour = name.rstrip("0123456789")
         yaw = rng.uniform(-15.0, 15.0) * 3.141592653589793 / 180.0
@@ -271,13 +323,17 @@ def sort_clutter(n: int = 7, seed: int = 0) -> str:
 # ------------------------------------------------------------------------- P5 kitchen
 
 
-def kitchen(k: int = 2, seed: int = 0) -> str:
+def kitchen(k: int = 2, seed: int = 0, panda: bool = False) -> str:
     """P5, kitchen: clean ``k`` glasses and set them at their places; clean ``k`` cabbages,
     cook them (clean before cook) and put them on plates; two radishes stand in front of
     each cabbage in the vegetable bed and must be put back. Hybrid mode: the bed is
     container spaces, the rest supports set into the table (the paper's Task 2 is this
     problem for k = 2 with a third glass). ``seed`` > 0 deals the glasses' starting spots
-    at random among a grid of spots on the table."""
+    at random among a grid of spots on the table. ``panda``: for the Panda on a rail, the
+    objects 9 cm tall, and the appliances, plates, places and glasses in one row along the
+    rail at the bed's front (x = 0.2), 20 cm apart: the arm works 45 to 75 cm in front of
+    its base, and the hand's layout is 60 cm deep."""
+    h = PANDA_BLOCK if panda else BLOCK
     bed_cols = 2 * k + 1                       # hand room, a cabbage column, hand room, ...
     y0 = 0.3 + CELL * (bed_cols - 1)
     ys = [y0 - CELL * i for i in range(bed_cols)]
@@ -287,10 +343,19 @@ def kitchen(k: int = 2, seed: int = 0) -> str:
     goal += [f"glass{i} on place{i}" for i in range(1, k + 1)]
     goal += [f"radish{i} at start" for i in range(1, 2 * k + 1)] + ["hand empty"]
     y_low = -0.1 - 0.2 * k
+    row: list[tuple[str, float, tuple[str, ...]]] = []   # the Panda's row: name, y, tags
+    if panda:
+        row = [("dishw", 0.1, (DISHWASHER_TAG, "blue")),
+               ("microw", -0.1, (MICROWAVE_TAG, "yellow"))]
+        for i in range(1, k + 1):
+            row += [(f"plate{i}", -0.1 - 0.2 * (2 * i - 1), ("orange",)),
+                    (f"place{i}", -0.1 - 0.2 * 2 * i, ())]
+        y_low = row[-1][1] - 0.2 * (k if not seed else 2 * k)
     out = [_header("kitchen" if k == 2 else f"kitchen-{k}",
                    f"Clean and set {k} glasses; clean, cook and plate {k} cabbages; the "
                    "radishes in front of the cabbages go back where they were.", "hybrid",
-                   goal, robot_base=(1.2, 0.0, 0.05),
+                   goal, robot_base=(0.7, 0.0, PANDA_Z) if panda else (1.2, 0.0, 0.05),
+                   panda=panda, rail=(round(y_low, 4), round(y0, 4)) if panda else None,
                    comment=f"Benchmark P5 (Lagriffoul et al. 2018): kitchen, {k} glasses "
                    f"and {k} cabbages."),
            _entry("table", "table", (1.2, y0 - y_low + 0.3, 0.05),
@@ -307,13 +372,23 @@ def kitchen(k: int = 2, seed: int = 0) -> str:
                           (ROOM_TAG,)))
         if col:
             cabbage += 1
-            out.append(_entry("object", f"cabbage{col}", (BLOCK,) * 3, (0.0, y, BLOCK / 2),
-                              ("green", "cabbage")))
-            out.append(_entry("object", f"radish{col}", (BLOCK,) * 3, (0.1, y, BLOCK / 2),
-                              ("red", "radish")))
-            out.append(_entry("object", f"radish{col + k}", (BLOCK,) * 3,
-                              (0.2, y, BLOCK / 2), ("red", "radish")))
+            for name, x, tags in ((f"cabbage{col}", 0.0, ("green", "cabbage")),
+                                  (f"radish{col}", 0.1, ("red", "radish")),
+                                  (f"radish{col + k}", 0.2, ("red", "radish"))):
+                out.append(_entry("object", name, (BLOCK, BLOCK, h), (0.0 + x, y, h / 2),
+                                  tags))
     sunk = -BLOCK / 2
+    if panda:
+        for name, y, tags in row:
+            out.append(_entry("support", name, (BLOCK,) * 3, (0.2, y, sunk), tags))
+        # the glasses further along the row, or dealt among twice as many spots there
+        spots = [(0.2, row[-1][1] - 0.2 * j) for j in range(1, (2 if seed else 1) * k + 1)]
+        if seed:
+            spots = random.Random(f"kitchen-{k}-{seed}").sample(spots, k)
+        for i in range(1, k + 1):
+            out.append(_entry("object", f"glass{i}", (BLOCK, BLOCK, h),
+                              (*spots[i - 1], h / 2), ("blue", "glass")))
+        return "\n".join(out)
     out.append(_entry("support", "dishw", (BLOCK,) * 3, (0.3, 0.2, sunk),
                       (DISHWASHER_TAG, "blue")))
     out.append(_entry("support", "microw", (BLOCK,) * 3, (0.5, 0.2, sunk),
@@ -344,6 +419,7 @@ class Benchmark:
     sizes: tuple[int, int]  # what the generator accepts, inclusive
     what: str               # what the size counts
     seeded: bool = False    # a random layout: NAME:SIZE:SEED picks another
+    panda: bool = False     # laid out for the Panda (NAME-panda)
 
 
 BENCHMARKS: dict[str, Benchmark] = {
@@ -354,6 +430,11 @@ BENCHMARKS: dict[str, Benchmark] = {
     "sort-clutter": Benchmark(sort_clutter, 7, (1, 30), "blue (and green) sticks",
                               seeded=True),
 }
+# each laid out for the Panda too (docs/arm.md, "The shipped scenes")
+BENCHMARKS.update({
+    name + PANDA_SUFFIX: Benchmark(partial(b.make, panda=True), b.default, b.sizes, b.what,
+                                   b.seeded, panda=True)
+    for name, b in list(BENCHMARKS.items())})
 
 
 def benchmark_scene(spec: str) -> str | None:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import PDDLError, UnsupportedFeature
-from .sexpr import Lst, Node, Sym, parse_sexpr
+from .sexpr import FlatLst, Lst, Node, Sym, parse_sexpr
 
 SUPPORTED_REQUIREMENTS = frozenset({":strips", ":typing", ":negative-preconditions", ":equality"})
 UNSUPPORTED_REQUIREMENTS = frozenset({
@@ -241,6 +241,11 @@ class _FormulaReader:
         return name
 
     def atom(self, node: Lst) -> Atom:
+        if type(node) is FlatLst and node.words:          # no variables: plain names
+            pred, *args = node.words
+            if (self.predicates.get(pred) == len(args)
+                    and all(a in self.objects for a in args)):
+                return Atom(pred, tuple(args))
         if len(node) == 0:
             raise self.ctx.err(node, "expected an atom, found ()")
         pred = _sym(self.ctx, node.items[0], "a predicate name")

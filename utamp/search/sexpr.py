@@ -60,13 +60,43 @@ class Lst(_Located):
         return None
 
 
+class FlatLst(Lst):
+    """A list of plain symbols only (most of a large problem: its initial facts), read by
+    one match: ``words`` holds their lower-cased texts; the located ``items`` are made only
+    when something asks for them (a reader's slow path, an error message)."""
+
+    __slots__ = ("words", "_text")
+
+    def __init__(self, words: tuple[str, ...], pos: int, lines: list[int], text: str):
+        self.words, self.pos, self._lines, self._text = words, pos, lines, text
+
+    def __len__(self) -> int:
+        return len(self.words)
+
+    def __getitem__(self, i):
+        return self.items[i]
+
+    def __getattr__(self, name: str):
+        # only an unset slot comes here: ``items``, made once from the text
+        if name != "items":
+            raise AttributeError(name)
+        end = self._text.index(")", self.pos)
+        self.items = tuple(Sym(m.group().lower(), m.start(), self._lines)
+                           for m in _WORD.finditer(self._text, self.pos + 1, end))
+        return self.items
+
+    def head(self) -> str | None:
+        return self.words[0] if self.words else None
+
+
 Node = Sym | Lst
 
 
 _BAD_CHAR = re.compile(r"[\x00-\x08\x0e-\x1f\x7f\ufffd]")
 _COMMENT = re.compile(r";[^\n]*")
 # a "?" always starts a token, as in FD's tokenizer: "(aircraft?a)" is "aircraft ?a"
-_TOKEN = re.compile(r"\(|\)|;[^\n]*|\??[^\s();?]+|\?")
+_TOKEN = re.compile(r"\(([^()?;]*)\)|\(|\)|;[^\n]*|\??[^\s();?]+|\?")
+_WORD = re.compile(r"[^\s()]+")
 
 
 def parse_sexpr(text: str, path: str = "<string>") -> Lst:
@@ -96,7 +126,15 @@ def parse_sexpr(text: str, path: str = "<string>") -> Lst:
             raise PDDLError("unexpected text after the end of the definition", path,
                             *where(m.start()))
         if c == "(":
-            stack.append(([], m.start()))
+            flat = m.group(1)
+            if flat is None:
+                stack.append(([], m.start()))
+                continue
+            node = FlatLst(tuple(flat.lower().split()), m.start(), lines, text)
+            if stack:
+                stack[-1][0].append(node)
+            else:
+                top = node
         elif c == ")":
             if not stack:
                 raise PDDLError("unbalanced parentheses: ')' without a matching '('",
