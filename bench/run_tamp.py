@@ -228,8 +228,9 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=10)
     args = ap.parse_args()
     warm_up()
-    specs = [f"{n}:{s}" for n in BENCHMARKS for s in
-             (ALL_SIZES[n] if args.sizes == "all" else [BENCHMARKS[n].default])]
+    hand = {n: b for n, b in BENCHMARKS.items() if not b.panda}   # run_arm_scenes: -panda
+    specs = [f"{n}:{s}" for n in hand for s in
+             (ALL_SIZES[n] if args.sizes == "all" else [hand[n].default])]
     specs += ["green-blocks", "dinner-for-two"]
     solve_agnostic(open_scene("stack"))          # the baseline's code warm too
     rows = [measure(s, args.repeats, args.fd_limit) for s in specs]
@@ -237,7 +238,7 @@ def main() -> None:
     data = {"when": time.strftime("%Y-%m-%d"), "repeats": args.repeats, "rows": rows,
             "seeded": runs}
     (ROOT / "docs" / "benchmarks-tamp.json").write_text(json.dumps(data, indent=1) + "\n")
-    ref = {f"{n}:{b.default}" for n, b in BENCHMARKS.items()}
+    ref = {f"{n}:{b.default}" for n, b in hand.items()}
     ref_rows = [r for r in rows if r["problem"] in ref and r["status"] == "solved"]
     fast = [r for r in ref_rows if r["full_s"] <= 1.0]
     x20 = [r for r in ref_rows if r["fd_s"] / r["plan_s"] >= 20]
@@ -263,7 +264,7 @@ def main() -> None:
     splice(ROOT / "docs" / "benchmarks-tamp.md", "\n".join(lines))
     print("\n".join(lines))
     if not args.no_pictures:
-        pictures([f"{n}:{b.default}" for n, b in BENCHMARKS.items()])
+        pictures([f"{n}:{b.default}" for n, b in hand.items()])
 
 
 if __name__ == "__main__":

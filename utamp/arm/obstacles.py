@@ -5,7 +5,7 @@ The arm's own collision shapes are the URDF's (the Panda's convex link meshes). 
 fingers are left out: utamp's hand model (utamp.sim.hand) already checks where the fingers
 are, against the same boxes, to 1 mm; the Panda's finger meshes would touch the object
 they close on. The base link is left out too: it is fixed to the table it stands on, and
-pybullet reports no contact between two static bodies.
+pybullet reports no contact between two static bodies; so are the links fixed to it.
 
 The arm is checked against itself too, each link against every other but its parent
 (pybullet's self-collision), less the pairs that touch by construction (``_touching``).
@@ -46,6 +46,9 @@ class Obstacles:
             self.names[body] = box.name
             self.enabled[box.name] = True
         skip = {arm.links[n] for n in arm.model.finger_links if n in arm.links}
+        # and the links fixed to the base before the first joint (the xArm's URDF roots
+        # it at a "world" link, so its base link is a child of that, not the root)
+        skip |= {j for j in arm.links.values() if j < arm.joints[0]}
         self.link_names = {j: n for n, j in arm.links.items()}
         self.link_names[-1] = arm.model.base_link
         self.checked = {j for j in self.link_names if j not in skip}

@@ -118,3 +118,11 @@ class PoseChecker:
 
 
 _CHECKERS: dict[tuple, PoseChecker] = {}
+
+
+def forget_answers() -> None:
+    """Empty the process' checkers (benchmarks that time the arm's answers afresh)."""
+    for c in _CHECKERS.values():
+        if c.arm is not None:
+            c.arm.close()
+    _CHECKERS.clear()

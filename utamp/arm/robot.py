@@ -141,7 +141,8 @@ class RobotArm:
             self.links[info[12].decode()] = j
             if info[1].decode() in self.chain.names:
                 self.joints.append(j)
-            elif info[2] == pb.JOINT_PRISMATIC:
+            elif (info[1].decode() in self.model.finger_joints if self.model.finger_joints
+                  else info[2] == pb.JOINT_PRISMATIC):
                 self.fingers.append(j)
         self.target = self.links[self.model.tool_link]
         self._base_inertia = np.array(pb.getDynamicsInfo(self.robot, -1,
@@ -220,11 +221,11 @@ class RobotArm:
         idx = self.joints
         vals = [[v] for v in np.asarray(q, float).tolist()]
         if opening is not None:
-            half = float(np.clip(opening / 2.0, 0.0, self.finger_travel))
-            if half != self._fingers_at:        # the fingers stay put through a motion
+            at = self.model.finger_values(opening)
+            if at != self._fingers_at:          # the fingers stay put through a motion
                 idx = self.joints + self.fingers
-                vals += [[half]] * len(self.fingers)
-                self._fingers_at = half
+                vals += [[at]] * len(self.fingers)
+                self._fingers_at = at
         self.pb.resetJointStatesMultiDof(self.robot, idx, vals, physicsClientId=self.client)
 
     def target_pose(self, q: np.ndarray) -> Pose:

@@ -29,6 +29,18 @@ class ArmModel:
     rest: np.ndarray                   # the ready configuration, radians
     ready_hand: np.ndarray             # where ``rest`` holds utamp's hand, base frame
     ready_hand_rpy: np.ndarray         # ... and how it is turned (roll, pitch, yaw)
+    # a gripper of revolute joints (a linkage): its joints, all set to one angle, and the
+    # opening between the pads at each angle, rows (radians, metres), the angle rising;
+    # empty for two prismatic fingers, each moving ``finger_travel``
+    finger_joints: tuple[str, ...] = ()
+    finger_opening: np.ndarray | None = None
+
+    def finger_values(self, opening: float) -> float:
+        """The value to give each finger joint for the pads ``opening`` apart."""
+        if self.finger_opening is None:
+            return float(np.clip(opening / 2.0, 0.0, self.finger_travel))
+        angle, width = self.finger_opening[:, 0], self.finger_opening[:, 1]
+        return float(np.interp(opening, width[::-1], angle[::-1]))
 
 
 def arm_names() -> tuple[str, ...]:
@@ -47,4 +59,6 @@ def arm_model(name: str) -> ArmModel:
     return ArmModel(name, t["description"], t["urdf"], t["base_link"], t["tool_link"],
                     tuple(t["finger_links"]), float(t["finger_travel"]),
                     np.array(t["tool_offset"], float), np.pi * np.array(t["rest_pi"], float),
-                    np.array(t["ready_hand"], float), np.array(t["ready_hand_rpy"], float))
+                    np.array(t["ready_hand"], float), np.array(t["ready_hand_rpy"], float),
+                    tuple(t.get("finger_joints", ())),
+                    np.array(t["finger_opening"], float) if "finger_opening" in t else None)

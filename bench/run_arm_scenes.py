@@ -1,0 +1,154 @@
+"""The shipped scenes and the TAMP families laid out for the Panda: executed as planned?
+
+    python3 bench/run_arm_scenes.py [--seeds 3] [--limit 120]
+        -> docs/arm-scenes.md, docs/arm-scenes.json
+
+Every shipped ``-panda`` scene, each TAMP family's ``NAME-panda`` at several sizes and, for
+the families with random layouts, ``--seeds`` more layouts at the reference size. Each is
+planned and executed twice, interleaved: with the arm test (``kin = "arm"``, the default
+with an arm) and with the paper's Kin test (``kin = "paper"``: the Panda refuses at
+execution and the closed loop denies and replans). Counted per row: the plan, whether it
+executed with zero arm replans, the arm replans (the dynamic checks that still fire: a
+link touching a movable object), the goal, and the time of the arm facts (computed afresh:
+the process' cache of the arm's answers is emptied before each row) against planning.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT))
+
+from utamp.arm.reach import forget_answers  # noqa: E402
+from utamp.execution import solve_scene  # noqa: E402
+from utamp.run import execute  # noqa: E402
+from utamp.scene import load_scene, open_scene, scene_path, shipped_scenes  # noqa: E402
+from utamp.scene.benchmarks import BENCHMARKS, benchmark_scene  # noqa: E402
+
+SIZES = {"hanoi-panda": [3, 4, 5, 7], "blocks-world-panda": [4, 6, 10],
+         "sort-clutter-panda": [2, 3, 5], "non-monotonic-panda": [1, 5, 10],
+         "kitchen-panda": [1, 3, 4]}
+
+
+def specs(seeds: int) -> list[str]:
+    out = [n for n in shipped_scenes() if n.endswith("-panda")]
+    for name, sizes in SIZES.items():
+        out += [f"{name}:{n}" for n in sizes]
+        if BENCHMARKS[name].seeded:
+            out += [f"{name}:{BENCHMARKS[name].default}:{k}" for k in range(1, seeds + 1)]
+    return out
+
+
+def _scene(spec: str, kin: str):
+    scene = open_scene(spec)
+    if kin == "arm":
+        return scene
+    text = benchmark_scene(spec) if ":" in spec else scene_path(spec).read_text()
+    return load_scene(text.replace("[task]\n", f'[task]\nkin = "{kin}"\n', 1), label=spec)
+
+
+def one(spec: str, kin: str, limit: float) -> dict:
+    scene = _scene(spec, kin)
+    forget_answers()                 # the arm's answers computed afresh (the URDF loaded)
+    t0 = time.perf_counter()
+    sol = solve_scene(scene, time_limit=limit)
+    plan_s = time.perf_counter() - t0
+    row = {"spec": spec, "kin": kin, "status": sol.status, "plan_s": plan_s,
+           "objects": sum(i.kind == "object" for i in scene.items),
+           "search_s": sol.stats.get("search_s"), "plan_length": len(sol.steps),
+           "arm_facts": sol.stats.get("arm_facts"), "arm_facts_s": sol.stats.get("arm_facts_s"),
+           "reason": sol.stats.get("reason", "")}
+    if not sol.solved:
+        return row
+    r = execute(scene, sol, time_limit=limit)
+    row.update(ok=r.ok, goal=r.goal_reached, replans=len(r.arm_replans),
+               checks=[x.check for x in r.arm_replans],
+               failure=str(r.failure) if r.failure else "")
+    return row
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--limit", type=float, default=120.0)
+    ap.add_argument("--out", type=Path, default=ROOT / "docs")
+    args = ap.parse_args()
+    one("stack-panda", "arm", args.limit)            # kernels warm, untimed
+    rows = []
+    todo = specs(args.seeds)
+    for k, spec in enumerate(todo):
+        for kin in ("arm", "paper"):
+            rows.append(one(spec, kin, args.limit))
+            r = rows[-1]
+            print(f"{k + 1}/{len(todo)} {spec} {kin}: {r['status']} replans "
+                  f"{r.get('replans', '-')} goal {r.get('goal', '-')} plan {r['plan_s']:.2f}s",
+                  file=sys.stderr, flush=True)
+    data = {"command": "python3 bench/run_arm_scenes.py " + " ".join(sys.argv[1:]),
+            "machine": f"{platform.machine()}, Python {platform.python_version()}",
+            "date": time.strftime("%Y-%m-%d"), "rows": rows}
+    (args.out / "arm-scenes.json").write_text(json.dumps(data, indent=1, default=str) + "\n")
+    (args.out / "arm-scenes.md").write_text("\n".join(report(data)) + "\n")
+    print("\n".join(report(data)))
+    return 0
+
+
+def _cell(r: dict) -> str:
+    if r["status"] != "solved":
+        return f"{r['status']}"
+    mark = "**0**" if r["replans"] == 0 and r["ok"] else str(r["replans"])
+    return f"{r['plan_length']} steps, {mark} replans, goal {'yes' if r['goal'] else 'NO'}"
+
+
+def report(data: dict) -> list[str]:
+    rows = data["rows"]
+    by = {(r["spec"], r["kin"]): r for r in rows}
+    order = list(dict.fromkeys(r["spec"] for r in rows))
+    lines = ["# The scenes laid out for the Panda", "",
+             f"Generated by `{data['command']}` on {data['date']} ({data['machine']}). "
+             "bench/run_arm_scenes.py says how.", "",
+             "| scene | objects | arm test: plan, arm replans, goal | arm facts (count, s) | "
+             "planning s (arm / paper) | paper's Kin with the Panda |",
+             "|---|---|---|---|---|---|"]
+    for spec in order:
+        a, p = by[(spec, "arm")], by[(spec, "paper")]
+        lines.append(f"| {spec} | {a['objects']} | {_cell(a)} | {a['arm_facts']}, "
+                     f"{a['arm_facts_s']:.2f} | {a['plan_s']:.2f} / {p['plan_s']:.2f} | "
+                     f"{_cell(p)} |")
+    for kin in ("arm", "paper"):
+        rs = [r for r in rows if r["kin"] == kin]
+        solved = [r for r in rs if r["status"] == "solved"]
+        zero = sum(r["replans"] == 0 and r["ok"] for r in solved)
+        lines += ["", f"- {kin}: {len(solved)} of {len(rs)} solved, {zero} executed with zero "
+                  f"arm replans, {sum(bool(r['goal']) for r in solved)} reached the goal; "
+                  f"{sum(r['replans'] for r in solved)} arm replans in all"
+                  + (f" ({', '.join(sorted(set(c for r in solved for c in r['checks'])))})"
+                     if any(r["checks"] for r in solved) else "") + "."]
+    arm = [r for r in rows if r["kin"] == "arm" and r["status"] == "solved"]
+    if arm:
+        share = [r["arm_facts_s"] / r["plan_s"] for r in arm if r["plan_s"] > 0]
+        ten = [r["arm_facts_s"] for r in arm if r["objects"] <= 10]
+        lines += [f"- Arm facts against the whole planning time (scene to trajectories): "
+                  f"median {statistics.median(share):.0%}, max {max(share):.0%}."]
+        if ten:
+            lines += [f"- Arm facts on scenes of at most 10 objects: median "
+                      f"{statistics.median(ten):.2f} s, max {max(ten):.2f} s."]
+    failed = [r for r in rows if r["status"] == "solved" and (r["replans"] or not r["ok"])]
+    if failed:
+        lines += ["", "Arm replans and failures:", ""]
+        lines += [f"- {r['spec']} ({r['kin']}): {r['replans']} replans "
+                  f"({', '.join(r['checks'])}); "
+                  + (f"failed: {r['failure'][:300]}" if r["failure"] else "then executed")
+                  for r in failed]
+    return lines
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
