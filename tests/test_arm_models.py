@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 pytest.importorskip("pybullet",
-                    reason="UNTESTED: the arms (pybullet is not installed: pip install -e '.[dev]')")
+                    reason="UNTESTED: the arms (no pybullet: pip install -e '.[dev]')")
 
 from utamp.arm.obstacles import Obstacles  # noqa: E402
 from utamp.arm.robot import RobotArm, angle_between  # noqa: E402
