@@ -231,10 +231,11 @@ position = [0.55, -0.35, -0.025]
 
 
 def test_what_the_arm_cannot_do_is_denied_and_planned_around(tmp_path):
-    """The plan grips b0 from above across its 9 cm: wider than the gripper opens. The
-    closed loop denies that palm for b0 where it stands and plans again: from the side,
-    across 5 cm, which executes. Every plan is valid, the second with the denial."""
-    scene = load_scene(WIDE)
+    """Under the paper's Kin test the plan grips b0 from above across its 9 cm: wider than
+    the gripper opens. The closed loop denies that palm for b0 where it stands and plans
+    again: from the side, across 5 cm, which executes. Every plan is valid, the second
+    with the denial. (The arm test knows the width before planning: the next test.)"""
+    scene = load_scene(WIDE.replace("[task]\n", '[task]\nkin = "paper"\n'))
     sol = solve_scene(scene)
     assert sol.steps[0].args[4] == "on"               # the palm of the first pick
     r = execute(scene, sol)
@@ -250,6 +251,16 @@ def test_what_the_arm_cannot_do_is_denied_and_planned_around(tmp_path):
         (tmp_path / str(k)).mkdir()
         assert_plan_valid(tmp_path / str(k), s.task.domain, s.task.problem, s.plan)
     assert r.to_json()["arm_replans"][0]["fact"] == rp.denied
+
+
+def test_under_the_arm_test_the_wide_grasp_is_never_planned(tmp_path):
+    scene = load_scene(WIDE)
+    assert scene.task.kin == "arm"
+    sol = solve_scene(scene)
+    assert sol.solved and sol.steps[0].args[4] == "left"
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+    r = execute(scene, sol)
+    assert r.ok and not r.arm_replans, str(r.failure)
 
 
 def test_collision_queries_are_close_enough_for_the_thinnest_link():

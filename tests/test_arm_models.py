@@ -125,3 +125,40 @@ def test_the_xarm6_gripper_width_is_its_own():
     xarm = solve_scene(load_scene(_one_block("xarm6", 0.45, 0.082)))
     assert "the gripper opens to 8.0 cm" in panda.stats["reason"]
     assert "gripper" not in xarm.stats.get("reason", ""), xarm.stats.get("reason")
+
+
+def _bar(dx: float, dy: float) -> str:
+    """A bar grasped only from above, the fingers left and right (across its y)."""
+    return f"""
+[scene]
+name = "bar"
+robot_base = [0.0, 0.0, 0.0]
+[task]
+mode = "support"
+grasps = [["on", "left", "right"]]
+placements = [["under", "on"]]
+goal = ["b1 on b2", "hand empty"]
+[[table]]
+name = "table"
+size = [1.0, 0.8, 0.05]
+position = [0.45, 0.0, -0.025]
+[[object]]
+name = "b1"
+size = [{dx}, {dy}, 0.05]
+position = [0.45, -0.15, 0.025]
+[[object]]
+name = "b2"
+size = [0.12, 0.12, 0.05]
+position = [0.45, 0.15, 0.025]
+"""
+
+
+def test_the_gripper_width_is_read_across_the_finger_parts():
+    """A bar 10 cm long and 4 cm wide, the fingers across its width: it fits; turned
+    (4 cm long, 10 cm across the fingers) it does not. (The pass once read every width
+    off the box's x.)"""
+    fits = solve_scene(load_scene(_bar(0.10, 0.04)))
+    assert fits.solved, fits.stats.get("reason")
+    wide = solve_scene(load_scene(_bar(0.04, 0.10)))
+    assert wide.status == "unsolvable" and "expanded" not in wide.stats
+    assert "is 10.0 cm across its finger parts" in wide.stats["reason"]

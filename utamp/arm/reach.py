@@ -34,8 +34,13 @@ class PoseAnswer:
 RESTARTS = 16
 
 
-def _key(hand: Pose) -> tuple:
-    return (tuple(np.round(hand.position, 5)), tuple(np.round(hand.rotation, 6).ravel()))
+def _key(hand: Pose) -> bytes:
+    """The pose to 10 micrometres and 1e-6 of a rotation entry (one rounding, as bytes:
+    the pass asks some 20,000 times on a 10-object table)."""
+    v = np.empty(12)
+    v[:3] = hand.position * 1e5
+    v[3:] = hand.rotation.ravel() * 1e6
+    return np.round(v).tobytes()
 
 
 @dataclass
@@ -53,6 +58,9 @@ class PoseChecker:
     def __post_init__(self) -> None:
         self.arm: RobotArm | None = None
         self.obstacles = None
+        # per hand rotation, the last configuration found: a seed for the next pose of
+        # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
+        self.near: dict[bytes, np.ndarray] = {}
 
     @classmethod
     def shared(cls, scene: Scene, static: list[Box]) -> PoseChecker:
@@ -97,13 +105,17 @@ class PoseChecker:
         arm = self.arm
         assert arm is not None and self.obstacles is not None
         arm.move_base(self.base_for(hand))
-        beyond = arm.shoulder_distance(hand) - arm.reach
+        beyond = max(arm.shoulder_distance(hand) - arm.reach, arm.wrist_beyond(hand))
         if beyond > 0:                    # no IK needed: farther than every link reaches
             return PoseAnswer(False, f"not reachable, {fmt_length(beyond)} beyond the "
                                      "arm's reach")
+        turn = np.round(hand.rotation.ravel() * 1e4).tobytes()
+        if seed is None:
+            seed = self.near.get(turn)
         res = arm.ik(hand, seed, restarts=RESTARTS)
         if not res.reached:
             return PoseAnswer(False, res.reason)
+        self.near[turn] = res.q
         arm.set_q(res.q, 2 * arm.finger_travel)
         hit = self.obstacles.deepest(TOLERANCE)
         if hit is not None:

@@ -159,6 +159,9 @@ class RobotArm:
         self.shoulder = self._frames[1, :3, 3].copy()
         self.tool_offset = float(np.linalg.norm(tool[:3, 3] - self._frames[-1, :3, 3]))
         self.reach = float(np.linalg.norm(np.diff(np.array(pts), axis=0), axis=1).sum())
+        # the last joint's origin lies on its axis: fixed in the tool's frame whatever the
+        # joints, and at most reach - tool_offset from the shoulder (the links between)
+        self.wrist_in_tool = tool[:3, :3].T @ (self._frames[-1, :3, 3] - tool[:3, 3])
 
     _pool: dict[tuple[str, float], list[RobotArm]] = {}
 
@@ -251,6 +254,14 @@ class RobotArm:
     def local_goal(self, hand: Pose) -> np.ndarray:
         """The grasp target's 4x4 goal in the base frame for utamp's hand at ``hand``."""
         return (self.base.inverse() @ hand @ self.hand_to_target).matrix()
+
+    def wrist_beyond(self, hand: Pose) -> float:
+        """How much farther from the shoulder than its links allow the last joint would
+        have to be for the hand to be at ``hand`` (> 0: no configuration reaches it)."""
+        tool = hand @ self.hand_to_target
+        wrist = tool.position + tool.rotation @ self.wrist_in_tool
+        return float(np.linalg.norm(wrist - self.base.apply(self.shoulder))
+                     - (self.reach - self.tool_offset))
 
     def shoulder_distance(self, hand: Pose) -> float:
         """From the shoulder (joint 2) to where the grasp target must go."""

@@ -60,7 +60,11 @@ def mirrored(grasps) -> list[tuple[str, str, str]]:
 
 
 def _width(size: np.ndarray, finger: str) -> float:
-    return float(size[int(np.argmax(np.abs(axis(finger))))])
+    return float(size[_AXIS[finger]])
+
+
+# the box axis each side is orthogonal to
+_AXIS = {p: axis(p) for p in ("front", "back", "left", "right", "on", "under")}
 
 
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:

@@ -39,11 +39,11 @@ def hand_pose_placing(support_pose: Pose, placement: tuple[str, str],
 
 def pre_grasp_pose(object_pose: Pose, grasp: tuple[str, str, str], size) -> Pose:
     g = grasp_pose(*grasp, size)
-    return object_pose @ Pose(APPROACH_FACTOR * g.position, g.rotation)
+    return object_pose @ Pose._of_checked(APPROACH_FACTOR * g.position, g.rotation)
 
 
 def pre_place_pose(support_pose: Pose, placement: tuple[str, str],
                    grasp: tuple[str, str, str], size, support_size) -> Pose:
     p = placement_pose(*placement, size, support_size)
-    obj = support_pose @ Pose(APPROACH_FACTOR * p.position, p.rotation)
+    obj = support_pose @ Pose._of_checked(APPROACH_FACTOR * p.position, p.rotation)
     return hand_pose_grasping(obj, grasp, size)
