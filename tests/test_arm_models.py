@@ -162,3 +162,19 @@ def test_the_gripper_width_is_read_across_the_finger_parts():
     wide = solve_scene(load_scene(_bar(0.04, 0.10)))
     assert wide.status == "unsolvable" and "expanded" not in wide.stats
     assert "is 10.0 cm across its finger parts" in wide.stats["reason"]
+
+
+def test_a_link_in_the_table_is_said_with_what_to_change(tmp_path, capsys):
+    """The hand-only stack layout with the Panda: held from the front, a 5 cm block puts
+    the wrist into the table; said before any search, with what would help."""
+    from utamp.cli import main
+    from utamp.scene import scene_path
+    text = scene_path("stack").read_text().replace('model = "none"', 'model = "panda"')
+    path = tmp_path / "stack.toml"
+    path.write_text(text.replace("robot_base = [0.8, 0.0, 0.0]",
+                                 "robot_base = [0.5, 0.0, 0.15]"))
+    assert main(["solve", str(path), "--quiet"]) == 11
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("utamp: unsolvable: the arm cannot pick b1 where it stands: ")
+    assert " into table (raise robot_base, allow [task] grasps from above" in err
+    assert len(err.splitlines()) == 1

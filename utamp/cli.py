@@ -374,6 +374,9 @@ def cmd_solve(args) -> int:
                      f"{s.get('execution_s', 0.0):.3f}s, numba load {s.get('jit_s', 0.0):.3f}s, "
                      f"total {wall:.3f}s")
         print("\n".join(lines), file=sys.stderr)
+    elif not sol.solved:              # quiet, but a failure is still said, on one line
+        why = sol.stats.get("reason")
+        print(f"utamp: {sol.status}" + (f": {why}" if why else ""), file=sys.stderr)
     return STATUS_EXIT[sol.status]
 
 

@@ -100,13 +100,30 @@ def _out_of_reach(scene: Scene, task) -> str:
             continue                                   # already holds: nothing to do
         if g.subject in arm.stuck:
             why = arm.stuck[g.subject]
-            change = (_WIDER if "across its finger parts" in why else _WHAT_TO_CHANGE)
-            return f"the arm cannot pick {g.subject} where it stands: {why} ({change})"
+            return f"the arm cannot pick {g.subject} where it stands: {why} ({_change(why)})"
         if (g.subject, g.target) in arm.unplaceable and not V.arm_allows(
                 arm.facts, g.subject, g.target, place=True):
-            return (f"the arm cannot put {g.subject} {g.relation} {g.target}: "
-                    f"{arm.unplaceable[(g.subject, g.target)]} ({_WHAT_TO_CHANGE})")
+            why = arm.unplaceable[(g.subject, g.target)]
+            return (f"the arm cannot put {g.subject} {g.relation} {g.target}: {why} "
+                    f"({_change(why)})")
     return ""
+
+
+_INTO = ('raise robot_base, allow [task] grasps from above ("on"), make the object '
+         'taller, or choose model = "none" (the floating hand)')
+_SHORT = ('move robot_base, allow more [task] grasps, or choose model = "none" (the '
+          'floating hand)')
+
+
+def _change(why: str) -> str:
+    """What to change in the scene, by the reason the arm gave."""
+    if "across its finger parts" in why:
+        return _WIDER
+    if "beyond the arm's reach" in why:
+        return _WHAT_TO_CHANGE
+    if " into " in why:                          # a link in the table or a support
+        return _INTO
+    return _SHORT                                # reached, but not turned so
 
 
 def _arm_stats(task) -> dict:
