@@ -390,7 +390,7 @@ def cmd_simulate(args) -> int:
               file=sys.stderr)
         return E.EXIT_USAGE
     _claim_outputs("simulate", {f"--{o}": getattr(args, o) for o in ("png", "gif", "glb",
-                                                                       "json")})
+                                                                       "html", "json")})
     if args.png or args.gif:        # said before the run, not after it (GLB needs neither)
         import importlib.util
         missing = [m for m in ("matplotlib", "PIL") if importlib.util.find_spec(m) is None]
@@ -416,7 +416,7 @@ def cmd_simulate(args) -> int:
             print(f"executing: {done}/{total} actions", file=sys.stderr, flush=True)
 
     report = execute(scene, sol, disturb=args.disturb, seed=args.seed,
-                     time_limit=args.replan_limit, record=bool(args.gif),
+                     time_limit=args.replan_limit, record=bool(args.gif or args.html),
                      progress=None if args.quiet else show, arm=not args.no_arm)
     print(f"{scene.name}: plan of {len(sol.plan)} steps, {len(sol.actions)} TAMP actions")
     print(report.summary())
@@ -440,6 +440,10 @@ def cmd_simulate(args) -> int:
         if args.glb:
             _produce_atomic(args.glb, lambda tmp: render.export_glb(scene, report, tmp))
             print(f"wrote {args.glb}")
+        if args.html:
+            from .sim import replay
+            _produce_atomic(args.html, lambda tmp: replay.write_html(scene, report, tmp))
+            print(f"wrote {args.html} ({len(report.frames)} samples; open it in a browser)")
     except RuntimeError as exc:   # matplotlib missing
         print(f"utamp simulate: {exc}", file=sys.stderr)
         return E.EXIT_USAGE
@@ -569,6 +573,8 @@ def build_parser() -> argparse.ArgumentParser:
     si.add_argument("--png", metavar="FILE", help="top-down picture of start and end")
     si.add_argument("--gif", metavar="FILE", help="animation of the execution, top-down")
     si.add_argument("--glb", metavar="FILE", help="the final 3D scene (binary glTF)")
+    si.add_argument("--html", metavar="FILE", help="a 3D replay in the browser: one "
+                    "self-contained page (play, pause, a timeline, the plan's steps)")
     si.add_argument("--json", metavar="FILE", help="the report: verdict, checks, failure, "
                     "disturbances and replans, every executed plan, the arm's joint "
                     "trajectories")
@@ -598,7 +604,7 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
-_OUTPUT_OPTIONS = ("plan_file", "output", "json", "png", "gif", "glb")
+_OUTPUT_OPTIONS = ("plan_file", "output", "json", "png", "gif", "glb", "html")
 
 
 def _guarded(work) -> int:
