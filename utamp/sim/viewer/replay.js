@@ -144,13 +144,21 @@
   if (bounds.isEmpty()) bounds.setFromCenterAndSize(new T.Vector3(0, 0, 0),
                                                     new T.Vector3(1, 1, 0.2));
   const centre = bounds.getCenter(new T.Vector3());
-  const span = Math.max(bounds.getSize(new T.Vector3()).length(), 0.5);
+  const extent = bounds.getSize(new T.Vector3());
+  centre.z = bounds.min.z + Math.min(extent.z, 0.3) / 2;     // the table top, not the arm
+  const span = Math.max(extent.x, extent.y, 0.4);
   const camera = new T.PerspectiveCamera(40, 1, 0.01, 50);
   camera.up.set(0, 0, 1);
   const toRobot = new T.Vector3(rb[0] - centre.x, rb[1] - centre.y, 0);
   if (toRobot.length() < 1e-6) toRobot.set(1, 0, 0);
   toRobot.normalize();
-  let radius = span * 1.35, azimuth = Math.atan2(toRobot.y, toRobot.x) + 0.5, elevation = 0.75;
+  let radius = 0, azimuth = Math.atan2(toRobot.y, toRobot.x) + 0.3, elevation = 0.85;
+  function fit() {            // the whole table in view, across the narrower field
+    const v = (camera.fov * Math.PI) / 360;
+    const h = Math.atan(Math.tan(v) * camera.aspect);
+    radius = (1.15 * span) / (2 * Math.tan(Math.min(v, h)));
+  }
+  fit();
   function aim() {
     camera.position.set(centre.x + radius * Math.cos(elevation) * Math.cos(azimuth),
                         centre.y + radius * Math.cos(elevation) * Math.sin(azimuth),
@@ -159,7 +167,7 @@
   }
   aim();
   // orbit by dragging, zoom by the wheel
-  let drag = null;
+  let drag = null, zoomed = false;
   renderer.domElement.addEventListener("pointerdown", (e) => { drag = [e.clientX, e.clientY]; });
   window.addEventListener("pointerup", () => { drag = null; });
   window.addEventListener("pointermove", (e) => {
@@ -172,6 +180,7 @@
   renderer.domElement.addEventListener("wheel", (e) => {
     e.preventDefault();
     radius = Math.min(20, Math.max(0.2, radius * Math.exp(e.deltaY * 0.001)));
+    zoomed = true;
     aim(); render();
   }, { passive: false });
 
@@ -289,6 +298,7 @@
     renderer.setSize(w, h);
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
+    if (!zoomed) { fit(); aim(); }
     render();
   }
   window.addEventListener("resize", resize);
