@@ -10,6 +10,7 @@ from ..errors import PDDLError
 from ..geometry import Pose
 from ..scene.model import Scene
 from ..search import solve
+from .explain import goal_conflict
 from .problem import utamp_task
 from .solution import Solution, plan_solution
 
@@ -48,7 +49,8 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     t0 = time.perf_counter()
     task = utamp_task(scene, goal_atoms, known, held, tuple(denied))
     t1 = time.perf_counter()
-    refused = _out_of_reach(scene, task) if goal_atoms is None and held is None else ""
+    refused = (goal_conflict(scene, task.percept) or _out_of_reach(scene, task)
+               if goal_atoms is None and held is None else "")
     if refused:
         out = plan_solution(scene, task, None, status="unsolvable")
         out.stats.update(reason=refused, perceive_s=t1 - t0, plan_length=0,

@@ -73,7 +73,14 @@ class Goal:
     target: str = ""
 
     def text(self) -> str:
-        return " ".join(x for x in (self.subject, self.relation, self.target) if x)
+        """The item as the scene file writes it."""
+        if self.relation == "start":
+            return f"{self.subject} at start"
+        if self.relation == "hand-empty":
+            return "hand empty"
+        if self.relation in ("on", "in"):
+            return f"{self.subject} {self.relation} {self.target}"
+        return f"{self.relation} {self.subject}"
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,79 @@
+"""Goals that cannot hold are said before any search, in the scene's words, exit 11
+(utamp.execution.explain); goals that can hold are never refused so."""
+
+from __future__ import annotations
+
+import pytest
+
+from utamp.cli import main
+from utamp.execution import solve_scene
+from utamp.scene import load_scene, scene_path, shipped_scenes
+
+from .scene_gen import random_stack_scene
+
+STACK_GOAL = 'goal = ["b1 on b2", "hand empty"]'
+
+
+def _three_blocks(goal: str, size1: float = 0.05) -> str:
+    text = scene_path("stack").read_text().replace(STACK_GOAL, f"goal = {goal}")
+    text = text.replace('name = "b1"\nsize = [0.05, 0.05, 0.05]\nposition = [0.0, -0.2, 0.025]',
+                        f'name = "b1"\nsize = [{size1}, {size1}, {size1}]\n'
+                        f'position = [0.0, -0.2, {size1 / 2}]')
+    return text + '\n[[object]]\nname = "b3"\nsize = [0.05, 0.05, 0.05]\n' \
+                  'position = [0.0, 0.0, 0.025]\n'
+
+
+CASES = [
+    (_three_blocks('["b1 on b2", "b2 on b1"]'),
+     "the goal stacks b1 on b2 on b1: a cycle"),
+    (_three_blocks('["b1 on b2", "b2 on b3", "b3 on b1", "hand empty"]'),
+     "the goal stacks b1 on b2 on b3 on b1: a cycle"),
+    (_three_blocks('["b1 on b2", "b1 on b3"]'),
+     "the goal puts b1 in two places: 'b1 on b2' and 'b1 on b3'"),
+    (_three_blocks('["b1 on b2", "b1 at start"]'),
+     "the goal puts b1 in two places: 'b1 on b2' and 'b1 at start' (it starts on the table)"),
+    (_three_blocks('["b1 on b2", "b3 on b2"]'),
+     "the goal puts b1 and b3 on b2, which has room for one"),
+    (_three_blocks('["b1 on b2"]', size1=0.07),
+     "'b1 on b2': b2's top (5.0 x 5.0 cm) is smaller than b1's footprint (7.0 x 7.0 cm)"),
+    (scene_path("shelf").read_text().replace('goal = ["b1 in sbl", "b2 at start", "hand empty"]',
+                                             'goal = ["b1 in sbl", "b2 in sbl"]'),
+     "the goal puts b1 and b2 in sbl, which holds one"),
+    (scene_path("mixed").read_text().replace('"b2 in s2"', '"b2 in room-a"'),
+     "'b2 in room-a': room-a is hand room"),
+]
+
+
+@pytest.mark.parametrize("text, says", CASES)
+def test_a_goal_that_cannot_hold_is_said_before_any_search(text, says):
+    sol = solve_scene(load_scene(text))
+    assert sol.status == "unsolvable"
+    assert "expanded" not in sol.stats and "ground_s" not in sol.stats   # no search ran
+    assert sol.stats["reason"].startswith(says), sol.stats["reason"]
+
+
+def test_the_cli_says_it_on_one_line(tmp_path, capsys):
+    path = tmp_path / "cycle.toml"
+    path.write_text(CASES[0][0])
+    assert main(["solve", str(path), "--quiet"]) == 11
+    err = capsys.readouterr().err.strip()
+    assert err == "utamp: unsolvable: " + solve_scene(load_scene(CASES[0][0])).stats["reason"]
+    assert main(["simulate", str(path), "--quiet"]) == 11
+    assert "a cycle" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", shipped_scenes())
+def test_no_shipped_goal_is_refused(name):
+    from utamp.execution.explain import goal_conflict
+    from utamp.geometry import perceive
+    scene = load_scene(scene_path(name))
+    assert goal_conflict(scene, perceive(scene)) == ""
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_no_random_tower_is_refused(seed):
+    """Towers with each cube on a larger one (tests/scene_gen.py) can hold."""
+    from utamp.execution.explain import goal_conflict
+    from utamp.geometry import perceive
+    scene = load_scene(random_stack_scene(seed, robot='model = "none"'))
+    assert goal_conflict(scene, perceive(scene)) == ""
