@@ -73,7 +73,7 @@ def goal_conflict(scene: Scene, percept: Percept) -> str:
         return (f"'{text}': {t}'s top ({_area(items[t])}) is smaller than {s}'s "
                 f"footprint ({_area(items[s])}); a box rests only on one at least as "
                 "large")
-    for s, (rel, t, text) in where.items():
+    for rel, t, text in where.values():
         if rel == "in" and t in items and V.ROOM_TAG in items[t].tags:
             return (f"'{text}': {t} is hand room (tags = [\"room\"]): nothing may be put "
                     "in it")
