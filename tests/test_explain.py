@@ -77,3 +77,25 @@ def test_no_random_tower_is_refused(seed):
     from utamp.geometry import perceive
     scene = load_scene(random_stack_scene(seed, robot='model = "none"'))
     assert goal_conflict(scene, perceive(scene)) == ""
+
+
+LONE = scene_path("shelf").read_text().replace(
+    'goal = ["b1 in sbl", "b2 at start", "hand empty"]', 'goal = ["b2 in lone", "hand empty"]'
+) + '\n[[space]]\nname = "lone"\nsize = [0.1, 0.1, 0.1]\nposition = [0.6, 0.6, 0.05]\n'
+BACK = scene_path("stack").read_text().replace(
+    'grasps = [["front", "left", "right"]]', 'grasps = [["back", "left", "right"]]').replace(
+    'mode = "support"', 'mode = "support"\nkin = "paper"')
+
+
+@pytest.mark.parametrize("text, says", [
+    (LONE, "'b2 in lone': b2 can be picked up but never put in lone: lone has no space "
+           "beside it on the front, left and right sides"),
+    (BACK, "'b1 on b2': b1 can never be picked up: the paper's kinematic test "
+           "(kin = \"paper\") allows no grasp"),
+])
+def test_a_relaxed_unreachable_goal_says_which_item_and_why(text, says):
+    sol = solve_scene(load_scene(text))
+    assert sol.status == "unsolvable" and sol.stats["expanded"] == 0
+    why = sol.stats["reason"]
+    assert why.startswith(says), why
+    assert "(oc " not in why and "?o" not in why and "\n" not in why

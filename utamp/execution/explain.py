@@ -13,6 +13,13 @@ and names the first contradiction it finds:
 - an object into a space that is hand room only.
 
 Each is a fact of the abstraction, not a guess: the planner could not meet such a goal.
+
+When the goal is not even relaxed-reachable (no plan however delete effects are ignored),
+``unreachable_goal`` says which goal item, and why in scene terms: the object can never be
+picked up, or never put there, and the first condition of the action that never holds for
+it (no space on a side for the hand, a side never free, the arm's or the paper's
+kinematic test, the task's grasps or placements), found by joining the action's
+preconditions, with the object fixed, over the relaxed-reachable atoms.
 """
 
 from __future__ import annotations
@@ -23,7 +30,7 @@ import numpy as np
 
 from ..domains import vocabulary as V
 from ..geometry import Percept
-from ..scene.model import Scene
+from ..scene.model import Goal, Scene
 
 
 def goal_conflict(scene: Scene, percept: Percept) -> str:
@@ -86,4 +93,145 @@ def _area(item) -> str:
     return f"{d[0] * 100:.1f} x {d[1] * 100:.1f} cm"
 
 
-__all__ = ["goal_conflict"]
+# ------------------------------------------------------------ relaxed-unreachable goals
+
+# the actions that take an object into the hand, and out of it onto or into something
+_TAKE = ("pick", "pick-space")
+_PUT = {"on": ("place",), "in": ("place-space",)}
+_PROCESS = {"cleaned": "clean", "cooked": "cook"}
+_MAX_BINDINGS = 200_000
+
+
+def unreachable_goal(scene: Scene, task) -> str:
+    """Why the scene's goal is not relaxed-reachable, in its words ("" if it is)."""
+    from ..search.ground import ground_actions
+    from ..search.pddl import parse_domain, parse_problem
+    from .problem import goal_facts
+    domain = parse_domain(task.domain)
+    problem = parse_problem(task.problem, domain)
+    reach = set(ground_actions(domain, problem).names) | {str(a) for a in problem.init}
+    by_pred: dict[str, list[tuple[str, ...]]] = {}
+    for atom in reach:
+        words = atom.strip("()").split()
+        by_pred.setdefault(words[0], []).append(tuple(words[1:]))
+    fluent = {a.pred for act in domain.actions for a in (*act.add, *act.delete)}
+    for goal in scene.task.goal:
+        missing = [str(f) for f in goal_facts(goal, task.percept) if str(f) not in reach]
+        if missing:
+            return f"'{goal.text()}': " + _why(goal, domain, by_pred, fluent, reach)
+    return ""
+
+
+def _why(goal: Goal, domain, by_pred, fluent, reach) -> str:
+    o = goal.subject
+    if goal.relation in _PROCESS:
+        act = domain.action(_PROCESS[goal.relation])
+        return f"{o} never gets {goal.relation}: " + _blocker([act], {"?o": o}, by_pred,
+                                                                fluent)
+    if str(V.holding(o)) not in reach:
+        acts = [a for a in (domain.action(n) for n in _TAKE) if a is not None]
+        return f"{o} can never be picked up: " + _blocker(acts, {"?o1": o}, by_pred, fluent)
+    target = goal.target
+    if goal.relation == "start":
+        return f"{o} can never be put back where it starts"
+    acts = [a for a in (domain.action(n) for n in _PUT[goal.relation]) if a is not None]
+    return (f"{o} can be picked up but never put {goal.relation} {target}: "
+            + _blocker(acts, {"?o1": o, "?o2": target}, by_pred, fluent))
+
+
+def _blocker(actions, fixed: dict[str, str], by_pred, fluent) -> str:
+    """Of ``actions`` with ``fixed`` parameters, the first precondition no binding over
+    the reachable atoms satisfies, said in scene terms (the action that gets furthest)."""
+    best: tuple[int, str] = (-1, "no action of the task can do it")
+    for act in actions:
+        binds = [dict(fixed)]
+        pre = [lit for lit in act.pre if not lit.negated] + \
+              [lit for lit in act.pre if lit.negated and lit.atom.pred not in fluent]
+        for k, lit in enumerate(pre):
+            if lit.atom.pred == "=":
+                continue
+            kept = _extend(binds, lit, by_pred)
+            if not kept:
+                if k > best[0]:
+                    best = (k, _say(lit, binds[0]))
+                break
+            binds = kept[:_MAX_BINDINGS]
+        else:
+            return "every condition can hold, but not all at once"
+    return best[1]
+
+
+def _extend(binds: list[dict], lit, by_pred) -> list[dict]:
+    args = lit.atom.args
+    rows = by_pred.get(lit.atom.pred, [])
+    out = []
+    for b in binds:
+        want = [b.get(a, a) for a in args]
+        if lit.negated:                       # static: closed world
+            if tuple(want) not in rows:
+                out.append(b)
+            continue
+        for row in rows:
+            if all(w.startswith("?") or w == r for w, r in zip(want, row, strict=True)):
+                nb = dict(b)
+                nb.update({w: r for w, r in zip(want, row, strict=True) if w.startswith("?")})
+                out.append(nb)
+    return out
+
+
+def _and(words: list[str]) -> str:
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
+def _say(lit, b: dict) -> str:
+    """A precondition that never holds, with what is bound, as a sentence."""
+    a = [b.get(x, x) for x in lit.atom.args]
+    free = [x.startswith("?") for x in a]
+    p = lit.atom.pred
+    if p == "oc" and len(a) == 3:
+        part, box, other = a
+        if part == V.IN and box == V.AIR and "?o2" in b:   # a hand-room side with no space
+            sides = [b[f"?o1-h-{h}"] for h in ("p", "f1", "f2")
+                     if b.get(f"?o2-h-{h}") == V.AIR and f"?o1-h-{h}" in b]
+            return (f"{b['?o2']} has no space beside it on the {_and(sides)} side"
+                    f"{'s' if len(sides) > 1 else ''} (the palm's and fingers' for the grasp "
+                    f"({', '.join(b[f'?o1-h-{h}'] for h in ('p', 'f1', 'f2'))})): taking from "
+                    "or putting into a space needs the spaces beside it on those sides, "
+                    "empty (hand room, docs/scenes.md)")
+        if free[0] or free[1]:
+            return "no grasp of the task finds its sides free"
+        if other == V.AIR:
+            return (f"{box} is never empty" if part == V.IN
+                    else f"{box}'s {part} side is never free")
+        if free[2]:
+            return (f"no space lies on {box}'s {part} side, where the hand needs room "
+                    "(container spaces need a neighbouring space on the palm's and on "
+                    "each finger's side)")
+        return f"{other} never touches {box}'s {part} side"
+    if p in ("arm-pick", "arm-place"):
+        verb = "pick it" if p == "arm-pick" else "put it there"
+        return (f"the arm can {verb} with no grasp the task allows (kin = \"arm\": "
+                "docs/arm.md)")
+    if p == "isopposite" and lit.negated:
+        return ("the paper's kinematic test (kin = \"paper\") allows no grasp: each "
+                "puts the palm on the side facing away from the robot")
+    if p in ("base", "base2base", "kin-palm"):
+        return "the kinematic test allows no grasp there"
+    if p == "isgrasp":
+        return "no grasp of the task ([task] grasps) fits"
+    if p == "allowed-placement":
+        return "no placement of the task ([task] placements) fits how it would rest"
+    if p == "can-support":
+        return f"{a[0]}'s top is smaller than {a[1]}'s footprint"
+    if p == "force":
+        return f"{a[0]} holds nothing on that side"
+    if p == "room" and lit.negated:
+        return f"{a[0]} is hand room: nothing may be put in it"
+    if p == "denied" and lit.negated:
+        return "the arm was found unable to do it (a denial)"
+    if p in ("dishwasher", "microwave"):
+        return f"there is no {p} ({'tags'} = [\"{p}\"] on a support)"
+    return f"{lit} never holds"
+
+
+__all__ = ["goal_conflict", "unreachable_goal"]

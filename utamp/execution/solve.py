@@ -10,7 +10,7 @@ from ..errors import PDDLError
 from ..geometry import Pose
 from ..scene.model import Scene
 from ..search import solve
-from .explain import goal_conflict
+from .explain import goal_conflict, unreachable_goal
 from .problem import utamp_task
 from .solution import Solution, plan_solution
 
@@ -69,6 +69,10 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None
     t2 = time.perf_counter()
+    if res.status == "unsolvable" and res.stats.get("expanded") == 0 and goal_atoms is None:
+        why = unreachable_goal(scene, task)       # relaxed-unreachable: say which, and why
+        if why:
+            res.stats["reason"] = why
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status, held=held)
     out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
