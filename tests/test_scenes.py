@@ -58,6 +58,9 @@ BAD_SCENES = [
     (("robot_base = [0.8, 0.0, 0.0]", "robot_base = [0.8, 0.0]"),
      "scene.robot_base: expected a list of 3"),
     (("[scene]", "[scene"), "TOML syntax"),
+    # the line to fix is the one the array was opened on, not where tomllib noticed
+    (("robot_base = [0.8, 0.0, 0.0]", "robot_base = [0.8, 0.0, 0.0"),
+     "TOML syntax: array opened at line 6 is not closed"),
     ((B2, "position = [0.0, 0.2, 0.3]"), "object b2: floats"),
     # on the floor's height but over a table sunk 2 cm: the floor is not under it
     (("position = [0.0, 0.0, -0.025]", "position = [0.0, 0.0, -0.045]"), "object b1: floats"),

@@ -172,7 +172,7 @@ def load_scene(source: str | Path, label: str = "<scene>") -> Scene:
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise SceneError(path, "", f"TOML syntax: {exc}") from None
+        raise SceneError(path, "", f"TOML syntax: {_opened_where(str(exc), text)}") from None
     _check_keys(path, "", data, {"scene", "task", "robot", *KINDS}, {"scene", "task"})
     sc = _table(path, "scene", data["scene"])
     _check_keys(path, "scene", sc, {"name", "description", "robot_base", "up",
@@ -285,6 +285,22 @@ def _aabbs(items: list[Item]) -> tuple[np.ndarray, np.ndarray]:
 def _inside_xy(o: Item, t: Item) -> bool:
     c = o.pose.position - t.pose.position
     return bool(np.all(np.abs(c[:2]) <= t.size[:2] / 2 + 1e-9))
+
+
+def _opened_where(message: str, text: str) -> str:
+    """tomllib finds an unclosed array or inline table where the next line begins: name
+    the line it was opened on too, the one to fix."""
+    m = re.match(r"Unclosed (array|inline table) \(at line (\d+), column \d+\)", message)
+    if not m:
+        return message
+    opener, closer = ("[", "]") if m.group(1) == "array" else ("{", "}")
+    lines = text.splitlines()
+    for k in range(min(int(m.group(2)), len(lines)) - 1, -1, -1):
+        code = lines[k].split("#", 1)[0]
+        if code.count(opener) > code.count(closer):
+            return f"{m.group(1)} opened at line {k + 1} is not closed (found at line " \
+                   f"{m.group(2)})"
+    return message
 
 
 def _overlap_xy(o: Item, s: Item) -> bool:
