@@ -133,3 +133,13 @@ def test_in_process_main_leaves_scipy_importable():
     from utamp import cli
     assert not any(isinstance(f, cli._NoScipy) for f in _sys.meta_path)
     importlib.import_module("scipy.linalg")
+
+
+def test_scenes_lists_what_a_user_can_name(capsys):
+    from utamp.scene import shipped_scenes
+    from utamp.scene.benchmarks import BENCHMARKS
+    from utamp.scene.robots import arm_names
+    assert main(["scenes"]) == 0
+    out = capsys.readouterr().out
+    names = {line.split()[0] for line in out.splitlines() if line.startswith("  ")}
+    assert set(shipped_scenes()) | set(BENCHMARKS) | set(arm_names()) <= names

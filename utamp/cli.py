@@ -462,6 +462,38 @@ def cmd_demo(args) -> int:
     return cmd_solve(args)
 
 
+def cmd_scenes(args) -> int:
+    """What a user can name without writing a file: scenes, families, arms."""
+    import tomllib
+    from importlib import resources
+
+    from .scene import shipped_scenes
+    from .scene.benchmarks import BENCHMARKS
+    from .scene.robots import NO_ARM, arm_model, arm_names
+    d = resources.files("utamp.scene").joinpath("scenes")
+    rows = []
+    for name in shipped_scenes():
+        t = tomllib.loads(d.joinpath(f"{name}.toml").read_text())
+        robot = t.get("robot", {}).get("model", "panda")
+        desc = " ".join(str(t["scene"].get("description", "")).split())
+        rows.append((name, t["task"]["mode"], "hand" if robot == NO_ARM else robot, desc))
+    w = max(len(r[0]) for r in rows)
+    print("shipped scenes (utamp solve NAME, utamp simulate NAME):")
+    for name, mode, robot, desc in rows:
+        short = desc if len(desc) <= 72 else desc[:69].rsplit(" ", 1)[0] + " ..."
+        print(f"  {name:<{w}}  {mode:<9} {robot:<6} {short}")
+    print("benchmark families (NAME:SIZE, and NAME:SIZE:SEED where seeded):")
+    for name, b in BENCHMARKS.items():
+        seeded = ", seeded" if b.seeded else ""
+        print(f"  {name:<{w}}  {b.sizes[0]}-{b.sizes[1]} {b.what} (reference "
+              f"{b.default}{seeded})")
+    print("arms ([robot] model):")
+    for name in arm_names():
+        desc = "the floating hand alone" if name == NO_ARM else arm_model(name).description
+        print(f"  {name:<{w}}  {desc}")
+    return 0
+
+
 def cmd_warm_up(args) -> int:
     """Compile (or load) every kernel now, so the first real run starts warm."""
     from .search import fdr, lazy_search
@@ -595,6 +627,9 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("scene")
     ex.add_argument("-o", "--output", required=True, metavar="DIR")
     ex.set_defaults(func=cmd_export)
+    sc = sub.add_parser("scenes", help="list the shipped scenes, the benchmark families "
+                        "and the arms (utamp solve NAME, NAME:SIZE, [robot] model)")
+    sc.set_defaults(func=cmd_scenes)
     wu = sub.add_parser("warm-up", help="compile the planner's kernels now (once per "
                         "install; a first run otherwise waits ~20 s for them)")
     wu.add_argument("--quiet", action="store_true")
