@@ -99,3 +99,50 @@ def test_a_relaxed_unreachable_goal_says_which_item_and_why(text, says):
     why = sol.stats["reason"]
     assert why.startswith(says), why
     assert "(oc " not in why and "?o" not in why and "\n" not in why
+
+
+# ------------------------------------------------------------------ "A on <table>"
+
+ON_TABLE = scene_path("stack").read_text().replace(
+    STACK_GOAL, 'goal = ["b1 on table", "hand empty"]').replace(
+    "position = [0.0, -0.2, 0.025]", "position = [0.0, 0.2, 0.075]").replace(
+    "[scene]\n", "[scene]\nfree_tabletop_parts = true\n", 1)      # b1 starts on b2
+
+
+def test_a_table_is_a_goal_target(tmp_path):
+    from utamp.run import execute
+
+    from .conftest import assert_plan_valid
+    scene = load_scene(ON_TABLE)
+    sol = solve_scene(scene)
+    assert sol.solved, sol.stats.get("reason")
+    assert sol.task.goal_atoms == ("(on-table b1 table)", "(oc in hand air)")
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+    assert [s.split("(")[0] for s in sol.paper_plan()] == ["Pk", "Pl", "Stay"]
+    assert sol.paper_plan()[1].startswith("Pl(b1,table")          # onto a tabletop part
+    report = execute(scene, sol, disturb=1, seed=3)                 # replans keep the goal
+    assert report.ok and report.goal_reached, str(report.failure)
+    final = {i.name: i for i in report.final_scene.items}
+    assert abs(final["b1"].pose.position[2] - 0.025) < 1e-6        # down on the table
+
+
+def test_on_the_table_already_is_one_step_and_no_motion():
+    text = scene_path("stack").read_text().replace(STACK_GOAL, 'goal = ["b1 on table"]')
+    sol = solve_scene(load_scene(text))
+    assert sol.solved and sol.paper_plan() == ["Stay(b1,table)"] and sol.actions == []
+
+
+def test_a_table_goal_needs_pick_and_place():
+    from utamp.scene import SceneError
+    text = scene_path("shelf").read_text().replace(
+        'goal = ["b1 in sbl", "b2 at start", "hand empty"]', 'goal = ["b1 on floor"]')
+    text += '\n[[table]]\nname = "floor"\nsize = [2.0, 2.0, 0.05]\nposition = [0, 0, -0.025]\n'
+    with pytest.raises(SceneError, match="putting on a table needs Pick and Place"):
+        load_scene(text)
+
+
+def test_no_free_part_on_the_table_is_said():
+    text = ON_TABLE.replace("free_tabletop_parts = true\n", "")
+    sol = solve_scene(load_scene(text))
+    assert sol.status == "unsolvable"
+    assert "free_tabletop_parts = true gives it free room" in sol.stats["reason"]

@@ -29,7 +29,8 @@ _KIN = re.compile(re.escape(f"(not {V.isopposite('?o@-base', '?o1-h-p')})").repl
                                                                                     "([12])"))
 
 
-def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper") -> str:
+def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper",
+                settle: bool = False) -> str:
     """The compact U-TAMP domain with the actions of ``mode``; with ``denials``, each
     pick and place also asks that the arm was not found unable to do it
     (``vocabulary.denied``; only then, so the domain is otherwise the paper's). ``kin``:
@@ -42,7 +43,7 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper")
     if kin not in V.KIN_TESTS:
         raise ValueError(f"unknown kin test {kin!r}; choose from {', '.join(V.KIN_TESTS)}")
     text = resources.files("utamp.domains").joinpath("utamp.pddl").read_text()
-    keep = MODES[mode]
+    keep = MODES[mode] + (("settle",) if settle and "pick" in MODES[mode] else ())
 
     def block(m: re.Match) -> str:
         if m.group(1) not in keep:
@@ -65,6 +66,11 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper")
                                                      else V.ON, "?o1-h-p")), text)
         assert n == len(keep) - 2 * (mode == "hybrid"), n     # clean, cook have none
         text = text.replace("(:predicates\n", f"(:predicates\n    {V.KIN_DECLARATION}\n", 1)
+    if settle and "pick" in keep:             # left on a table for good: never picked
+        text, n = re.subn(r"(\(:action pick\n.*?:precondition \(and\n)( +)",
+                          lambda m: f"{m.group(1)}{m.group(2)}{V.NOT_SETTLED}\n{m.group(2)}",
+                          text, count=1, flags=re.S)
+        assert n == 1
     if denials:
         text = text.replace("(:predicates\n", f"(:predicates\n    {V.DENIED_DECLARATION}\n", 1)
         text, n = _GRASP_LINE.subn(lambda m: f"{m.group(1)}{V.DENIED_PRECONDITION}\n"

@@ -38,6 +38,9 @@
     (base2base ?o2base ?o2o1 ?o1o2 ?o1base - part)
     (allowed-placement ?o1o2 ?o2o1 - part)
     (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3 - part)
+    (part-of ?p ?t - thing)                  ; tabletop part ?p lies on table ?t
+    (on-table ?o ?t - thing)                 ; goal "o on t": o left on table t (settle)
+    (settled ?o - thing)                     ; o was left there for good: no Pick after
     (can-support ?o2 ?o1 - thing)            ; ?o2's top can hold ?o1's footprint
     (dishwasher ?s - thing) (microwave ?s - thing)
     (room ?s - thing)                        ; a space for the hand only: nothing placed in it
@@ -139,6 +142,17 @@
     :parameters (?o ?s - thing ?p - part)
     :precondition (and (dishwasher ?s) (force ?s ?p) (oc ?p ?s ?o) (not (askew ?o)))
     :effect (cleaned ?o))
+  ;; === end
+
+  ;; === settle
+  ;; A goal "o on <table>" holds wherever on the table o rests: o is left on one of the
+  ;; table's parts for good. No TAMP action; domain_text adds it, and (not (settled ?o1))
+  ;; to Pick, only for a task with such a goal.
+  (:action settle
+    :parameters (?o1 ?o2 ?t - thing ?o1-o2 ?o2-o1 - part)
+    :precondition (and (part-of ?o2 ?t)
+      (oc ?o1-o2 ?o1 ?o2) (oc ?o2-o1 ?o2 ?o1) (force ?o2 ?o2-o1))
+    :effect (and (on-table ?o1 ?t) (settled ?o1)))
   ;; === end
 
   ;; === cook

@@ -152,6 +152,30 @@ def kin_palm(base_side: str, top: str, palm: str) -> Fact:
     return Fact("kin-palm", base_side, top, palm)
 
 
+def on_table(obj: str, table: str) -> Fact:
+    """Goal ``obj on table``: obj rests on one of the table's parts, left there for good
+    (the settle action)."""
+    return Fact("on-table", obj, table)
+
+
+def part_of(part: str, table: str) -> Fact:
+    """The tabletop part ``part`` lies on the table ``table`` (static)."""
+    return Fact("part-of", part, table)
+
+
+def settled(obj: str) -> Fact:
+    """``obj`` was left on a table for good (settle): no Pick after."""
+    return Fact("settled", obj)
+
+
+NOT_SETTLED = f"(not {settled('?o1')})"       # Pick's line in a task with on-table goals
+
+
+def is_on_table(atom: str) -> bool:
+    """Is the goal atom ``atom`` (PDDL text) an ``on-table`` one?"""
+    return atom.startswith("(on-table ")
+
+
 def arm_pick(obj: str, where: str, part: str, where_part: str, palm: str, finger: str
              ) -> Fact:
     """The scene's arm can grasp ``obj`` resting on ``where`` (its ``part`` on
@@ -190,7 +214,8 @@ PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "iso
                               "grasp-free": 6, "can-support": 2, "dishwasher": 1,
                               "microwave": 1,
                               "room": 1, "askew": 1, "cleaned": 1, "cooked": 1,
-                              "denied": 3, "kin-palm": 3, "arm-pick": 6, "arm-place": 6}
+                              "denied": 3, "kin-palm": 3, "arm-pick": 6, "arm-place": 6,
+                              "part-of": 2, "on-table": 2, "settled": 1}
 
 # ---------------------------------------------------------------------------- compounds
 
@@ -299,6 +324,8 @@ ACTIONS: dict[str, ActionRoles] = {
                                ("moveH", "release"), places=True),
     "clean": ActionRoles("clean", "clean", "?o", "?s", None, None, ("process",)),
     "cook": ActionRoles("cook", "cook", "?o", "?s", None, None, ("process",)),
+    # a goal "o on <table>" met where o stands: no motion
+    "settle": ActionRoles("settle", "Stay", "?o1", "?t", None, None, ()),
 }
 IN_SPACE = (IN, IN)   # the placement parts of an object in a space (paper: in/in)
 

@@ -69,13 +69,13 @@ def goal_conflict(scene: Scene, percept: Percept) -> str:
     for s, (rel, t, _) in where.items():
         by_target.setdefault((rel, t), []).append(s)
     for (rel, t), subjects in by_target.items():
-        if len(subjects) > 1 and t in items:
+        if len(subjects) > 1 and t in items and items[t].kind != "table":
             what = "holds one" if rel == "in" else "has room for one (its top is one part)"
             return (f"the goal puts {' and '.join(subjects)} {rel} {t}, which {what}")
     # too small to hold it
     fits = V.fits_on(facts)
     for s, (rel, t, text) in where.items():
-        if rel != "on" or t not in items or (t, s) in fits:
+        if rel != "on" or t not in items or items[t].kind == "table" or (t, s) in fits:
             continue
         return (f"'{text}': {t}'s top ({_area(items[t])}) is smaller than {s}'s "
                 f"footprint ({_area(items[s])}); a box rests only on one at least as "
@@ -98,7 +98,20 @@ def _area(item) -> str:
 # the actions that take an object into the hand, and out of it onto or into something
 _TAKE = ("pick", "pick-space")
 _PUT = {"on": ("place",), "in": ("place-space",)}
-_PROCESS = {"cleaned": "clean", "cooked": "cook"}
+_PROCESS = dict(zip(V.PROCESS_GOALS, ("clean", "cook"), strict=True))
+
+
+def _name(builder, arity: int) -> str:
+    """A predicate's name, from its vocabulary builder (never spelled here)."""
+    return builder(*["x"] * arity)[0]
+
+
+_OC, _ISOPPOSITE, _ISGRASP = _name(V.oc, 3), _name(V.isopposite, 2), _name(V.isgrasp, 3)
+_ARM = (_name(V.arm_pick, 6), _name(V.arm_place, 6))
+_KIN = (_name(V.base, 2), _name(V.base2base, 4), _name(V.kin_palm, 3))
+_ALLOWED, _FITS = _name(V.allowed_placement, 2), _name(V.can_support, 2)
+_FORCE, _ROOM, _DENIED = _name(V.force, 2), _name(V.room, 1), _name(V.denied, 3)
+_APPLIANCES = (_name(V.dishwasher, 1), _name(V.microwave, 1))
 _MAX_BINDINGS = 200_000
 
 
@@ -115,14 +128,16 @@ def unreachable_goal(scene: Scene, task) -> str:
         words = atom.strip("()").split()
         by_pred.setdefault(words[0], []).append(tuple(words[1:]))
     fluent = {a.pred for act in domain.actions for a in (*act.add, *act.delete)}
+    tables = frozenset(i.name for i in scene.of_kind("table"))
     for goal in scene.task.goal:
-        missing = [str(f) for f in goal_facts(goal, task.percept) if str(f) not in reach]
+        missing = [str(f) for f in goal_facts(goal, task.percept, tables)
+                   if str(f) not in reach]
         if missing:
-            return f"'{goal.text()}': " + _why(goal, domain, by_pred, fluent, reach)
+            return f"'{goal.text()}': " + _why(goal, domain, by_pred, fluent, reach, tables)
     return ""
 
 
-def _why(goal: Goal, domain, by_pred, fluent, reach) -> str:
+def _why(goal: Goal, domain, by_pred, fluent, reach, tables) -> str:
     o = goal.subject
     if goal.relation in _PROCESS:
         act = domain.action(_PROCESS[goal.relation])
@@ -134,6 +149,8 @@ def _why(goal: Goal, domain, by_pred, fluent, reach) -> str:
     target = goal.target
     if goal.relation == "start":
         return f"{o} can never be put back where it starts"
+    if goal.target in tables:
+        return f"{o} can be picked up but never put down anywhere on {target}"
     acts = [a for a in (domain.action(n) for n in _PUT[goal.relation]) if a is not None]
     return (f"{o} can be picked up but never put {goal.relation} {target}: "
             + _blocker(acts, {"?o1": o, "?o2": target}, by_pred, fluent))
@@ -188,7 +205,7 @@ def _say(lit, b: dict) -> str:
     a = [b.get(x, x) for x in lit.atom.args]
     free = [x.startswith("?") for x in a]
     p = lit.atom.pred
-    if p == "oc" and len(a) == 3:
+    if p == _OC and len(a) == 3:
         part, box, other = a
         if part == V.IN and box == V.AIR and "?o2" in b:   # a hand-room side with no space
             sides = [b[f"?o1-h-{h}"] for h in ("p", "f1", "f2")
@@ -208,28 +225,28 @@ def _say(lit, b: dict) -> str:
                     "(container spaces need a neighbouring space on the palm's and on "
                     "each finger's side)")
         return f"{other} never touches {box}'s {part} side"
-    if p in ("arm-pick", "arm-place"):
-        verb = "pick it" if p == "arm-pick" else "put it there"
+    if p in _ARM:
+        verb = "pick it" if p == _ARM[0] else "put it there"
         return (f"the arm can {verb} with no grasp the task allows (kin = \"arm\": "
                 "docs/arm.md)")
-    if p == "isopposite" and lit.negated:
+    if p == _ISOPPOSITE and lit.negated:
         return ("the paper's kinematic test (kin = \"paper\") allows no grasp: each "
                 "puts the palm on the side facing away from the robot")
-    if p in ("base", "base2base", "kin-palm"):
+    if p in _KIN:
         return "the kinematic test allows no grasp there"
-    if p == "isgrasp":
+    if p == _ISGRASP:
         return "no grasp of the task ([task] grasps) fits"
-    if p == "allowed-placement":
+    if p == _ALLOWED:
         return "no placement of the task ([task] placements) fits how it would rest"
-    if p == "can-support":
+    if p == _FITS:
         return f"{a[0]}'s top is smaller than {a[1]}'s footprint"
-    if p == "force":
+    if p == _FORCE:
         return f"{a[0]} holds nothing on that side"
-    if p == "room" and lit.negated:
+    if p == _ROOM and lit.negated:
         return f"{a[0]} is hand room: nothing may be put in it"
-    if p == "denied" and lit.negated:
+    if p == _DENIED and lit.negated:
         return "the arm was found unable to do it (a denial)"
-    if p in ("dishwasher", "microwave"):
+    if p in _APPLIANCES:
         return f"there is no {p} ({'tags'} = [\"{p}\"] on a support)"
     return f"{lit} never holds"
 

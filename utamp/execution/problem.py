@@ -25,9 +25,13 @@ class UTampTask:
     note: str = ""                        # why the test differs from the scene's, if it does
 
 
-def goal_facts(goal: Goal, percept: Percept) -> list[V.Fact]:
-    """The facts a scene goal asks for, given what perception sees now ("at start")."""
+def goal_facts(goal: Goal, percept: Percept, tables: frozenset[str] = frozenset()
+               ) -> list[V.Fact]:
+    """The facts a scene goal asks for, given what perception sees now ("at start");
+    ``tables``: the scene's tables (``A on <table>``: anywhere on it)."""
     s, t = goal.subject, goal.target
+    if goal.relation == "on" and t in tables:
+        return [V.on_table(s, t)]
     if goal.relation == "hand-empty":
         return [V.hand_empty()]
     if goal.relation in V.PROCESS_GOALS:
@@ -44,6 +48,14 @@ def goal_facts(goal: Goal, percept: Percept) -> list[V.Fact]:
         raise GeometryError(f"goal '{s} at start': {s} is in no space and rests on no "
                             "support, so there is no relation to keep")
     return list(V.rests_on(s, under[0]))
+
+
+def on_table_facts(scene: Scene, percept: Percept) -> list[V.Fact]:
+    """``(on-table o t)`` for every object perception sees resting on a part of table t:
+    how the end of an execution meets a goal ``o on <table>``."""
+    objects = {i.name for i in scene.items if i.kind == "object"}
+    return [V.on_table(o, t) for o, (where, _, _) in V.resting(percept.facts, objects).items()
+            if (t := scene.table_of(where)) is not None]
 
 
 def held_facts(obj: str, grasp: tuple[str, str, str]) -> list[V.Fact]:
@@ -108,19 +120,25 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
         init += [str(f) for f in arm.facts]
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
+    tables = frozenset(i.name for i in scene.of_kind("table"))
     if goal_atoms is not None:
         goal = list(goal_atoms)
     else:
         goal = []
         for g in scene.task.goal:
-            goal += [a for a in map(str, goal_facts(g, percept)) if a not in goal]
+            goal += [a for a in map(str, goal_facts(g, percept, tables)) if a not in goal]
+    settle = any(map(V.is_on_table, goal))
+    if settle:                           # where on each table an object may be left
+        init += [str(V.part_of(b.name, t)) for b in scene.boxes
+                 if (t := scene.table_of(b.name)) is not None]
+        names = sorted(set(names) | tables)
     parts = " ".join(V.PARTS)
     problem = (f"(define (problem {scene.name}) (:domain utamp)\n"
                f"  (:objects {' '.join(names)} - thing)\n"
                f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
-    return UTampTask(domain_text(scene.task.mode, bool(denied), kin), problem,
+    return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), problem,
                      percept, tuple(goal), kin, arm, note)
 
 

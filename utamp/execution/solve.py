@@ -73,6 +73,12 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         why = unreachable_goal(scene, task)       # relaxed-unreachable: say which, and why
         if why:
             res.stats["reason"] = why
+    elif res.status == "unsolvable" and not scene.free_tabletop_parts and any(
+            map(V.is_on_table, task.goal_atoms)):
+        res.stats["reason"] = (res.stats.get("reason", "no plan") + "; a goal puts an "
+                               "object on a table, whose only places are where objects "
+                               "stood at the start: [scene] free_tabletop_parts = true "
+                               "gives it free room")
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status, held=held)
     out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,

@@ -189,6 +189,8 @@ class TampCursor:
         name, a = _args(step)
         r = V.read_step(name, a)
         o1, o2, g, pl = r.obj, r.support, r.grasp, r.placement
+        if not r.roles.primitives:        # settle: the goal is met where it stands
+            return []
         if r.roles.picks:
             if not self.as_named:
                 g = jaw_order(self.home, world[o1], g, size[o1])

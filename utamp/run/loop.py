@@ -17,6 +17,7 @@ import numpy as np
 
 from ..domains import vocabulary as V
 from ..execution import Solution, plan_holds, plan_solution, solve_scene
+from ..execution.problem import on_table_facts
 from ..execution.tamp import home_pose
 from ..geometry import Pose, perceive
 from ..scene.model import Scene
@@ -188,7 +189,8 @@ class ClosedLoop:
         st = self.state
         st.checks["goal"] += 1
         now = self.current_scene()
-        facts = set(perceive(now).pddl()) | st.facts
+        seen = perceive(now)
+        facts = set(seen.pddl()) | st.facts | set(map(str, on_table_facts(now, seen)))
         facts.add(str(V.holding(st.held[0]) if st.held is not None else V.hand_empty()))
         missing = [g for g in self.goal if g not in facts]
         if missing:

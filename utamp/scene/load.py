@@ -147,11 +147,6 @@ def _goal(path: str, idx: int, text, names: set[str], kinds: dict[str, str]) -> 
                                     f"movable object")
     if goal.relation == "in" and kinds[goal.target] != "space":
         raise SceneError(path, key, f"{goal.target!r} is not a space")
-    if goal.relation == "on" and kinds[goal.target] == "table":
-        raise SceneError(path, key, f"{text!r}: a goal cannot name a table yet (a table is "
-                                    "cut into tabletop parts as objects stand); name a "
-                                    "support, a space or an object, or use "
-                                    f"'{goal.subject} at start'")
     return goal
 
 
@@ -342,5 +337,9 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
     goals = t["goal"]
     if not isinstance(goals, list) or not goals:
         raise SceneError(path, "task.goal", "expected a non-empty list of goal strings")
-    return Task(mode, grasps, placements,
-                tuple(_goal(path, i, g, names, kinds) for i, g in enumerate(goals)), kin)
+    parsed = tuple(_goal(path, i, g, names, kinds) for i, g in enumerate(goals))
+    for i, g in enumerate(parsed):
+        if g.relation == "on" and kinds.get(g.target) == "table" and mode == "container":
+            raise SceneError(path, f"task.goal[{i}]", f"'{g.text()}': putting on a table "
+                             "needs Pick and Place: mode \"support\" or \"hybrid\"")
+    return Task(mode, grasps, placements, parsed, kin)

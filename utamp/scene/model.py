@@ -156,6 +156,19 @@ class Scene:
         place can run into them (docs/sim.md, "Disturbances")."""
         return self._layout[1]
 
+    def part_prefix(self, table: str) -> str:
+        """How the tabletop parts of ``table`` are named: the prefix, then 1, 2, ..."""
+        one = len(self.of_kind("table")) == 1
+        return self.tabletop_prefix if one else f"{table}-part"
+
+    def table_of(self, part: str) -> str | None:
+        """The table a tabletop part ``part`` lies on (None: not a tabletop part)."""
+        for t in self.of_kind("table"):
+            prefix = self.part_prefix(t.name)
+            if part.startswith(prefix) and part[len(prefix):].isdigit():
+                return t.name
+        return None
+
     @cached_property
     def _layout(self) -> tuple[list[Box], dict[str, str]]:
         out = [i.box() for i in self.items if i.kind != "table"]
@@ -169,7 +182,7 @@ class Scene:
         tables = self.of_kind("table")
         leaning: dict[str, str] = {}
         for t in tables:
-            prefix = self.tabletop_prefix if len(tables) == 1 else f"{t.name}-part"
+            prefix = self.part_prefix(t.name)
             fixed = [p for p in self.pinned_parts if p.name[len(prefix):].isdigit()
                      and p.name.startswith(prefix)]
             leaning.update(_leaning(on_table, objects, supports + fixed))
