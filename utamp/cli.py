@@ -434,8 +434,13 @@ def cmd_simulate(args) -> int:
             if not args.quiet:
                 print(f"drawing {args.gif} ...", file=sys.stderr, flush=True)
             frames = []
+
+            def drawn(done: int, total: int) -> None:
+                if not args.quiet and (done == total or done % max(1, total // 4) == 0):
+                    print(f"drawing {args.gif}: {done}/{total} frames", file=sys.stderr,
+                          flush=True)
             _produce_atomic(args.gif, lambda tmp: frames.append(
-                render.draw_gif(scene, report, tmp)))
+                render.draw_gif(scene, report, tmp, progress=drawn)))
             print(f"wrote {args.gif} ({frames[0]} frames)")
         if args.glb:
             _produce_atomic(args.glb, lambda tmp: render.export_glb(scene, report, tmp))

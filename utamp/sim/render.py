@@ -10,8 +10,6 @@ the arm (when one moves the hand) as a line through its joints, labels, a legend
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 
 from ..domains.vocabulary import ROOM_TAG
@@ -30,6 +28,13 @@ HAND = "#c2185b"
 ARM = "#4d4d4d"
 PATH = "#aa3377"
 PUSH = "#e66100"
+FAIL = "#c62828"
+
+
+def _STEPS(f: float):
+    """The colour of the hand's path at fraction ``f`` of the plan (dark to light)."""
+    from matplotlib import colormaps
+    return colormaps["viridis"](0.05 + 0.85 * f)
 
 
 def _plt():
@@ -62,6 +67,9 @@ class _View:
     def __init__(self, ax, scene: Scene):
         from matplotlib.patches import Polygon
         self.ax, self.scene, self.Polygon = ax, scene, Polygon
+        self.drawn: set[str] = set()          # what the legend may name
+        self.taken: list = []                 # label boxes placed, in display pixels
+        fixed_labels: list = []
         self.tags = {i.name: i.tags for i in scene.items}
         self.size = {i.name: i.size for i in scene.items}
         solids = solids_of(scene)
@@ -77,28 +85,25 @@ class _View:
         for s in scene.of_kind("space"):
             if ROOM_TAG in s.tags:
                 continue
-            c = s.pose.position
             ax.add_patch(Polygon(_corners(s.pose, s.size), closed=True, fc="none",
                                  ec="#555555", lw=0.8, ls="--", zorder=1))
-            ax.annotate(s.name, (c[0], c[1]), xytext=(4, 0), textcoords="offset points",
-                        fontsize=5, ha="left", va="center", color="#444444", zorder=6)
+            self.drawn.add("space")
+            fixed_labels.append((s.name, s.pose.position[:2], 5, "#444444"))
         for b, kind in solids:
             if kind in ("support", "wall"):
                 self._box(b.pose, b.size, kind, self.tags.get(b.name.split("/")[0], ()),
                           zorder=2)
-                if kind == "support" and not re.fullmatch(
-                        rf"{scene.tabletop_prefix}\d+", b.name):
-                    c = b.pose.position
-                    ax.annotate(b.name, (c[0], c[1]), xytext=(4, -6),
-                                textcoords="offset points", fontsize=5, color="#444444",
-                                zorder=6)
+                self.drawn.add(kind)
+                if kind == "support" and scene.table_of(b.name) is None:
+                    fixed_labels.append((b.name, b.pose.position[:2], 5, "#444444"))
         rb = scene.robot_base
         if scene.robot.rail is not None:              # the rail the base slides along
             ax.plot([rb[0]] * 2, list(scene.robot.rail), color="black", lw=4, alpha=0.25,
                     solid_capstyle="butt", zorder=1)
-        ax.plot([rb[0]], [rb[1]], marker="s", ms=10, color="black")
-        ax.annotate("robot", (rb[0], rb[1]), xytext=(6, 6), textcoords="offset points",
-                    fontsize=8)
+        # the base where the scene puts it; an arm drawn in the view shows its own instead
+        self.base = [*ax.plot([rb[0]], [rb[1]], marker="s", ms=10, color="black"),
+                     ax.annotate("robot", (rb[0], rb[1]), xytext=(6, 6),
+                                 textcoords="offset points", fontsize=8)]
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])
         ax.set_aspect("equal")
@@ -107,6 +112,60 @@ class _View:
         ax.set_xlabel("x (m), towards the robot →")
         ax.set_ylabel("y (m)")
         self.dynamic: list = []
+        self.fixed_taken: list = []
+        self.ready = False              # labels wait until the figure's layout is final
+        self.pending: list = [(fixed_labels, False)]
+
+    def finish(self) -> None:
+        """The layout is final: place the labels asked for so far (the fixed ones first)."""
+        self.ax.apply_aspect()
+        self.ready = True
+        pending, self.pending = self.pending, []
+        for items, dynamic in pending:
+            boxes = self.labels(items, dynamic)
+            if not dynamic:
+                self.fixed_taken += boxes
+
+    def labels(self, items, dynamic: bool = True) -> list:
+        """Names that never overlap: each tried beside its point at growing distances in
+        eight directions, and placed where it meets no label placed before (a leader line
+        to its point when it moved away). Objects stacked on one spot share one label,
+        the top first. Returns the boxes taken (none yet before ``finish``)."""
+        if not self.ready:
+            self.pending.append((items, dynamic))
+            return []
+        ax = self.ax
+        renderer = ax.figure.canvas.get_renderer()
+        taken = self.taken
+        out = []
+        for text, xy, size, colour in items:
+            placed = None
+            for r in (6, 12, 20, 30, 42, 56):
+                for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (-1, 1), (1, -1),
+                               (-1, -1)):
+                    t = ax.annotate(
+                        text, xy, xytext=(dx * r, dy * r), textcoords="offset points",
+                        fontsize=size, color=colour, zorder=9,
+                        ha="left" if dx > 0 else "right" if dx < 0 else "center",
+                        va="bottom" if dy > 0 else "top" if dy < 0 else "center",
+                        arrowprops={"arrowstyle": "-", "lw": 0.4, "color": "#666666",
+                                    "shrinkA": 0, "shrinkB": 0} if r > 6 else None)
+                    box = t.get_window_extent(renderer).padded(1)
+                    if not any(box.overlaps(b) for b in taken):
+                        placed = (t, box)
+                        break
+                    t.remove()
+                if placed:
+                    break
+            if placed is None:             # crowded beyond reason: the nearest, as is
+                t = ax.annotate(text, xy, xytext=(6, 0), textcoords="offset points",
+                                fontsize=size, color=colour, zorder=9, va="center")
+                placed = (t, t.get_window_extent(renderer))
+            taken.append(placed[1])
+            out.append(placed[1])
+            if dynamic:
+                self.dynamic.append(placed[0])
+        return out
 
     def _box(self, pose: Pose, size, kind: str, tags, zorder: int = 3, **kw):
         top = float(pose.position[2] + np.abs(pose.rotation[2]) @ np.asarray(size) / 2)
@@ -120,19 +179,21 @@ class _View:
         for a in self.dynamic:
             a.remove()
         self.dynamic = []
+        self.taken = list(self.fixed_taken)
 
     def objects(self, poses: dict[str, Pose], held: tuple[str, Pose] | None = None) -> None:
         items = sorted(poses.items(), key=lambda kv: kv[1].position[2])
         if held is not None:
             items.append(held)
+        spots: dict[tuple, list] = {}
         for name, pose in items:
             p = self._box(pose, self.size[name], "object", self.tags.get(name, ()),
                           zorder=5 if held and name == held[0] else 3)
-            c = pose.position
-            t = self.ax.annotate(name, (c[0], c[1]), xytext=(-4, 0),
-                                 textcoords="offset points", fontsize=6, ha="right",
-                                 va="center", zorder=6)
-            self.dynamic += [p, t]
+            self.dynamic.append(p)
+            key = tuple(np.round(pose.position[:2] / 0.005).astype(int))   # 5 mm
+            spots.setdefault(key, []).append((pose.position[2], name, pose.position[:2]))
+        self.labels([("/".join(n for _, n, _ in sorted(group, reverse=True)), group[0][2], 6,
+                      "black") for group in spots.values()])
 
     def hand(self, pose: Pose, grasp, size) -> None:
         for part in hand_parts(grasp, size):
@@ -143,9 +204,13 @@ class _View:
             self.dynamic.append(p)
 
     def arm(self, points: np.ndarray | None) -> None:
-        """The arm seen from above: its base, a line through its joints to the hand."""
+        """The arm seen from above: its base, a line through its joints to the hand (the
+        scene's base marker gives way: on a rail the arm's base is elsewhere)."""
         if points is None:
             return
+        self.drawn.add("arm")
+        for a in self.base:
+            a.set_visible(False)
         (line,) = self.ax.plot(points[:, 0], points[:, 1], "-o", color=ARM, lw=3.0,
                                ms=3.5, alpha=0.75, zorder=8, solid_capstyle="round")
         (base,) = self.ax.plot(points[:1, 0], points[:1, 1], "s", color=ARM, ms=9,
@@ -165,22 +230,41 @@ class _Layer(_View):
     def __init__(self, base: _View):
         self.ax, self.scene, self.Polygon = base.ax, base.scene, base.Polygon
         self.tags, self.size, self.zmax = base.tags, base.size, base.zmax
+        self.view, self.drawn, self.base = base, base.drawn, base.base
         self.dynamic = []
+        self.taken = list(base.taken)
+        self.fixed_taken: list = []
+        self.ready, self.pending = True, []
+
+    def clear(self) -> None:
+        for a in self.dynamic:
+            a.remove()
+        self.dynamic = []
+        self.taken = list(self.view.taken)        # the view's labels stay where they are
 
 
-def _legend(fig, ncol: int = 7) -> None:
+def _legend(fig, drawn: set[str], ncol: int = 7) -> None:
+    """A legend of what the pictures hold (``drawn``), nothing else."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
-    handles = [Patch(fc=_KIND["object"], ec="black", label="object (tag colour)"),
-               Patch(fc=_KIND["support"], ec="black", label="support"),
-               Patch(fc="none", ec="#555555", ls="--", label="container space"),
-               Patch(fc=HAND, ec="black", label="hand: palm, fingers"),
-               Line2D([0], [0], color=PATH, lw=1, label="hand path"),
-               Line2D([0], [0], color=ARM, lw=3, marker="o", ms=3.5,
-                      label="arm: base, joints"),
-               Line2D([0], [0], color=PUSH, lw=1.2, marker=">", label="push"),
-               Patch(fc="white", ec="black", alpha=0.5, label="lighter = lower top")]
-    fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=8, frameon=False)
+    entries = [("object", Patch(fc=_KIND["object"], ec="black", label="object (tag colour)")),
+               ("support", Patch(fc=_KIND["support"], ec="black", label="support")),
+               ("wall", Patch(fc=_KIND["wall"], ec="black", label="container wall")),
+               ("space", Patch(fc="none", ec="#555555", ls="--", label="container space")),
+               ("hand", Patch(fc=HAND, ec="black", label="hand: palm, fingers")),
+               ("path", Line2D([0], [0], color=PATH, lw=1, label="hand path")),
+               ("steps", Line2D([0], [0], color=_STEPS(0.5), lw=1.5,
+                                label="hand path by step: dark first, light last")),
+               ("arm", Line2D([0], [0], color=ARM, lw=3, marker="o", ms=3.5,
+                              label="arm: base, joints")),
+               ("push", Line2D([0], [0], color=PUSH, lw=1.2, marker=">", label="push")),
+               ("failure", Line2D([0], [0], color=FAIL, lw=0, marker="X", ms=9,
+                                  label="where it failed")),
+               ("object", Patch(fc="white", ec="black", alpha=0.5,
+                                label="lighter = lower top"))]
+    handles = [h for key, h in entries if key in drawn]
+    fig.legend(handles=handles, loc="lower center", ncol=min(ncol, len(handles)),
+               fontsize=8, frameon=False)
 
 
 def _figsize(scene: Scene, panels: int) -> tuple[float, float]:
@@ -196,6 +280,46 @@ def _paths(report: Report) -> np.ndarray:
     segs = [np.vstack([tr.positions[:, :2], [[np.nan, np.nan]]])
             for sol in report.solutions for tr in sol.trajectories if tr is not None]
     return np.vstack(segs) if segs else np.zeros((0, 2))
+
+
+def _steps_path(view: _View, report: Report) -> None:
+    """The hand's path in the end view, each motion coloured by its place in the plan,
+    and, for plans of at most 24 steps, the step's number where the hand takes or leaves
+    an object."""
+    moves = [(k, a, tr) for sol in report.solutions
+             for k, (a, tr) in enumerate(zip(sol.actions, sol.trajectories, strict=True))
+             if tr is not None]
+    if not moves:
+        return
+    steps = sum(len(sol.steps) for sol in report.solutions) or 1
+    base, marks = 0, []
+    for sol in report.solutions:
+        for a, tr in zip(sol.actions, sol.trajectories, strict=True):
+            if tr is None:
+                continue
+            f = (base + a.step) / max(steps - 1, 1)
+            (line,) = view.ax.plot(tr.positions[:, 0], tr.positions[:, 1], lw=0.9,
+                                   color=_STEPS(f), alpha=0.85, zorder=4)
+            view.dynamic.append(line)
+            marks.append((str(base + a.step + 1), a.hand_end.position[:2], 6, _STEPS(f)))
+        base += len(sol.steps)
+    view.drawn.add("steps")
+    if steps <= 24:
+        view.labels(marks)
+
+
+def _failure_at(report: Report) -> np.ndarray | None:
+    """Where the failure happened, seen from above: the hand at the failing action's end
+    (its last sample when recorded), or the object it names."""
+    f = report.failure
+    if f is None or f.check in ("replan", "goal") and not f.objects:
+        return None
+    if report.frames:
+        return report.frames[-1].hand.position[:2]
+    sol = report.solutions[f.plan] if f.plan < len(report.solutions) else None
+    if sol is not None and 0 <= f.action < len(sol.actions):
+        return sol.actions[f.action].hand_end.position[:2]
+    return None
 
 
 def _arm_points(scene: Scene, q, base) -> np.ndarray | None:
@@ -227,8 +351,9 @@ def draw_png(scene: Scene, report: Report, path: str) -> None:
     end_scene = report.final_scene or scene
     end = _View(axes[0][1], scene)
     end.objects({i.name: i.pose for i in end_scene.of_kind("object")})
-    end.path(_paths(report))
+    _steps_path(end, report)
     end.arm(_arm_at(scene, report, last=True))
+    drawn = start.drawn | end.drawn | {"object"}
     for d in report.disturbances:
         if not d.obj:
             continue
@@ -236,20 +361,30 @@ def draw_png(scene: Scene, report: Report, path: str) -> None:
         axes[0][1].annotate(f"push {d.number}", (x, y), xytext=(x - d.shift[0] * 3,
                             y - d.shift[1] * 3), fontsize=7, color=PUSH, zorder=8,
                             arrowprops={"arrowstyle": "->", "color": PUSH, "lw": 1.2})
+        drawn.add("push")
+    at = _failure_at(report)
+    if at is not None:
+        axes[0][1].plot([at[0]], [at[1]], marker="X", ms=12, color=FAIL, mec="white",
+                        mew=1.0, zorder=10)
+        end.labels([(f"failed: {report.failure.check}", at, 7, FAIL)])
+        drawn.add("failure")
     verdict = "ok" if report.ok else f"FAILED: {report.failure.check}"
     dist = f", {len(report.disturbances)} disturbances" if report.disturbances else ""
     axes[0][1].set_title(f"{scene.name}: end ({verdict}{dist})", fontsize=10)
-    _legend(fig)
+    _legend(fig, drawn)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
+    start.finish()
+    end.finish()
     fig.savefig(path, dpi=120, format="png")   # the option names the format, not the suffix
     plt.close(fig)
 
 
 def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
-             fps: int = 15) -> int:
+             fps: int = 15, progress=None) -> int:
     """The execution as an animated GIF of at most ``frames`` frames, evenly spaced over
     the checked samples (``report`` must come from ``execute(..., record=True)``); the
-    title names the plan step being executed. Returns the number of frames written."""
+    title names the plan step being executed; ``progress(done, total)`` after each frame.
+    Returns the number of frames written."""
     plt = _plt()
     try:
         from PIL import Image
@@ -260,8 +395,12 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
     size_in = _figsize(scene, 1)
     fig, ax = plt.subplots(figsize=(size_in[0], size_in[1] + 0.6), dpi=80)
     view = _View(ax, scene)
-    _legend(fig, ncol=max(2, int(size_in[0] / 2.2)))
+    arm_moves = any(f.arm_q is not None for f in report.frames)
+    _legend(fig, view.drawn | {"object", "hand", "path"} | ({"arm"} if arm_moves else set())
+            | ({"push"} if report.disturbances else set()),
+            ncol=max(2, int(size_in[0] / 2.2)))
     fig.tight_layout(rect=(0, 0.12, 1, 0.94))
+    view.finish()
     title = fig.text(0.5, 0.99, "", ha="center", va="top", fontsize=9)
     # the fixed drawing is rendered once; each frame restores it and draws what moves
     fig.canvas.draw()
@@ -275,10 +414,14 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
     images = []
     for n in pick:
         f = report.frames[n]
-        if f.objects is not shown:                   # the objects moved: a new snapshot
-            view.clear()
+        if f.objects is not shown:                   # the objects moved: a new snapshot,
+            view.clear()                             # drawn once into the background
             view.objects(f.objects)
             shown = f.objects
+            fig.canvas.restore_region(background)
+            for artist in view.dynamic:
+                ax.draw_artist(artist)
+            still = fig.canvas.copy_from_bbox(fig.bbox)
         layer.clear()
         if f.held is not None:
             layer.objects({f.held[0]: f.held[1]})
@@ -291,8 +434,8 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
         title.set_text(f"{scene.name}: plan {f.plan}, action {f.action + 1}/"
                        f"{len(sols[f.plan].actions)}\n{a.kind} {step} "
                        f"(hand z = {f.hand.position[2]:.3f} m)")
-        fig.canvas.restore_region(background)
-        for artist in [*view.dynamic, *layer.dynamic]:
+        fig.canvas.restore_region(still)
+        for artist in layer.dynamic:
             ax.draw_artist(artist)
         fig.draw_artist(title)
         w, h = fig.canvas.get_width_height()
@@ -303,6 +446,8 @@ def draw_gif(scene: Scene, report: Report, path: str, frames: int = 200,
             images.append(rgb.convert("P", palette=Image.Palette.ADAPTIVE))
         else:                 # its palette for all: 20x faster than one palette a frame
             images.append(rgb.quantize(palette=images[0], dither=Image.Dither.NONE))
+        if progress is not None:
+            progress(len(images), len(pick))
     plt.close(fig)
     images[0].save(path, format="GIF", save_all=True, append_images=images[1:],
                    duration=int(1000 / fps), loop=0)
