@@ -309,7 +309,9 @@ def test_under_the_arm_test_an_object_beyond_reach_is_refused_before_any_search(
 
 
 def test_under_the_arm_test_an_object_wider_than_the_gripper_is_refused():
-    scene = load_scene(_far_scene(kin="", size=0.1, x=0.55))     # within reach, 10 cm wide
+    scene = load_scene(_far_scene(kin="", size=0.1, x=0.55).replace(   # 10 cm wide, onto
+        "size = [0.05, 0.05, 0.05]\nposition = [0.1, 0.1, 0.025]",     # a 12 cm block
+        "size = [0.12, 0.12, 0.05]\nposition = [0.1, 0.15, 0.025]"))
     sol = solve_scene(scene)
     assert sol.status == "unsolvable" and "expanded" not in sol.stats
     assert sol.stats["reason"].startswith("the arm cannot pick b1 where it stands: is "

@@ -66,6 +66,9 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper",
                                                      else V.ON, "?o1-h-p")), text)
         assert n == len(keep) - 2 * (mode == "hybrid"), n     # clean, cook have none
         text = text.replace("(:predicates\n", f"(:predicates\n    {V.KIN_DECLARATION}\n", 1)
+    if not settle:                            # the domain exactly as before such goals
+        text = "".join(line for line in text.splitlines(keepends=True)
+                       if not line.strip().startswith(V.SETTLE_DECLARATIONS))
     if settle and "pick" in keep:             # left on a table for good: never picked
         text, n = re.subn(r"(\(:action pick\n.*?:precondition \(and\n)( +)",
                           lambda m: f"{m.group(1)}{m.group(2)}{V.NOT_SETTLED}\n{m.group(2)}",

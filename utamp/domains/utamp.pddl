@@ -144,6 +144,13 @@
     :effect (cleaned ?o))
   ;; === end
 
+  ;; === cook
+  (:action cook
+    :parameters (?o ?s - thing ?p - part)
+    :precondition (and (microwave ?s) (force ?s ?p) (oc ?p ?s ?o) (cleaned ?o)
+                       (not (askew ?o)))
+    :effect (and (cooked ?o) (not (cleaned ?o))))
+  ;; === end
   ;; === settle
   ;; A goal "o on <table>" holds wherever on the table o rests: o is left on one of the
   ;; table's parts for good. No TAMP action; domain_text adds it, and (not (settled ?o1))
@@ -153,13 +160,5 @@
     :precondition (and (part-of ?o2 ?t)
       (oc ?o1-o2 ?o1 ?o2) (oc ?o2-o1 ?o2 ?o1) (force ?o2 ?o2-o1))
     :effect (and (on-table ?o1 ?t) (settled ?o1)))
-  ;; === end
-
-  ;; === cook
-  (:action cook
-    :parameters (?o ?s - thing ?p - part)
-    :precondition (and (microwave ?s) (force ?s ?p) (oc ?p ?s ?o) (cleaned ?o)
-                       (not (askew ?o)))
-    :effect (and (cooked ?o) (not (cleaned ?o))))
   ;; === end
 )

@@ -169,6 +169,9 @@ def settled(obj: str) -> Fact:
 
 
 NOT_SETTLED = f"(not {settled('?o1')})"       # Pick's line in a task with on-table goals
+# utamp.pddl declares these for the settle action; domain_text keeps them only with it
+SETTLE_DECLARATIONS = ("(part-of ?p ?t - thing)", "(on-table ?o ?t - thing)",
+                       "(settled ?o - thing)")
 
 
 def is_on_table(atom: str) -> bool:
