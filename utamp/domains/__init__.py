@@ -64,7 +64,7 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper",
         text, n = _KIN.subn(lambda m: str(V.kin_palm(f"?o{m.group(1)}-base",
                                                      "?o1-force" if m.group(1) == "1"
                                                      else V.ON, "?o1-h-p")), text)
-        assert n == len(keep) - 2 * (mode == "hybrid"), n     # clean, cook have none
+        assert n == sum(a in keep for a in V.ARM_TESTS), n    # the four with a Kin line
         text = text.replace("(:predicates\n", f"(:predicates\n    {V.KIN_DECLARATION}\n", 1)
     if not settle:                            # the domain exactly as before such goals
         text = "".join(line for line in text.splitlines(keepends=True)
