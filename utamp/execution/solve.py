@@ -73,7 +73,9 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         why = unreachable_goal(scene, task)       # relaxed-unreachable: say which, and why
         if why:
             res.stats["reason"] = why
-    elif res.status == "unsolvable" and not scene.free_tabletop_parts and any(
+    elif res.status in ("unsolvable", "timeout") and "expanded" in res.stats:
+        res.stats["reason"] = _search_ended(res, time_limit)
+    if res.status == "unsolvable" and not scene.free_tabletop_parts and any(
             map(V.is_on_table, task.goal_atoms)):
         res.stats["reason"] = (res.stats.get("reason", "no plan") + "; a goal puts an "
                                "object on a table, whose only places are where objects "
@@ -86,6 +88,21 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if task.note:
         out.stats["kin_note"] = task.note
     return out
+
+
+def _search_ended(res, time_limit: float | None) -> str:
+    """Why a search ended without a plan, in a sentence: which limit, how far it got."""
+    st = res.stats
+    if res.status == "timeout":
+        limit = f" ({time_limit:g} s)" if time_limit is not None else ""
+        return (f"the time limit{limit} ended the search after {st['expanded']:,} states "
+                f"expanded; the closest one still lacked about {st.get('best_h', '?')} "
+                "actions (h_FF); a longer --time-limit may find a plan, or none exists")
+    if st.get("expanded", 0) == 0:
+        return st.get("reason", "no plan")
+    return (f"every state reachable from the start was searched ({st['expanded']:,} "
+            "expanded) and none holds the whole goal: its items cannot all hold at once "
+            "from here (each may alone)")
 
 
 _WHAT_TO_CHANGE = ('move robot_base nearer, give the [robot] a rail, or choose '

@@ -345,7 +345,7 @@ class _Arrays:
 
 def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays, setup_s: float = 0.0) -> dict:
     return dict(expanded=int(sc[SC_EXPANDED]), evaluated=int(sc[SC_EVALUATED]),
-                setup_s=setup_s,
+                setup_s=setup_s, best_h=int(sc[SC_BEST_H]),
                 generated=int(sc[SC_GENERATED]), dead_ends=int(sc[SC_DEAD]),
                 registered=int(sc[SC_NSTATES]), evaluations=int(sc[SC_EVALUATED]),
                 search_s=search_s,
