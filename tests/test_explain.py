@@ -157,3 +157,49 @@ def test_a_search_that_ends_without_a_plan_says_which_limit_and_how_far():
     assert sol.status == "timeout" and "expanded" in sol.stats         # plans in ~45 s
     assert sol.stats["reason"].startswith("the time limit (5 s) ended the search after ")
     assert "still lacked about" in sol.stats["reason"]
+
+
+# ------------------------------------------------------------------ goals mean what they say
+
+UPSIDE_DOWN = """
+[scene]
+name = "flipped"
+robot_base = [0.8, 0.0, 0.0]
+free_tabletop_parts = true
+[robot]
+model = "none"
+[task]
+mode = "support"
+goal = ["a on b", "hand empty"]
+[[table]]
+name = "table"
+size = [0.6, 0.8, 0.05]
+position = [0.0, 0.0, -0.025]
+[[object]]
+name = "a"
+size = [0.05, 0.05, 0.05]
+position = [0.0, 0.0, 0.025]
+rpy = [3.141592653589793, 0.0, 0.0]
+[[object]]
+name = "b"
+size = [0.05, 0.05, 0.05]
+position = [0.0, 0.0, 0.075]
+rpy = [3.141592653589793, 0.0, 0.0]
+"""
+
+
+def test_a_goal_on_labels_alone_is_not_met_by_the_opposite_stack(tmp_path):
+    """a and b both upside down, b on a: a's labelled under side touches b and b's on side
+    touches a, as 'a on b' names them, but b is on a. The goal is not met until a rests
+    on b's top; the plan moves them, and the simulator reads the end from the poses."""
+    from utamp.run import execute
+
+    from .conftest import assert_plan_valid
+    scene = load_scene(UPSIDE_DOWN)
+    sol = solve_scene(scene)
+    assert sol.solved and len(sol.plan) >= 4, sol.plan         # not the empty plan
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+    report = execute(scene, sol)
+    assert report.ok, str(report.failure)
+    final = {i.name: i.pose.position for i in report.final_scene.items}
+    assert final["a"][2] > final["b"][2] + 0.04                 # a above b at the end

@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 
 from ..domains import vocabulary as V
+from ..errors import UnsupportedFeature
 from ..execution.problem import UTampTask, utamp_task
 from ..execution.solution import Solution, plan_solution
 from ..execution.solve import SCENE_ENCODING
@@ -145,6 +146,12 @@ def abstract_problem(scene: Scene, task: UTampTask, learned: Learned) -> tuple[s
     for a in task.goal_atoms:
         fact = V.Fact.parse(a)
         rest, held = V.relations([fact], V.UNDER), V.relations([fact], V.IN)
+        if len(fact) == 3 and fact == V.resting_on(fact[1], fact[2]):
+            rest = {fact[1]: fact[2]}
+        if V.is_on_table(a):
+            raise UnsupportedFeature("the constraint-agnostic baseline plans no goal on a "
+                                     "table ('A on <table>'); use --method utamp",
+                                     "--method agnostic")
         if rest:
             goal += [f"(on {o} {s})" for o, s in rest.items()]
         elif held.get(V.HAND) == V.AIR:

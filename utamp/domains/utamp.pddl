@@ -38,6 +38,7 @@
     (base2base ?o2base ?o2o1 ?o1o2 ?o1base - part)
     (allowed-placement ?o1o2 ?o2o1 - part)
     (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3 - part)
+    (resting-on ?o1 ?o2 - thing)             ; goal "o1 on o2": on o2's upward face, any side down
     (part-of ?p ?t - thing)                  ; tabletop part ?p lies on table ?t
     (on-table ?o ?t - thing)                 ; goal "o on t": o left on table t (settle)
     (settled ?o - thing)                     ; o was left there for good: no Pick after
@@ -68,6 +69,7 @@
       (not (oc ?o1-o2 ?o1 ?o2)) (not (oc ?o2-o1 ?o2 ?o1))  ; leaves the support
       (oc ?o1-o2 ?o1 air) (oc ?o2-o1 ?o2 air)
       (not (force ?o1 ?o1-force)) (not (base ?o1 ?o1-base))   ; o1 takes any orientation
+      (not (resting-on ?o1 ?o2))                          ; it no longer rests there
       (not (askew ?o1))))                                 ; it will stand where it is put
   ;; === end
 
@@ -92,7 +94,8 @@
       (oc ?o1-h-p ?o1 air) (oc ?o1-h-f1 ?o1 air) (oc ?o1-h-f2 ?o1 air)
       (oc ?o1-o2 ?o1 ?o2) (oc ?o2-o1 ?o2 ?o1)             ; at[o1] = 2xi1
       (not (oc ?o1-o2 ?o1 air)) (not (oc ?o2-o1 ?o2 air))
-      (base ?o1 ?o1-base) (force ?o1 ?o1-force)))         ; restored for later picks/places
+      (base ?o1 ?o1-base) (force ?o1 ?o1-force)           ; restored for later picks/places
+      (resting-on ?o1 ?o2)))                              ; o1 is on o2, whichever side down
   ;; === end
 
   ;; === pick-space

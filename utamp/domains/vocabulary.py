@@ -218,7 +218,7 @@ PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "iso
                               "microwave": 1,
                               "room": 1, "askew": 1, "cleaned": 1, "cooked": 1,
                               "denied": 3, "kin-palm": 3, "arm-pick": 6, "arm-place": 6,
-                              "part-of": 2, "on-table": 2, "settled": 1}
+                              "part-of": 2, "on-table": 2, "settled": 1, "resting-on": 2}
 
 # ---------------------------------------------------------------------------- compounds
 
@@ -235,6 +235,19 @@ def rests_on(obj: str, support: str) -> tuple[Fact, Fact]:
     """``obj`` stands on ``support``: its under side meets it, the support's on side meets
     ``obj`` (the pair a Place makes true)."""
     return oc("under", obj, support), oc("on", support, obj)
+
+
+def resting_on(obj: str, support: str) -> Fact:
+    """Goal ``obj on support``: obj rests on support's upward face, whichever of its own
+    parts touches it (Place makes it true, Pick false; perception reads it from the
+    boxes' poses), not only the labelled parts ``rests_on`` names."""
+    return Fact("resting-on", obj, support)
+
+
+def resting_facts(facts, objects) -> list[Fact]:
+    """``resting-on`` for every one of ``objects`` that rests on a support surface, read
+    from the perceived ``oc`` and ``force`` facts among ``facts``."""
+    return sorted(resting_on(o, s) for o, (s, _, _) in resting(facts, set(objects)).items())
 
 
 def inside(obj: str, space: str) -> Fact:

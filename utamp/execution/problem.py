@@ -38,16 +38,16 @@ def goal_facts(goal: Goal, percept: Percept, tables: frozenset[str] = frozenset(
         return [V.PROCESS_GOALS[goal.relation](s)]
     if goal.relation == "in":
         return [V.inside(s, t)]
-    if goal.relation == "on":
-        return list(V.rests_on(s, t))
+    if goal.relation == "on":     # the labelled parts (the paper's goal) and, whichever
+        return [*V.rests_on(s, t), V.resting_on(s, t)]   # parts they are, on t's top
     # "at start": the relation the object has now
     if s in percept.absorbed:
         return [V.inside(s, percept.absorbed[s])]
-    under = V.supports_of(percept.facts, s)
-    if not under:
+    under = V.resting(percept.facts, {s}).get(s)
+    if under is None:
         raise GeometryError(f"goal '{s} at start': {s} is in no space and rests on no "
                             "support, so there is no relation to keep")
-    return list(V.rests_on(s, under[0]))
+    return [V.resting_on(s, under[0])]
 
 
 def on_table_facts(scene: Scene, percept: Percept) -> list[V.Fact]:
@@ -103,6 +103,9 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     # spaces tagged "room" only give the hand room: (room s) keeps Place-space out of them
     hand = held_facts(*held) if held else [V.hand_empty()]
     init = [*map(str, hand), *percept.pddl()]
+    # what rests on what, by the boxes' poses: the goals "A on B" ask for it
+    init += [str(f) for f in V.resting_facts(percept.facts, {i.name for i in scene.items
+                                                              if i.kind == "object"})]
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
     kin, note, arm = scene.task.kin, "", None

@@ -38,6 +38,7 @@
     (base2base ?o2base ?o2o1 ?o1o2 ?o1base - part)
     (allowed-placement ?o1o2 ?o2o1 - part)
     (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3 - part)
+    (resting-on ?o1 ?o2 - thing)             ; goal "o1 on o2": on o2's upward face, any side down
     (can-support ?o2 ?o1 - thing)            ; ?o2's top can hold ?o1's footprint
     (dishwasher ?s - thing) (microwave ?s - thing)
     (room ?s - thing)                        ; a space for the hand only: nothing placed in it
@@ -64,6 +65,7 @@
       (not (oc ?o1-o2 ?o1 ?o2)) (not (oc ?o2-o1 ?o2 ?o1))  ; leaves the support
       (oc ?o1-o2 ?o1 air) (oc ?o2-o1 ?o2 air)
       (not (force ?o1 ?o1-force)) (not (base ?o1 ?o1-base))   ; o1 takes any orientation
+      (not (resting-on ?o1 ?o2))                          ; it no longer rests there
       (not (askew ?o1))))                                 ; it will stand where it is put
 
   (:action place
@@ -86,7 +88,8 @@
       (oc ?o1-h-p ?o1 air) (oc ?o1-h-f1 ?o1 air) (oc ?o1-h-f2 ?o1 air)
       (oc ?o1-o2 ?o1 ?o2) (oc ?o2-o1 ?o2 ?o1)             ; at[o1] = 2xi1
       (not (oc ?o1-o2 ?o1 air)) (not (oc ?o2-o1 ?o2 air))
-      (base ?o1 ?o1-base) (force ?o1 ?o1-force)))         ; restored for later picks/places
+      (base ?o1 ?o1-base) (force ?o1 ?o1-force)           ; restored for later picks/places
+      (resting-on ?o1 ?o2)))                              ; o1 is on o2, whichever side down
 
   (:action pick-space
     :parameters (?o1 ?o2 - thing ?o1-h-p ?o1-h-f1 ?o1-h-f2 - part

@@ -38,6 +38,7 @@
     (base2base ?o2base ?o2o1 ?o1o2 ?o1base - part)
     (allowed-placement ?o1o2 ?o2o1 - part)
     (grasp-free ?p ?f1 ?f2 ?b1 ?b2 ?b3 - part)
+    (resting-on ?o1 ?o2 - thing)             ; goal "o1 on o2": on o2's upward face, any side down
     (can-support ?o2 ?o1 - thing)            ; ?o2's top can hold ?o1's footprint
     (dishwasher ?s - thing) (microwave ?s - thing)
     (room ?s - thing)                        ; a space for the hand only: nothing placed in it
