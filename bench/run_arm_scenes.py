@@ -26,10 +26,11 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(HERE))
+
+from run_arm_tasks import plan_and_execute  # noqa: E402
 
 from utamp.arm.reach import forget_answers  # noqa: E402
-from utamp.execution import solve_scene  # noqa: E402
-from utamp.run import execute  # noqa: E402
 from utamp.scene import load_scene, open_scene, scene_path, shipped_scenes  # noqa: E402
 from utamp.scene.benchmarks import BENCHMARKS, benchmark_scene  # noqa: E402
 
@@ -58,21 +59,7 @@ def _scene(spec: str, kin: str):
 def one(spec: str, kin: str, limit: float) -> dict:
     scene = _scene(spec, kin)
     forget_answers()                 # the arm's answers computed afresh (the URDF loaded)
-    t0 = time.perf_counter()
-    sol = solve_scene(scene, time_limit=limit)
-    plan_s = time.perf_counter() - t0
-    row = {"spec": spec, "kin": kin, "status": sol.status, "plan_s": plan_s,
-           "objects": sum(i.kind == "object" for i in scene.items),
-           "search_s": sol.stats.get("search_s"), "plan_length": len(sol.steps),
-           "arm_facts": sol.stats.get("arm_facts"), "arm_facts_s": sol.stats.get("arm_facts_s"),
-           "reason": sol.stats.get("reason", "")}
-    if not sol.solved:
-        return row
-    r = execute(scene, sol, time_limit=limit)
-    row.update(ok=r.ok, goal=r.goal_reached, replans=len(r.arm_replans),
-               checks=[x.check for x in r.arm_replans],
-               failure=str(r.failure) if r.failure else "")
-    return row
+    return {"spec": spec, "kin": kin, **plan_and_execute(scene, limit)}
 
 
 def main() -> int:

@@ -37,11 +37,18 @@ from utamp.scene import load_scene  # noqa: E402
 def one(seed: int, kin: str, limit: float, robot: str | None = None) -> dict:
     scene = load_scene(random_stack_scene(
         seed, kin=kin, robot=None if robot is None else f'model = "{robot}"'))
+    return {"seed": seed, "kin": kin, **plan_and_execute(scene, limit)}
+
+
+def plan_and_execute(scene, limit: float) -> dict:
+    """One scene planned (timed) and, when solved, executed with its arm: the row's data
+    (bench/run_arm_scenes.py takes it too)."""
     t0 = time.perf_counter()
     sol = solve_scene(scene, time_limit=limit)
     plan_s = time.perf_counter() - t0
-    row = {"seed": seed, "kin": kin, "objects": sum(i.kind == "object" for i in scene.items),
+    row = {"objects": sum(i.kind == "object" for i in scene.items),
            "status": sol.status, "plan_s": plan_s, "plan_length": len(sol.steps),
+           "search_s": sol.stats.get("search_s"), "arm_facts": sol.stats.get("arm_facts"),
            "arm_facts_s": sol.stats.get("arm_facts_s"),
            "ground_actions": sol.stats.get("ground_actions"),
            "reason": sol.stats.get("reason", "")}

@@ -43,3 +43,32 @@ def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | N
         lines.append(f'[[object]]\nname = "c{i}"\nsize = [{s}, {s}, {s}]\n'
                      f'position = [{x:.4f}, {y:.4f}, {s / 2!r}]\n')
     return "\n".join(lines)
+
+
+# one block 75 cm from a Panda, front grasps, the paper's Kin: planned, then the arm fails
+# the first pick and no replan is left (a failing execution for the pictures and replay)
+FAR_PANDA = """
+[scene]
+name = "far"
+robot_base = [0.75, 0.0, 0.0]
+[robot]
+model = "panda"
+[task]
+mode = "support"
+grasps = [["front", "left", "right"]]
+placements = [["under", "on"]]
+goal = ["b1 on b2", "hand empty"]
+kin = "paper"
+[[table]]
+name = "table"
+size = [0.6, 0.6, 0.05]
+position = [0.0, 0.0, -0.025]
+[[object]]
+name = "b1"
+size = [0.05, 0.05, 0.05]
+position = [0.1, -0.1, 0.025]
+[[object]]
+name = "b2"
+size = [0.05, 0.05, 0.05]
+position = [0.1, 0.1, 0.025]
+"""

@@ -14,6 +14,8 @@ from utamp.run import execute  # noqa: E402
 from utamp.scene import load_scene, open_scene  # noqa: E402
 from utamp.sim import render  # noqa: E402
 
+from .scene_gen import FAR_PANDA  # noqa: E402
+
 
 @pytest.fixture
 def capture(monkeypatch):
@@ -74,35 +76,10 @@ def test_one_base_with_a_rail(tmp_path, capture):
         assert visible == []
 
 
-FAR = """
-[scene]
-name = "far"
-robot_base = [0.75, 0.0, 0.0]
-[robot]
-model = "panda"
-[task]
-mode = "support"
-grasps = [["front", "left", "right"]]
-placements = [["under", "on"]]
-goal = ["b1 on b2", "hand empty"]
-kin = "paper"
-[[table]]
-name = "table"
-size = [0.6, 0.6, 0.05]
-position = [0.0, 0.0, -0.025]
-[[object]]
-name = "b1"
-size = [0.05, 0.05, 0.05]
-position = [0.1, -0.1, 0.025]
-[[object]]
-name = "b2"
-size = [0.05, 0.05, 0.05]
-position = [0.1, 0.1, 0.025]
-"""
 
 
 def test_the_failure_is_marked_where_it_happened(tmp_path, capture):
-    fig, report = _png(load_scene(FAR), tmp_path, capture)
+    fig, report = _png(load_scene(FAR_PANDA), tmp_path, capture)
     assert not report.ok
     texts = [t.get_text() for t in fig.axes[1].texts]
     assert f"failed: {report.failure.check}" in texts

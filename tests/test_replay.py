@@ -17,31 +17,7 @@ from utamp.run import execute
 from utamp.scene import load_scene, open_scene, scene_path
 from utamp.sim.replay import MAX_FRAMES, replay_data, write_html
 
-FAR = """
-[scene]
-name = "far"
-robot_base = [0.75, 0.0, 0.0]
-[robot]
-model = "panda"
-[task]
-mode = "support"
-grasps = [["front", "left", "right"]]
-placements = [["under", "on"]]
-goal = ["b1 on b2", "hand empty"]
-kin = "paper"
-[[table]]
-name = "table"
-size = [0.6, 0.6, 0.05]
-position = [0.0, 0.0, -0.025]
-[[object]]
-name = "b1"
-size = [0.05, 0.05, 0.05]
-position = [0.1, -0.1, 0.025]
-[[object]]
-name = "b2"
-size = [0.05, 0.05, 0.05]
-position = [0.1, 0.1, 0.025]
-"""
+from .scene_gen import FAR_PANDA
 
 
 def _run(scene, **kw):
@@ -180,7 +156,7 @@ def test_the_page_plays_in_a_browser(stack):
 
 
 def test_a_failure_is_shown_where_and_when(tmp_path):
-    scene = load_scene(FAR)
+    scene = load_scene(FAR_PANDA)
     sol = solve_scene(scene)
     report = execute(scene, sol, record=True)
     assert not report.ok
