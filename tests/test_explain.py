@@ -203,3 +203,19 @@ def test_a_goal_on_labels_alone_is_not_met_by_the_opposite_stack(tmp_path):
     assert report.ok, str(report.failure)
     final = {i.name: i.pose.position for i in report.final_scene.items}
     assert final["a"][2] > final["b"][2] + 0.04                 # a above b at the end
+
+
+def test_goal_items_that_cannot_hold_together_are_named():
+    """Relaxed-reachable, but the search runs out of states: each space's hand room is the
+    other's place, so b1 in sbl and b2 in sbm exclude each other; b2's own return to
+    where it stands is not part of the conflict."""
+    text = scene_path("shelf").read_text().replace(
+        'goal = ["b1 in sbl", "b2 at start", "hand empty"]',
+        'goal = ["b1 in sbl", "b2 in sbm", "hand empty"]')
+    sol = solve_scene(load_scene(text))
+    assert sol.status == "unsolvable" and sol.stats["expanded"] > 0
+    assert sol.stats["reason"].endswith(": 'b1 in sbl' and 'b2 in sbm' cannot hold together "
+                                        "(any one of them left out, the rest can)")
+    for keep in ('["b1 in sbl", "hand empty"]', '["b2 in sbm", "hand empty"]'):
+        alone = text.replace('["b1 in sbl", "b2 in sbm", "hand empty"]', keep)
+        assert solve_scene(load_scene(alone)).solved, keep

@@ -251,4 +251,35 @@ def _say(lit, b: dict) -> str:
     return f"{lit} never holds"
 
 
-__all__ = ["goal_conflict", "unreachable_goal"]
+def conflicting_items(scene: Scene, task, searched_s: float, budget_s: float = 10.0
+                      ) -> list[Goal] | None:
+    """When the search ran out of states without a plan: a set of goal items that cannot
+    hold together, found by leaving the items out one at a time and searching again (each
+    left out for good when the rest still has no plan), so every item of the answer is
+    needed for the conflict. Only when the first search was quick (a tenth of
+    ``budget_s``): None when it was not, or when a search ran out of its time."""
+    from ..search import solve
+    from .problem import goal_facts
+    if searched_s > budget_s / 10:
+        return None
+    tables = frozenset(i.name for i in scene.of_kind("table"))
+    items = [g for g in scene.task.goal if g.relation != "hand-empty"]
+    atoms = {id(g): [str(f) for f in goal_facts(g, task.percept, tables)] for g in items}
+    rest = [a for a in task.goal_atoms if not any(a in v for v in atoms.values())]
+    head = task.problem[:task.problem.rindex("  (:goal")]
+    keep = list(items)
+    for g in items:
+        trial = [x for x in keep if x is not g]
+        if not trial:
+            break
+        goal = [a for x in trial for a in atoms[id(x)]] + rest
+        res = solve(task.domain, head + "  (:goal (and " + " ".join(goal) + ")))\n",
+                    time_limit=budget_s / len(items))
+        if res.status == "unsolvable":
+            keep = trial
+        elif res.status != "solved":
+            return None
+    return keep or None
+
+
+__all__ = ["conflicting_items", "goal_conflict", "unreachable_goal"]

@@ -10,7 +10,7 @@ from ..errors import PDDLError
 from ..geometry import Pose
 from ..scene.model import Scene
 from ..search import solve
-from .explain import goal_conflict, unreachable_goal
+from .explain import conflicting_items, goal_conflict, unreachable_goal
 from .problem import utamp_task
 from .solution import Solution, plan_solution
 
@@ -74,7 +74,9 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         if why:
             res.stats["reason"] = why
     elif res.status in ("unsolvable", "timeout") and "expanded" in res.stats:
-        res.stats["reason"] = _search_ended(res, time_limit)
+        together = (conflicting_items(scene, task, res.stats.get("search_s", 0.0))
+                    if res.status == "unsolvable" and goal_atoms is None else None)
+        res.stats["reason"] = _search_ended(res, time_limit, together)
     if res.status == "unsolvable" and not scene.free_tabletop_parts and any(
             map(V.is_on_table, task.goal_atoms)):
         res.stats["reason"] = (res.stats.get("reason", "no plan") + "; a goal puts an "
@@ -90,8 +92,9 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     return out
 
 
-def _search_ended(res, time_limit: float | None) -> str:
-    """Why a search ended without a plan, in a sentence: which limit, how far it got."""
+def _search_ended(res, time_limit: float | None, together=None) -> str:
+    """Why a search ended without a plan, in a sentence: which limit, how far it got;
+    ``together``: goal items found unable to hold at once."""
     st = res.stats
     if res.status == "timeout":
         limit = f" ({time_limit:g} s)" if time_limit is not None else ""
@@ -100,8 +103,14 @@ def _search_ended(res, time_limit: float | None) -> str:
                 "actions (h_FF); a longer --time-limit may find a plan, or none exists")
     if st.get("expanded", 0) == 0:
         return st.get("reason", "no plan")
-    return (f"every state reachable from the start was searched ({st['expanded']:,} "
-            "expanded) and none holds the whole goal: its items cannot all hold at once "
+    searched = f"every state reachable from the start was searched ({st['expanded']:,} expanded)"
+    if together and len(together) == 1:
+        return f"{searched}: '{together[0].text()}' has no plan even alone"
+    if together:
+        names = [f"'{g.text()}'" for g in together]
+        return (f"{searched}: {', '.join(names[:-1])} and {names[-1]} cannot hold together "
+                "(any one of them left out, the rest can)")
+    return (f"{searched} and none holds the whole goal: its items cannot all hold at once "
             "from here (each may alone)")
 
 
