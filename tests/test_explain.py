@@ -9,6 +9,7 @@ from utamp.cli import main
 from utamp.execution import solve_scene
 from utamp.scene import load_scene, scene_path, shipped_scenes
 
+from .conftest import sized
 from .scene_gen import random_stack_scene
 
 STACK_GOAL = 'goal = ["b1 on b2", "hand empty"]'
@@ -219,3 +220,40 @@ def test_goal_items_that_cannot_hold_together_are_named():
     for keep in ('["b1 in sbl", "hand empty"]', '["b2 in sbm", "hand empty"]'):
         alone = text.replace('["b1 in sbl", "b2 in sbm", "hand empty"]', keep)
         assert solve_scene(load_scene(alone)).solved, keep
+
+
+@pytest.mark.parametrize("seed", range(sized(24)))
+def test_a_goal_refused_up_front_has_no_plan_indeed(seed):
+    """Random goals over 3-4 blocks of random sizes (random pairs 'X on Y', cycles and
+    repeats allowed): whenever goal_conflict refuses one, the planner, asked directly,
+    finds no plan either (and where it proves there is none, Fast Downward does too)."""
+    import random
+
+    from utamp.execution.explain import goal_conflict
+    from utamp.execution.problem import utamp_task
+    from utamp.geometry import perceive
+    from utamp.search import solve
+
+    from .conftest import assert_fd_finds_no_plan
+    rng = random.Random(seed)
+    n = rng.randint(3, 4)
+    names = [f"c{i}" for i in range(n)]
+    pairs = [rng.sample(names, 2) for _ in range(rng.randint(1, 3))]
+    goal = ", ".join(f'"{a} on {b}"' for a, b in pairs)
+    text = ("[scene]\nname = \"rnd\"\nrobot_base = [0.8, 0.0, 0.0]\nfree_tabletop_parts = "
+            "true\n[robot]\nmodel = \"none\"\n[task]\nmode = \"support\"\ngrasps = "
+            "[[\"front\", \"left\", \"right\"]]\nplacements = [[\"under\", \"on\"]]\n"
+            f"goal = [{goal}]\n[[table]]\nname = \"table\"\nsize = [0.4, 1.0, 0.05]\n"
+            "position = [0.0, 0.0, -0.025]\n")
+    for i, name in enumerate(names):
+        s = rng.choice([0.04, 0.05, 0.06])
+        text += (f"[[object]]\nname = \"{name}\"\nsize = [{s}, {s}, {s}]\n"
+                 f"position = [0.0, {-0.3 + 0.2 * i:.2f}, {s / 2}]\n")
+    scene = load_scene(text)
+    why = goal_conflict(scene, perceive(scene))
+    task = utamp_task(scene)
+    res = solve(task.domain, task.problem, time_limit=5)
+    if why:      # never a plan; where the search proves it quickly, FD proves it too (a
+        assert res.status in ("unsolvable", "timeout"), (why, res.plan)   # cycle may
+        if res.status == "unsolvable":                  # run for minutes: the issue's
+            assert_fd_finds_no_plan(task.domain, task.problem)              # point)
