@@ -171,6 +171,8 @@ free_tabletop_parts = true
 model = "none"
 [task]
 mode = "support"
+grasps = [["front", "left", "right"]]
+placements = [["under", "on"], ["on", "on"], ["on", "under"]]
 goal = ["a on b", "hand empty"]
 [[table]]
 name = "table"
