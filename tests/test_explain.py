@@ -91,8 +91,8 @@ BACK = scene_path("stack").read_text().replace(
 @pytest.mark.parametrize("text, says", [
     (LONE, "'b2 in lone': b2 can be picked up but never put in lone: lone has no space "
            "beside it on the front, left and right sides"),
-    (BACK, "'b1 on b2': b1 can never be picked up: the paper's kinematic test "
-           "(kin = \"paper\") allows no grasp"),
+    (BACK, "'b1 on b2': b1 can never be picked up where it stands on the table: the "
+           "paper's kinematic test (kin = \"paper\") allows no grasp"),
 ])
 def test_a_relaxed_unreachable_goal_says_which_item_and_why(text, says):
     sol = solve_scene(load_scene(text))

@@ -133,11 +133,19 @@ def unreachable_goal(scene: Scene, task) -> str:
         missing = [str(f) for f in goal_facts(goal, task.percept, tables)
                    if str(f) not in reach]
         if missing:
-            return f"'{goal.text()}': " + _why(goal, domain, by_pred, fluent, reach, tables)
+            here = task.percept.absorbed.get(goal.subject) or V.resting(
+                task.percept.facts, {goal.subject}).get(goal.subject, (None,))[0]
+            said = None if here is None else (
+                "where it stands on the table" if scene.table_of(here) else f"from {here}")
+            return f"'{goal.text()}': " + _why(goal, domain, by_pred, fluent, reach, tables,
+                                                here, said)
     return ""
 
 
-def _why(goal: Goal, domain, by_pred, fluent, reach, tables) -> str:
+def _why(goal: Goal, domain, by_pred, fluent, reach, tables, here: str | None,
+         said: str | None) -> str:
+    """``here``: where the goal's object stands now (a pick is judged from there), ``said``
+    in the scene's words."""
     o = goal.subject
     if goal.relation in _PROCESS:
         act = domain.action(_PROCESS[goal.relation])
@@ -145,7 +153,9 @@ def _why(goal: Goal, domain, by_pred, fluent, reach, tables) -> str:
                                                                 fluent)
     if str(V.holding(o)) not in reach:
         acts = [a for a in (domain.action(n) for n in _TAKE) if a is not None]
-        return f"{o} can never be picked up: " + _blocker(acts, {"?o1": o}, by_pred, fluent)
+        fixed = {"?o1": o} if here is None else {"?o1": o, "?o2": here}
+        return (f"{o} can never be picked up" + (f" {said}" if said else "") + ": "
+                + _blocker(acts, fixed, by_pred, fluent))
     target = goal.target
     if goal.relation == "start":
         return f"{o} can never be put back where it starts"
