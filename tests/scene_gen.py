@@ -45,30 +45,39 @@ def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | N
     return "\n".join(lines)
 
 
-# one block 75 cm from a Panda, front grasps, the paper's Kin: planned, then the arm fails
-# the first pick and no replan is left (a failing execution for the pictures and replay)
-FAR_PANDA = """
+def far_scene(model: str = "panda", kin: str = "paper", size: float = 0.05,
+              x: float = 2.1) -> str:
+    """One block (``size``) ``x`` - 0.1 m from the robot's base (2 m by default), to be
+    stacked on another; ``kin = "paper"`` plans without the arm test, so that the closed
+    loop meets the arm's refusal."""
+    kin_line = f'kin = "{kin}"' if kin else ""
+    return f"""
 [scene]
 name = "far"
-robot_base = [0.75, 0.0, 0.0]
+robot_base = [{x}, 0.0, 0.0]
 [robot]
-model = "panda"
+model = "{model}"
 [task]
 mode = "support"
 grasps = [["front", "left", "right"]]
 placements = [["under", "on"]]
 goal = ["b1 on b2", "hand empty"]
-kin = "paper"
+{kin_line}
 [[table]]
 name = "table"
 size = [0.6, 0.6, 0.05]
 position = [0.0, 0.0, -0.025]
 [[object]]
 name = "b1"
-size = [0.05, 0.05, 0.05]
-position = [0.1, -0.1, 0.025]
+size = [{size}, {size}, {size}]
+position = [0.1, -0.1, {size / 2}]
 [[object]]
 name = "b2"
 size = [0.05, 0.05, 0.05]
 position = [0.1, 0.1, 0.025]
 """
+
+
+# one block 75 cm from a Panda, front grasps, the paper's Kin: planned, then the arm fails
+# the first pick and no replan is left (a failing execution for the pictures and replay)
+FAR_PANDA = far_scene(kin="paper", x=0.75)

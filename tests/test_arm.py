@@ -61,6 +61,7 @@ from utamp.run import execute  # noqa: E402
 from utamp.scene import load_scene, scene_path  # noqa: E402
 
 from .conftest import assert_fd_finds_no_plan, assert_plan_valid, sized  # noqa: E402
+from .scene_gen import far_scene  # noqa: E402
 
 
 def test_the_ready_pose_holds_the_hand_where_the_home_pose_says():
@@ -89,42 +90,12 @@ def test_pybullet_agrees_with_the_chain_after_the_rail_moves_the_base():
         a.close()
 
 
-def _far_scene(model: str = "panda", kin: str = "paper", size: float = 0.05,
-               x: float = 2.1) -> str:
-    """One block 2 m from the robot's base, to be stacked on another; ``kin = "paper"``
-    plans without the arm test, so that the closed loop meets the arm's refusal."""
-    kin_line = f'kin = "{kin}"' if kin else ""
-    return f"""
-[scene]
-name = "far"
-robot_base = [{x}, 0.0, 0.0]
-[robot]
-model = "{model}"
-[task]
-mode = "support"
-grasps = [["front", "left", "right"]]
-placements = [["under", "on"]]
-goal = ["b1 on b2", "hand empty"]
-{kin_line}
-[[table]]
-name = "table"
-size = [0.6, 0.6, 0.05]
-position = [0.0, 0.0, -0.025]
-[[object]]
-name = "b1"
-size = [{size}, {size}, {size}]
-position = [0.1, -0.1, {size / 2}]
-[[object]]
-name = "b2"
-size = [0.05, 0.05, 0.05]
-position = [0.1, 0.1, 0.025]
-"""
 
 
 def test_an_object_two_metres_away_is_unreachable_at_the_first_pose():
     """Reported at the first motion's first pose, before the arm moves; with grasps from
     the front only, denying it leaves no plan."""
-    scene = load_scene(_far_scene())
+    scene = load_scene(far_scene())
     sol = solve_scene(scene)
     assert sol.solved
     r = execute(scene, sol)
@@ -136,7 +107,7 @@ def test_an_object_two_metres_away_is_unreachable_at_the_first_pose():
     assert len(r.arm_replans) == 1 and first.status == "unsolvable"
     assert r.failure.check == "replan" and "(denied b1 " in r.failure.detail
     # the floating hand alone executes it: the arm is what fails
-    assert execute(load_scene(_far_scene("none")), sol).ok
+    assert execute(load_scene(far_scene("none")), sol).ok
 
 
 def test_a_motion_through_a_joint_limit_is_caught():
@@ -299,7 +270,7 @@ def test_collision_queries_are_close_enough_for_the_thinnest_link():
 
 
 def test_under_the_arm_test_an_object_beyond_reach_is_refused_before_any_search():
-    scene = load_scene(_far_scene(kin=""))            # the default with an arm: "arm"
+    scene = load_scene(far_scene(kin=""))            # the default with an arm: "arm"
     assert scene.task.kin == "arm"
     sol = solve_scene(scene)
     assert sol.status == "unsolvable" and "expanded" not in sol.stats
@@ -309,7 +280,7 @@ def test_under_the_arm_test_an_object_beyond_reach_is_refused_before_any_search(
 
 
 def test_under_the_arm_test_an_object_wider_than_the_gripper_is_refused():
-    scene = load_scene(_far_scene(kin="", size=0.1, x=0.55).replace(   # 10 cm wide, onto
+    scene = load_scene(far_scene(kin="", size=0.1, x=0.55).replace(   # 10 cm wide, onto
         "size = [0.05, 0.05, 0.05]\nposition = [0.1, 0.1, 0.025]",     # a 12 cm block
         "size = [0.12, 0.12, 0.05]\nposition = [0.1, 0.15, 0.025]"))
     sol = solve_scene(scene)
@@ -323,7 +294,7 @@ def test_under_the_arm_test_an_object_wider_than_the_gripper_is_refused():
 def test_the_cli_says_why_an_object_is_out_of_reach(tmp_path, capsys):
     from utamp.cli import main
     path = tmp_path / "far.toml"
-    path.write_text(_far_scene(kin=""))
+    path.write_text(far_scene(kin=""))
     assert main(["simulate", str(path), "--quiet"]) == 11
     err = capsys.readouterr().err.strip()
     assert err.startswith("utamp: unsolvable: the arm cannot pick b1 where it stands")
@@ -334,7 +305,7 @@ def test_the_cli_says_why_an_object_is_out_of_reach(tmp_path, capsys):
 def test_the_cli_reports_the_arm_and_exits_unsolvable_when_nothing_is_left(tmp_path, capsys):
     from utamp.cli import main
     path = tmp_path / "far.toml"
-    path.write_text(_far_scene())
+    path.write_text(far_scene())
     assert main(["simulate", str(path), "--quiet", "--json", str(tmp_path / "r.json")]) == 11
     out = capsys.readouterr().out
     assert "arm replan: action 0 of plan 0 (Pk(b1," in out and "reach:" in out
