@@ -27,12 +27,17 @@ def _run(scene, **kw):
 
 
 @pytest.fixture(scope="module")
-def stack(tmp_path_factory):
-    scene = open_scene("stack-panda")
+def dinner(tmp_path_factory):
+    """The paper's Task 2 laid out for the Panda (the issue's case), replayed."""
+    scene = open_scene("dinner-for-two-panda")
     sol, report = _run(scene)
-    path = tmp_path_factory.mktemp("replay") / "stack.html"
+    path = tmp_path_factory.mktemp("replay") / "dinner.html"
     write_html(scene, report, str(path))
     return scene, sol, report, path
+
+
+def test_the_page_is_at_most_5_mb(dinner):
+    assert dinner[3].stat().st_size <= 5_000_000
 
 
 def _data(path) -> dict:
@@ -41,16 +46,16 @@ def _data(path) -> dict:
     return json.loads(m.group(1).replace("<\\/", "</"))
 
 
-def test_the_page_needs_no_network(stack):
-    text = stack[3].read_text()
+def test_the_page_needs_no_network(dinner):
+    text = dinner[3].read_text()
     assert "<script src" not in text and "<link" not in text
     assert not re.search(r"""(src|href)\s*=\s*["']?https?:""", text)
     assert "Copyright 2010-2022 Three.js Authors" in text      # three.js inlined, licensed
     assert "window.utampReplay" in text
 
 
-def test_the_data_holds_the_plan_and_the_end(stack):
-    scene, sol, report, path = stack
+def test_the_data_holds_the_plan_and_the_end(dinner):
+    scene, sol, report, path = dinner
     d = _data(path)
     assert [s["text"] for s in d["steps"]] == sol.paper_plan()
     assert 0 < len(d["frames"]) <= MAX_FRAMES and d["ok"] is True
@@ -130,8 +135,8 @@ def _not_blank(png: bytes) -> int:
     return len(np.unique(img, axis=0))
 
 
-def test_the_page_plays_in_a_browser(stack):
-    scene, sol, report, path = stack
+def test_the_page_plays_in_a_browser(dinner):
+    scene, sol, report, path = dinner
     p, browser, page, errors = _open(path)
     try:
         assert page.locator("#steps li.step").count() == len(sol.plan)

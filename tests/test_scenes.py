@@ -138,3 +138,12 @@ def test_at_start_without_support(tmp_path, capsys):
     code = main(["solve", str(f), "--quiet"])
     err = capsys.readouterr().err
     assert code == 31 and "nosupport.toml" in err and "b at start" in err
+
+
+@pytest.mark.parametrize("typed, says", [("green-block", "did you mean green-blocks?"),
+                                         ("hanio:4", "did you mean hanoi:4?"),
+                                         ("zzz", "utamp scenes lists them")])
+def test_a_wrong_scene_name_suggests_the_nearest(capsys, typed, says):
+    assert main(["solve", typed, "--quiet"]) == 31
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"utamp: error: {typed}: no such scene file") and says in err

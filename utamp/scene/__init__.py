@@ -40,8 +40,17 @@ def scene_path(name_or_path: str) -> Path:
     if name_or_path in shipped_scenes():
         return Path(str(resources.files("utamp.scene").joinpath("scenes",
                                                                  f"{name_or_path}.toml")))
+    import difflib
+
+    from .benchmarks import BENCHMARKS
+    stem, colon, size = name_or_path.partition(":")
+    if colon:                                  # NAME:SIZE: a family's name mistyped
+        near = [f"{n}:{size}" for n in difflib.get_close_matches(stem, list(BENCHMARKS), 1)]
+    else:
+        near = difflib.get_close_matches(name_or_path, shipped_scenes(), n=1, cutoff=0.6)
+    hint = (f"did you mean {near[0]}? " if near else "") + "utamp scenes lists them"
     raise SceneError(name_or_path, "", f"no such scene file, and no shipped scene of that "
-                                       f"name (shipped: {', '.join(shipped_scenes())})")
+                                       f"name ({hint})")
 
 
 __all__ = ["Goal", "Item", "Scene", "SceneError", "Task", "load_scene", "open_scene",
