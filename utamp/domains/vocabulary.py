@@ -247,7 +247,7 @@ def resting_on(obj: str, support: str) -> Fact:
 def resting_facts(facts, objects) -> list[Fact]:
     """``resting-on`` for every one of ``objects`` that rests on a support surface, read
     from the perceived ``oc`` and ``force`` facts among ``facts``."""
-    return sorted(resting_on(o, s) for o, (s, _, _) in resting(facts, set(objects)).items())
+    return [resting_on(o, s) for o, (s, _, _) in resting(facts, set(objects)).items()]
 
 
 def inside(obj: str, space: str) -> Fact:

@@ -103,9 +103,6 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     # spaces tagged "room" only give the hand room: (room s) keeps Place-space out of them
     hand = held_facts(*held) if held else [V.hand_empty()]
     init = [*map(str, hand), *percept.pddl()]
-    # what rests on what, by the boxes' poses: the goals "A on B" ask for it
-    init += [str(f) for f in V.resting_facts(percept.facts, {i.name for i in scene.items
-                                                              if i.kind == "object"})]
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
     kin, note, arm = scene.task.kin, "", None

@@ -129,8 +129,7 @@ def _out_of_reach(scene: Scene, task) -> str:
     arm = task.arm
     if arm is None:
         return ""
-    init = set(task.percept.pddl()) | set(map(str, V.resting_facts(   # on/in: perceived
-        task.percept.facts, {i.name for i in scene.items if i.kind == "object"})))
+    init = set(task.percept.pddl())          # goal atoms of on/in are perceived facts
     for g in scene.task.goal:
         if g.relation not in ("on", "in"):
             continue

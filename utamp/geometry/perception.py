@@ -11,6 +11,8 @@
   normal, same direction). Spaces get ``(force s in)``.
 - A scene's ``leaning`` objects (pushed partly over a support, ``Scene.leaning``) are
   related by footprint instead: ``(oc under o s)``, ``(oc on s o)`` and ``(askew o)``.
+- ``(resting-on o s)``: object o rests on s's upward face (its ``force`` side), whichever of
+  o's sides touches it: what a goal ``o on s`` asks, read from the poses, not the labels.
 
 Objects may be rotated about z by any angle and tilted by multiples of π/2. A box tilted any
 other way has no side facing up: that is an explicit GeometryError naming the box, never a
@@ -36,6 +38,7 @@ from ..domains.vocabulary import (
     force,
     oc,
     relations,
+    resting_facts,
     rests_on,
 )
 from .errors import GeometryError
@@ -236,4 +239,6 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         out.facts.discard(oc(UNDER, obj, relations(out.facts, UNDER).get(obj, AIR)))
         out.facts.discard(oc(ON, sup, relations(out.facts, ON).get(sup, AIR)))
         out.facts |= {*rests_on(obj, sup), askew(obj)}
+    out.facts.update(resting_facts(out.facts, [b.name for b in visible
+                                               if b.kind == "object"]))
     return out

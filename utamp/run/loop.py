@@ -190,9 +190,7 @@ class ClosedLoop:
         st.checks["goal"] += 1
         now = self.current_scene()
         seen = perceive(now)
-        objects = {i.name for i in now.items if i.kind == "object"}
-        facts = (set(seen.pddl()) | st.facts | set(map(str, on_table_facts(now, seen)))
-                 | set(map(str, V.resting_facts(seen.facts, objects))))
+        facts = set(seen.pddl()) | st.facts | set(map(str, on_table_facts(now, seen)))
         facts.add(str(V.holding(st.held[0]) if st.held is not None else V.hand_empty()))
         missing = [g for g in self.goal if g not in facts]
         if missing:
