@@ -24,8 +24,6 @@ preconditions, with the object fixed, over the relaxed-reachable atoms.
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 
 from ..domains import vocabulary as V
@@ -49,8 +47,7 @@ def goal_conflict(scene: Scene, percept: Percept) -> str:
             target, rel = g.target, g.relation
         had = where.get(g.subject)
         if had is not None and (had[0], had[1]) != (rel, target):
-            now = ("on the table" if re.fullmatch(rf"{scene.tabletop_prefix}\d+", target)
-                   else f"{rel} {target}")
+            now = "on the table" if scene.table_of(target) else f"{rel} {target}"
             return (f"the goal puts {g.subject} in two places: '{had[2]}' and "
                     f"'{g.text()}'" + (f" (it starts {now})" if g.relation == "start" else ""))
         where.setdefault(g.subject, (rel, target, g.text()))
@@ -257,7 +254,7 @@ def _say(lit, b: dict) -> str:
     if p == _DENIED and lit.negated:
         return "the arm was found unable to do it (a denial)"
     if p in _APPLIANCES:
-        return f"there is no {p} ({'tags'} = [\"{p}\"] on a support)"
+        return f"there is no {p} (tags = [\"{p}\"] on a support)"
     return f"{lit} never holds"
 
 
