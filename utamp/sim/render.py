@@ -31,7 +31,7 @@ PUSH = "#e66100"
 FAIL = "#c62828"
 
 
-def _STEPS(f: float):
+def _step_colour(f: float):
     """The colour of the hand's path at fraction ``f`` of the plan (dark to light)."""
     from matplotlib import colormaps
     return colormaps["viridis"](0.05 + 0.85 * f)
@@ -129,8 +129,8 @@ class _View:
     def labels(self, items, dynamic: bool = True) -> list:
         """Names that never overlap: each tried beside its point at growing distances in
         eight directions, and placed where it meets no label placed before (a leader line
-        to its point when it moved away). Objects stacked on one spot share one label,
-        the top first. Returns the boxes taken (none yet before ``finish``)."""
+        to its point when it moved away). Returns the boxes taken (none yet before
+        ``finish``)."""
         if not self.ready:
             self.pending.append((items, dynamic))
             return []
@@ -182,6 +182,8 @@ class _View:
         self.taken = list(self.fixed_taken)
 
     def objects(self, poses: dict[str, Pose], held: tuple[str, Pose] | None = None) -> None:
+        """The objects, and their names: boxes stacked on one spot share one label, the
+        top first."""
         items = sorted(poses.items(), key=lambda kv: kv[1].position[2])
         if held is not None:
             items.append(held)
@@ -233,14 +235,12 @@ class _Layer(_View):
         self.view, self.drawn, self.base = base, base.drawn, base.base
         self.dynamic = []
         self.taken = list(base.taken)
-        self.fixed_taken: list = []
         self.ready, self.pending = True, []
 
-    def clear(self) -> None:
-        for a in self.dynamic:
-            a.remove()
-        self.dynamic = []
-        self.taken = list(self.view.taken)        # the view's labels stay where they are
+    @property
+    def fixed_taken(self) -> list:
+        """What a layer's labels avoid after each clear: all the view's, where they are."""
+        return self.view.taken
 
 
 def _legend(fig, drawn: set[str], ncol: int = 7) -> None:
@@ -253,7 +253,7 @@ def _legend(fig, drawn: set[str], ncol: int = 7) -> None:
                ("space", Patch(fc="none", ec="#555555", ls="--", label="container space")),
                ("hand", Patch(fc=HAND, ec="black", label="hand: palm, fingers")),
                ("path", Line2D([0], [0], color=PATH, lw=1, label="hand path")),
-               ("steps", Line2D([0], [0], color=_STEPS(0.5), lw=1.5,
+               ("steps", Line2D([0], [0], color=_step_colour(0.5), lw=1.5,
                                 label="hand path by step: dark first, light last")),
                ("arm", Line2D([0], [0], color=ARM, lw=3, marker="o", ms=3.5,
                               label="arm: base, joints")),
@@ -276,20 +276,11 @@ def _figsize(scene: Scene, panels: int) -> tuple[float, float]:
     return panels * max(4.0, min(9.0, h * ext[0] / ext[1] + 1.5)), h + 0.6
 
 
-def _paths(report: Report) -> np.ndarray:
-    segs = [np.vstack([tr.positions[:, :2], [[np.nan, np.nan]]])
-            for sol in report.solutions for tr in sol.trajectories if tr is not None]
-    return np.vstack(segs) if segs else np.zeros((0, 2))
-
-
 def _steps_path(view: _View, report: Report) -> None:
     """The hand's path in the end view, each motion coloured by its place in the plan,
     and, for plans of at most 24 steps, the step's number where the hand takes or leaves
     an object."""
-    moves = [(k, a, tr) for sol in report.solutions
-             for k, (a, tr) in enumerate(zip(sol.actions, sol.trajectories, strict=True))
-             if tr is not None]
-    if not moves:
+    if all(tr is None for sol in report.solutions for tr in sol.trajectories):
         return
     steps = sum(len(sol.steps) for sol in report.solutions) or 1
     base, marks = 0, []
@@ -299,9 +290,9 @@ def _steps_path(view: _View, report: Report) -> None:
                 continue
             f = (base + a.step) / max(steps - 1, 1)
             (line,) = view.ax.plot(tr.positions[:, 0], tr.positions[:, 1], lw=0.9,
-                                   color=_STEPS(f), alpha=0.85, zorder=4)
+                                   color=_step_colour(f), alpha=0.85, zorder=4)
             view.dynamic.append(line)
-            marks.append((str(base + a.step + 1), a.hand_end.position[:2], 6, _STEPS(f)))
+            marks.append((str(base + a.step + 1), a.hand_end.position[:2], 6, _step_colour(f)))
         base += len(sol.steps)
     view.drawn.add("steps")
     if steps <= 24:
@@ -309,8 +300,8 @@ def _steps_path(view: _View, report: Report) -> None:
 
 
 def _failure_at(report: Report) -> np.ndarray | None:
-    """Where the failure happened, seen from above: the hand at the failing action's end
-    (its last sample when recorded), or the object it names."""
+    """Where the failure happened, seen from above: the hand at its last sample when
+    recorded, else at the failing action's end."""
     f = report.failure
     if f is None or f.check in ("replan", "goal") and not f.objects:
         return None
