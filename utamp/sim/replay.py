@@ -95,7 +95,7 @@ def replay_data(scene: Scene, report: Report, max_frames: int = MAX_FRAMES) -> d
             now[held] = _m(f.held[1])
         changed = {n: m for n, m in now.items() if last_objects.get(n) != m}
         last_objects.update(changed)
-        arm = _arm_points(scene, f.arm_q, f.arm_base) if f.arm_q is not None else None
+        arm = _arm_points(scene, f.arm_q, f.arm_base)
         frames.append({"p": f.plan, "a": f.action, "s": step, "h": _m(f.hand),
                        "g": hands[key], "o": changed,
                        "arm": None if arm is None else arm.round(4).tolist()})
@@ -114,8 +114,7 @@ def replay_data(scene: Scene, report: Report, max_frames: int = MAX_FRAMES) -> d
             where = last_objects[fl.objects[0]][:3]
         elif frames:
             where = frames[-1]["h"][:3]
-        failure = {"frame": max(len(frames) - 1, 0), "text": str(fl), "check": fl.check,
-                   "where": where}
+        failure = {"frame": max(len(frames) - 1, 0), "text": str(fl), "where": where}
         events.append({"frame": failure["frame"], "kind": "failure", "text": str(fl)})
     return {"scene": scene.name, "description": scene.description,
             "robot_base": scene.robot_base.round(4).tolist(),
@@ -123,7 +122,6 @@ def replay_data(scene: Scene, report: Report, max_frames: int = MAX_FRAMES) -> d
             "arm_model": scene.robot.model, "statics": statics, "objects": objects,
             "hands": hand_table, "frames": frames, "steps": steps, "events": events,
             "failure": failure, "ok": report.ok,
-            "verdict": report.summary().splitlines()[-1] if report.summary() else "",
             "colours": {"hand": HAND, "arm": ARM}}
 
 
