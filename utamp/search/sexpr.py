@@ -73,9 +73,6 @@ class FlatLst(Lst):
     def __len__(self) -> int:
         return len(self.words)
 
-    def __getitem__(self, i):
-        return self.items[i]
-
     def __getattr__(self, name: str):
         # only an unset slot comes here: ``items``, made once from the text
         if name != "items":
@@ -125,30 +122,26 @@ def parse_sexpr(text: str, path: str = "<string>") -> Lst:
                                 path, *where(m.start()))
             raise PDDLError("unexpected text after the end of the definition", path,
                             *where(m.start()))
-        if c == "(":
-            flat = m.group(1)
-            if flat is None:
-                stack.append(([], m.start()))
-                continue
-            node = FlatLst(tuple(flat.lower().split()), m.start(), lines, text)
-            if stack:
-                stack[-1][0].append(node)
-            else:
-                top = node
+        if c == "(" and m.group(1) is None:
+            stack.append(([], m.start()))
+            continue
+        if c == "(":                                  # a flat list, read in one match
+            node: Lst = FlatLst(tuple(m.group(1).lower().split()), m.start(), lines, text)
         elif c == ")":
             if not stack:
                 raise PDDLError("unbalanced parentheses: ')' without a matching '('",
                                 path, *where(m.start()))
             items, p0 = stack.pop()
             node = Lst(tuple(items), p0, lines)
-            if stack:
-                stack[-1][0].append(node)
-            else:
-                top = node
         elif not stack:
             raise PDDLError(f"expected '(' but found {tok!r}", path, *where(m.start()))
         else:
             stack[-1][0].append(Sym(tok.lower(), m.start(), lines))
+            continue
+        if stack:
+            stack[-1][0].append(node)
+        else:
+            top = node
     if stack:
         raise PDDLError("unbalanced parentheses: '(' is never closed", path,
                         *where(stack[-1][1]))
