@@ -91,7 +91,7 @@ DISC_H = 0.035
 
 
 # the Panda's grasps where boxes stand in stacks: from above, the fingers either way (its
-# hand is 20 cm wide across the fingers: held from the front, a block's neighbours on the
+# hand is 21 cm wide across the fingers: held from the front, a block's neighbours on the
 # table are in its way, and a thin disc's descent runs the wrist into its limit)
 FROM_ABOVE = (("on", "left", "right"), ("on", "front", "back"))
 
@@ -205,7 +205,6 @@ def blocks_world(n: int = 8, seed: int = 0, panda: bool = False, base_x: float =
     between the trays (free tabletop parts). The suite's obstacle over the table, which
     allows stacks of at most two there, is not modelled (docs/benchmarks-tamp.md).
     ``panda``: for the Panda at ``base_x``, grasping from above."""
-    h = BLOCK
     names = list(LETTERS[:n])
     order = names[:]
     random.Random(f"blocks-{n}" + (f"-{seed}" if seed else "")).shuffle(order)
@@ -225,8 +224,8 @@ def blocks_world(n: int = 8, seed: int = 0, panda: bool = False, base_x: float =
         out.append(_entry("support", f"tray{t}", (0.08, 0.08, BLOCK), (0.4, y, -BLOCK / 2),
                           ("grey",)))
         for level, name in enumerate(stacks[t - 1]):
-            out.append(_entry("object", name, (BLOCK, BLOCK, h),
-                              (0.4, y, h / 2 + level * h),
+            out.append(_entry("object", name, (BLOCK,) * 3,
+                              (0.4, y, BLOCK / 2 + level * BLOCK),
                               (_RAINBOW[LETTERS.index(name) % len(_RAINBOW)], "block")))
     return "\n".join(out)
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..domains.vocabulary import DISHWASHER_TAG, MICROWAVE_TAG, ROOM_TAG
-from .benchmarks import FLOATING_HAND
+from .benchmarks import FLOATING_HAND, PANDA_BLOCK, PANDA_Z
 
 CELL = 0.1      # a space is a 10 cm cube; blocks are 5 cm cubes standing in its centre
 BLOCK = 0.05
@@ -29,13 +29,11 @@ def _block(name: str, x: float, y: float, tags: list[str], height: float = BLOCK
             ).replace("'", '"')
 
 
-# the paper's tasks laid out for the Panda (docs/arm.md): the base on a rail 50 to 70 cm in
-# front of the rows the hand reaches into, the blocks 9 cm tall so that the hand and the
-# wrist, holding one from the front at half its height, stay clear of the table
+# the paper's tasks laid out for the Panda as the benchmarks are (benchmarks.PANDA_Z,
+# PANDA_BLOCK say why): the base on a rail 70 cm in front of the back row
 PANDA_BASE_X = 0.7
-PANDA_BASE_Z = 0.15   # on a 15 cm carriage: where the arm cannot hold the hand level and
-#                       pointing away, 30 to 45 cm above its base, lies above every pose
-PANDA_BLOCK_HEIGHT = 0.09
+PANDA_BASE_Z = PANDA_Z
+PANDA_BLOCK_HEIGHT = PANDA_BLOCK
 
 
 def _for_panda(header: str, name: str, base: str, base_x: float,
