@@ -69,7 +69,7 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper",
     if not settle:                            # the domain exactly as before such goals
         text = "".join(line for line in text.splitlines(keepends=True)
                        if not line.strip().startswith(V.SETTLE_DECLARATIONS))
-    if settle and "pick" in keep:             # left on a table for good: never picked
+    if "settle" in keep:                      # left on a table for good: never picked
         text, n = re.subn(r"(\(:action pick\n.*?:precondition \(and\n)( +)",
                           lambda m: f"{m.group(1)}{m.group(2)}{V.NOT_SETTLED}\n{m.group(2)}",
                           text, count=1, flags=re.S)
