@@ -105,7 +105,8 @@ class PoseChecker:
         arm = self.arm
         assert arm is not None and self.obstacles is not None
         arm.move_base(self.base_for(hand))
-        beyond = max(arm.shoulder_distance(hand) - arm.reach, arm.wrist_beyond(hand))
+        # the wrist bound is the tighter of the two: |tool - shoulder| - reach is never more
+        beyond = arm.wrist_beyond(hand)
         if beyond > 0:                    # no IK needed: farther than every link reaches
             return PoseAnswer(False, f"not reachable, {fmt_length(beyond)} beyond the "
                                      "arm's reach")

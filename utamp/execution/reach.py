@@ -64,7 +64,7 @@ def _width(size: np.ndarray, finger: str) -> float:
 
 
 # the box axis each side is orthogonal to
-_AXIS = {p: axis(p) for p in ("front", "back", "left", "right", "on", "under")}
+_AXIS = {p: axis(p) for p in V.SIDES}
 
 
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
@@ -134,7 +134,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             if not V.arm_allows(out.facts, o1):
                 out.stuck[o1] = _first_reason(reasons)
         # places (and picks from there) anywhere it could be put
-        for o2, parts in force.items():
+        for o2, parts in sorted(force.items()):       # one order: IK seeds follow it
             if o2 == o1 or o2 not in boxes or (o2, o1) not in fits and V.IN not in parts:
                 continue
             b2 = boxes[o2]
