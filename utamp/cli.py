@@ -469,19 +469,14 @@ def cmd_demo(args) -> int:
 
 def cmd_scenes(args) -> int:
     """What a user can name without writing a file: scenes, families, arms."""
-    import tomllib
-    from importlib import resources
-
-    from .scene import shipped_scenes
+    from .scene import load_scene, scene_path, shipped_scenes
     from .scene.benchmarks import BENCHMARKS
     from .scene.robots import NO_ARM, arm_model, arm_names
-    d = resources.files("utamp.scene").joinpath("scenes")
     rows = []
     for name in shipped_scenes():
-        t = tomllib.loads(d.joinpath(f"{name}.toml").read_text())
-        robot = t.get("robot", {}).get("model", "panda")
-        desc = " ".join(str(t["scene"].get("description", "")).split())
-        rows.append((name, t["task"]["mode"], "hand" if robot == NO_ARM else robot, desc))
+        sc = load_scene(scene_path(name))           # the loader's defaults, not a copy
+        robot = "hand" if sc.robot.model == NO_ARM else sc.robot.model
+        rows.append((name, sc.task.mode, robot, " ".join(sc.description.split())))
     w = max(len(r[0]) for r in rows)
     print("shipped scenes (utamp solve NAME, utamp simulate NAME):")
     for name, mode, robot, desc in rows:
