@@ -21,6 +21,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
+from tests.scene_gen import spread  # noqa: E402
 from utamp.arm.reach import forget_answers  # noqa: E402
 from utamp.execution.problem import utamp_task  # noqa: E402
 from utamp.scene import load_scene  # noqa: E402
@@ -28,11 +29,7 @@ from utamp.scene import load_scene  # noqa: E402
 
 def table(seed: int, n: int) -> str:
     rng = random.Random(seed)
-    pos: list[tuple[float, float]] = []
-    while len(pos) < n:
-        p = (rng.uniform(0.3, 0.65), rng.uniform(-0.35, 0.35))
-        if all((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 >= 0.11 ** 2 for q in pos):
-            pos.append(p)
+    pos = spread(rng, n, (0.3, 0.65), (-0.35, 0.35), 0.11)
     size = [round(rng.uniform(0.04, 0.06), 4) for _ in range(n)]
     big = max(range(n), key=lambda i: size[i])
     small = min(range(n), key=lambda i: size[i])

@@ -15,6 +15,18 @@ from __future__ import annotations
 import random
 
 
+def spread(rng: random.Random, n: int, xs: tuple[float, float], ys: tuple[float, float],
+           gap: float) -> list[tuple[float, float]]:
+    """``n`` points drawn uniformly in ``xs`` x ``ys``, rejected nearer than ``gap`` to one
+    drawn before (so that the hand fits between the boxes put there)."""
+    pos: list[tuple[float, float]] = []
+    while len(pos) < n:
+        p = (rng.uniform(*xs), rng.uniform(*ys))
+        if all((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 >= gap ** 2 for q in pos):
+            pos.append(p)
+    return pos
+
+
 def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | None = None,
                        kin: str | None = None) -> str:
     """One scene (TOML text) of the module's distribution; ``robot``: a ``[robot]``
@@ -22,11 +34,7 @@ def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | N
     task's kinematic test, or None for the default."""
     rng = random.Random(seed)
     n = rng.randint(n_min, n_max)
-    pos: list[tuple[float, float]] = []
-    while len(pos) < n:
-        p = (rng.uniform(0.35, 0.62), rng.uniform(-0.25, 0.25))
-        if all((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 >= 0.12 ** 2 for q in pos):
-            pos.append(p)
+    pos = spread(rng, n, (0.35, 0.62), (-0.25, 0.25), 0.12)
     size = [round(rng.uniform(0.04, 0.06), 4) for _ in range(n)]
     tower = rng.sample(range(n), rng.randint(2, 3))
     tower.sort(key=lambda i: -size[i])                 # larger at the bottom
