@@ -14,8 +14,12 @@ from pathlib import Path
 
 import pytest
 
-from utamp.search.pddl import load
-from utamp.search.validate import validate_plan
+# a kernel called with types the ahead-of-time build lacks is an error here, not a quiet
+# detour through numba (utamp.search.compiled); subprocesses inherit it
+os.environ.setdefault("UTAMP_KERNELS_STRICT", "1")
+
+from utamp.search.pddl import load  # noqa: E402
+from utamp.search.validate import validate_plan  # noqa: E402
 
 PROFILE = os.environ.get("UTAMP_TESTS", "quick")
 if PROFILE not in ("quick", "thorough"):

@@ -195,7 +195,9 @@ def test_dense_and_sparse_variable_orders_agree(name):
     g = ground_actions(dom, prob)
     t = fdr.translate(dom, g, reorder=False)  # the task just before ordering
     goal_vars = set(t.goal[:, 0].tolist())
-    w = K.causal_weights(t.prv_ptr, t.prv, t.eff_ptr, t.eff, t.n_vars)
+    i64 = np.int64      # the kernels take int64 arrays (fdr.py converts, as here)
+    w = K.causal_weights(t.prv_ptr.astype(i64), t.prv.astype(i64), t.eff_ptr.astype(i64),
+                         t.eff.astype(i64), t.n_vars)
     is_goal = np.zeros(t.n_vars, dtype=np.bool_)
     is_goal[list(goal_vars)] = True
     assert K.variable_order(w, is_goal).tolist() == fdr._order_by_causal_graph(t, goal_vars)

@@ -1,4 +1,5 @@
-"""The first run says it compiles; a read-only install keeps a working kernel cache."""
+"""Where numba's JIT runs the kernels (no ahead-of-time build: UTAMP_KERNELS=jit here), the
+first run says it compiles and why; a read-only install keeps a working kernel cache."""
 
 from __future__ import annotations
 
@@ -35,7 +36,8 @@ def test_cold_runs_quiet_is_silent_and_a_read_only_install_caches_per_user(tmp_p
     silent and the warm run after it says nothing; a read-only install (mounted so in a
     private mount namespace) says it compiles, caches in the user's folder, and runs warm
     the second time."""
-    env_quiet = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env_quiet = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache"),
+                 "UTAMP_KERNELS": "jit"}
     cmd = [sys.executable, "-m", "utamp.cli", "plan", "--example", "gripper:2", "--json"]
     quiet = subprocess.Popen([*cmd, "--quiet"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True, env=env_quiet)
@@ -48,7 +50,7 @@ def test_cold_runs_quiet_is_silent_and_a_read_only_install_caches_per_user(tmp_p
         home.mkdir()
         env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
         env.update(PYTHONPATH=str(pkg), HOME=str(home), XDG_CACHE_HOME=str(home / ".cache"),
-                   UTAMP_PKG=str(pkg))
+                   UTAMP_PKG=str(pkg), UTAMP_KERNELS="jit")
         script = ('mount --bind "$UTAMP_PKG" "$UTAMP_PKG" && '
                   'mount -o remount,bind,ro "$UTAMP_PKG" && '
                   f'exec {sys.executable} -m utamp.cli plan --example gripper:3 --json')
@@ -69,6 +71,7 @@ def test_cold_runs_quiet_is_silent_and_a_read_only_install_caches_per_user(tmp_p
     cold, warm_s = (json.loads(r.stdout)["stats"]["jit_s"] for r in runs)
     first = runs[0].stderr.splitlines()[0]
     assert first.startswith("utamp: compiling the planner's kernels, once: ~20 s")
+    assert first.endswith("no ahead-of-time build used: UTAMP_KERNELS=jit"), first
     assert str(home / ".cache" / "numba") in first               # where it says it caches
     assert "search kernels compiled:" in runs[0].stderr
     assert "compil" not in runs[1].stderr, runs[1].stderr

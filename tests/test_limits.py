@@ -33,12 +33,13 @@ def test_time_limit_ends_a_run_the_planner_cannot_stop(tmp_path):
 
 
 def test_memory_limit_is_the_whole_process(tmp_path):
-    # start-up alone holds more than 60 MiB (numpy, numba): the watch ends the run
+    # start-up alone holds more than 20 MiB (numpy; 35 MiB in all with the kernels built
+    # ahead of time, 157 MiB on numba's JIT): the watch ends the run
     out = tmp_path / "p.plan"
-    r = _run(["plan", "--example", "blocksworld:6", "--quiet", "--memory-limit", "60",
+    r = _run(["plan", "--example", "blocksworld:6", "--quiet", "--memory-limit", "20",
               "--plan-file", str(out)])
     assert r.returncode == E.EXIT_OUT_OF_MEMORY, r.stderr
-    assert "past --memory-limit 60 MB" in r.stderr and "Traceback" not in r.stderr
+    assert "past --memory-limit 20 MB" in r.stderr and "Traceback" not in r.stderr
     assert not list(tmp_path.iterdir())
 
 

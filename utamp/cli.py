@@ -9,7 +9,6 @@ import math
 import os
 import signal
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -48,6 +47,7 @@ def _produce_atomic(path: str, write) -> None:
             raise OutputError(f"could not write it: {exc.strerror or exc}",
                               str(target)) from None
         return
+    import tempfile
     fd, tmp = tempfile.mkstemp(dir=target.parent if str(target.parent) else ".",
                                prefix=limits.temp_name(target), suffix=".tmp")
     os.close(fd)
@@ -104,6 +104,7 @@ def _claim(verb: str, opt: str, p: Path) -> None:
     if p.is_dir():
         raise SystemExit(f"utamp {verb}: {opt} {path}: is a directory, not a file")
     try:                 # the folder takes a new file (the writer's temporary one)?
+        import tempfile
         fd, probe = tempfile.mkstemp(dir=parent, prefix=limits.temp_name(p), suffix=".tmp")
         os.close(fd)
         os.unlink(probe)
@@ -152,8 +153,8 @@ def _positive(text: str, unit: str) -> float:
 
 def _inputs(args) -> tuple[str, str, str]:
     """(domain, problem, label): files, or an example generated from the package."""
-    from .examples.classic import example
     if args.example:
+        from .examples.classic import example
         if args.domain or args.problem:
             raise SystemExit("utamp plan: give either DOMAIN PROBLEM or --example, not both")
         try:
@@ -213,9 +214,11 @@ def _skip_scipy() -> None:
 def cmd_plan(args) -> int:
     _claim_outputs("plan", {"--plan-file": args.plan_file})
     _skip_scipy()
+    t_import = time.perf_counter()
     from .search import solve
     from .search.solve import solve_task
     t0 = time.perf_counter()
+    import_s = t0 - t_import
     if args.sas:
         if args.domain or args.problem or args.example:
             raise SystemExit("utamp plan: --sas takes no DOMAIN PROBLEM or --example")
@@ -234,6 +237,7 @@ def cmd_plan(args) -> int:
                     memory_limit_mb=_search_memory(args), progress=not args.quiet,
                     encoding=args.encoding)
     wall = time.perf_counter() - t0
+    res.stats.update(import_s=import_s, kernels=_kernels_mode())
     if res.solved and args.plan_file:
         _write_atomic(args.plan_file, res.plan_text())
     if args.json:
@@ -257,8 +261,9 @@ def cmd_plan(args) -> int:
                      + (f"; {s['encoding_note']}" if "encoding_note" in s else ""),
                      f"time: parse {s['parse_s']:.3f}s, ground {s['ground_s']:.3f}s, "
                      f"translate {s.get('translate_s', 0.0):.3f}s, "
-                     f"search {s.get('search_s', 0.0):.3f}s, numba load "
-                     f"{s.get('jit_s', 0.0):.3f}s, total {wall:.3f}s"]
+                     f"search {s.get('search_s', 0.0):.3f}s, kernel load "
+                     f"{s.get('jit_s', 0.0):.3f}s ({s['kernels']}), imports "
+                     f"{import_s:.3f}s, total {wall:.3f}s"]
             if "expanded" in s:
                 lines.append(f"search: expanded {s['expanded']}, evaluated {s['evaluated']}, "
                              f"generated {s['generated']}, dead ends {s.get('dead_ends', 0)}, "
@@ -269,6 +274,12 @@ def cmd_plan(args) -> int:
         elif not res.solved:
             print(f"utamp: {_outcome(res, args)}", file=sys.stderr)
     return STATUS_EXIT[res.status]
+
+
+def _kernels_mode() -> str:
+    """How the search's kernels ran: "ahead of time" (built at install) or "numba JIT"."""
+    from .search import compiled
+    return "ahead of time" if compiled.uses_aot("search") else "numba JIT"
 
 
 def _outcome(res, args) -> str:
@@ -371,7 +382,8 @@ def cmd_solve(args) -> int:
         lines.append(f"time: perceive+PDDL {s.get('perceive_s', 0.0):.3f}s, parse "
                      f"{s.get('parse_s', 0.0):.3f}s, ground {s.get('ground_s', 0.0):.3f}s, "
                      f"search {s.get('search_s', 0.0):.3f}s, motion "
-                     f"{s.get('execution_s', 0.0):.3f}s, numba load {s.get('jit_s', 0.0):.3f}s, "
+                     f"{s.get('execution_s', 0.0):.3f}s, kernel load {s.get('jit_s', 0.0):.3f}s "
+                     f"({_kernels_mode()}), "
                      f"total {wall:.3f}s")
         print("\n".join(lines), file=sys.stderr)
     elif not sol.solved:              # quiet, but a failure is still said, on one line
@@ -495,22 +507,45 @@ def cmd_scenes(args) -> int:
 
 
 def cmd_warm_up(args) -> int:
-    """Compile (or load) every kernel now, so the first real run starts warm."""
-    from .search import fdr, lazy_search
-    from .search.jit_notice import cache_folder
+    """Make every kernel family ready: built ahead of time where the install did not (or
+    its source changed since), else compiled into numba's cache, so no run compiles."""
+    from .search import compiled
     t0 = time.perf_counter()
-    fdr.warm_up()
-    lazy_search.warm_up()
-    arm = ""
+    say = (lambda m: None) if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
+    todo = [] if args.jit else [f for f in compiled.EXPORTS if not compiled.uses_aot(f)]
+    if todo and compiled.mode() != "jit":
+        from .build_kernels import build_parallel, writable_target
+        target = writable_target()
+        say(f"utamp: building the {' and '.join(todo)} kernels ahead of time into {target} "
+            f"(about 30 s)")
+        build_parallel(todo, target, None if args.quiet else sys.stderr)
+    status = compiled.status()
+    if todo:   # a process cannot load a module again once it has: a fresh one looks
+        import subprocess
+        probe = subprocess.run([sys.executable, "-c", "import json; from utamp.search import "
+                                "compiled; print(json.dumps(compiled.status()))"],
+                               capture_output=True, text=True)
+        if probe.returncode == 0:
+            status = json.loads(probe.stdout)
     from .arm import available
-    if available() is None:                # the arm's kernels too, where it is installed
-        from .arm.robot import warm_kernels
-        warm_kernels()
-        arm = " and the arm's"
-    if not args.quiet:
-        print(f"utamp: the planner's{arm} kernels are ready "
-              f"({time.perf_counter() - t0:.1f} s); cached in {cache_folder()}",
-              file=sys.stderr)
+    arm_ok = available() is None
+    lines = []
+    for fam, how in status.items():
+        if fam == "arm" and not arm_ok:
+            lines.append(f"  arm: {how} (the arm itself needs {available()})")
+            continue
+        if how.startswith("JIT"):     # no build here: numba compiles them now, once
+            from .search.jit_notice import cache_folder
+            if fam == "search":
+                from .search import fdr, lazy_search
+                fdr.warm_up()
+                lazy_search.warm_up()
+            else:
+                from .arm.robot import warm_kernels
+                warm_kernels()
+            how += f"; compiled by numba into {cache_folder()}"
+        lines.append(f"  {fam}: {how}")
+    say(f"utamp: every kernel is ready ({time.perf_counter() - t0:.1f} s):\n" + "\n".join(lines))
     return 0
 
 
@@ -551,7 +586,9 @@ def _limit_options(p: argparse.ArgumentParser) -> None:
                    help="resident memory of the whole run in MiB (exit 22 when hit)")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
+    """The parser; given the ``verb`` that runs, verbs with costly options (``bench``)
+    are added by name and help alone."""
     from .search.registry import REGISTRY as HEURISTIC_REGISTRY
     ap = argparse.ArgumentParser(prog="utamp", description="Unified task and motion planning.")
     from . import __version__
@@ -630,12 +667,15 @@ def build_parser() -> argparse.ArgumentParser:
     sc = sub.add_parser("scenes", help="list the shipped scenes, the benchmark families "
                         "and the arms (utamp solve NAME, NAME:SIZE, [robot] model)")
     sc.set_defaults(func=cmd_scenes)
-    wu = sub.add_parser("warm-up", help="compile the planner's kernels now (once per "
-                        "install; a first run otherwise waits ~20 s for them)")
+    wu = sub.add_parser("warm-up", help="make every kernel ready: build them ahead of time "
+                        "where the install did not (~30 s), or compile them into numba's "
+                        "cache where no C compiler is found")
     wu.add_argument("--quiet", action="store_true")
+    wu.add_argument("--jit", action="store_true",
+                    help="fill numba's cache only (for UTAMP_KERNELS=jit), build nothing")
     wu.set_defaults(func=cmd_warm_up)
     from .bench.cli import add_parser as add_bench
-    add_bench(sub)
+    add_bench(sub, full=verb in (None, "bench"))
     return ap
 
 
@@ -704,7 +744,8 @@ def main(argv: list[str] | None = None) -> int:
         if not args:               # `utamp` alone: the help, as a usage error
             build_parser().print_help(sys.stderr)
             return E.EXIT_USAGE
-        parsed.append(build_parser().parse_args(argv))
+        verb = args[0] if not args[0].startswith("-") else None
+        parsed.append(build_parser(verb).parse_args(argv))
         return 0
 
     code = _guarded(parse)

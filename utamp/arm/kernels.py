@@ -14,11 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..search.jit_notice import ensure_cache_folder
-
-ensure_cache_folder()   # before numba is imported (a read-only install, no writable home)
-
-from numba import njit  # noqa: E402
+from ..search.compiled import njit  # the ahead-of-time build, or numba's JIT
 
 DAMPING = 1e-6          # lambda^2 of the damped least squares
 MAX_STEP = 0.3          # radians: the largest joint step of one iteration (2-norm)

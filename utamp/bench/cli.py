@@ -120,11 +120,15 @@ def cmd_report(args) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
-    """Add ``bench`` with its verbs to the main parser's subcommands."""
+def add_parser(sub, full: bool = True) -> None:
+    """Add ``bench`` with its verbs to the main parser's subcommands; only its name and
+    help when another verb runs (``full=False``: its options import the contenders)."""
+    help_ = "planner-comparison sweeps on Dask, into a resumable results store"
+    if not full:
+        sub.add_parser("bench", help=help_)
+        return
     from .contenders import CONTENDERS
-    b = sub.add_parser("bench", help="planner-comparison sweeps on Dask, into a resumable "
-                       "results store")
+    b = sub.add_parser("bench", help=help_)
     verbs = b.add_subparsers(dest="bench_verb", required=True)
     r = verbs.add_parser("run", help="run every (task, planner, repeat) the store lacks",
                          formatter_class=argparse.ArgumentDefaultsHelpFormatter)

@@ -21,7 +21,6 @@ import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from importlib import metadata
 from pathlib import Path
 
 from .runner import receive, send
@@ -258,6 +257,7 @@ def run_mimir(domain: str, problem: str, time_limit: float) -> dict:
 
 
 def package_version(pkg: str) -> str | None:
+    from importlib import metadata  # 30 ms: not at every CLI start
     try:
         return metadata.version(pkg)
     except metadata.PackageNotFoundError:

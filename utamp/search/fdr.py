@@ -793,6 +793,10 @@ def warm_up() -> float:
     once a process (reported as ``jit_s``, like the search's)."""
     if _WARM["done"]:
         return 0.0
+    from . import compiled
+    if compiled.uses_aot("search"):      # built at install; its load is the search's
+        _WARM["done"] = True
+        return 0.0
     from .ground import ground_actions
     from .pddl import parse_domain, parse_problem
     t0 = time.perf_counter()

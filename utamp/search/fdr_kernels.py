@@ -9,7 +9,8 @@ Effects are rows ``(var, pre, post, cvar, cval)``; prevail conditions ``(var, va
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from .compiled import njit
 
 
 @njit(cache=True, inline="always")

@@ -20,8 +20,8 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
+from .compiled import njit
 from .registry import H_ADD, H_BLIND, H_FF, HEURISTICS, REGISTRY, HeuristicSpec
 from .task import GroundTask, csr_transpose
 

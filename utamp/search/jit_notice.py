@@ -1,5 +1,5 @@
-"""Saying so when numba compiles the kernels (a fresh install's first run: about 20 s), and
-where the compiled kernels are cached.
+"""Saying so when numba compiles the kernels (about 20 s, once), why (no usable
+ahead-of-time build: :mod:`.compiled`), and where the compiled kernels are cached.
 
 numba broadcasts a ``numba:compile`` event only for a real compilation, never for a kernel
 loaded from its cache; the first such event starts the notice, so a warm run prints
@@ -46,8 +46,11 @@ class _Progress:
         self.t0 = time.perf_counter()
         if not _STATE["said"]:
             _STATE["said"] = True
+            loader = sys.modules.get(__package__ + ".compiled")   # loaded: it chose the JIT
+            why = loader.family("arm" if self.label == "arm" else "search") if loader else "?"
             print(f"utamp: compiling the planner's kernels, once: ~{EXPECTED_S} s "
-                  f"(cached in {cache_folder()})", file=self.stream, flush=True)
+                  f"(cached in {cache_folder()}); no ahead-of-time build used: {why}",
+                  file=self.stream, flush=True)
         if self.tty:
             self.ticker = threading.Thread(target=self._tick, daemon=True)
             self.ticker.start()
@@ -73,8 +76,8 @@ def watch(label: str):
     the process prints the notice; the block's end, what it compiled. Nothing happens
     unless :func:`enable` was called, or when every kernel comes from the cache."""
     stream = _STATE["stream"]
-    if stream is None:
-        yield
+    if stream is None or "numba" not in sys.modules:
+        yield            # nothing can compile: the kernels were built ahead of time
         return
     from numba.core import event
 

@@ -28,9 +28,9 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
 
 from . import heuristic as H
+from .compiled import njit
 from .task import GroundTask
 
 # kernel status codes
@@ -455,6 +455,10 @@ def warm_up() -> float:
     """
     if _WARM["done"]:
         return 0.0
+    from . import compiled
+    if compiled.uses_aot("search"):      # built at install: loaded with the module
+        _WARM.update(done=True, seconds=compiled.LOAD_S.get("search", 0.0))
+        return _WARM["seconds"]
     t0 = time.perf_counter()
     i32 = np.int32
     tiny = GroundTask(facts=["(a)", "(b)"], init=np.array([0], i32), goal=np.array([1], i32),
