@@ -202,16 +202,21 @@ def status() -> dict[str, str]:
     return out
 
 
+# what a scalar argument may be given as so that numba's dispatcher would type it alike
+SCALAR_KINDS = {"i64": (int, np.integer), "f64": (float, int, np.floating, np.integer),
+                "b1": (bool, np.bool_)}
+
+
 def _parse_type(t: str):
-    """(dtype, ndim) of an array argument, "KT"/"SC" for the named tuples, None for a
-    scalar (the compiled wrapper converts a Python or numpy number itself)."""
+    """(dtype, ndim) of an array argument, "KT"/"SC" for the named tuples, the accepted
+    Python types of a scalar."""
     t = t.strip()
     if t in ("KT", "SC"):
         return t
     if "[" in t:
         base, dims = t.split("[", 1)
         return np.dtype(DTYPES[base]), dims.count(":")
-    return None
+    return SCALAR_KINDS[t]
 
 
 def split_signature(sig: str) -> tuple[list[str], str]:
@@ -262,8 +267,8 @@ def _checked(qualname: str, compiled: list, sigs: tuple[str, ...], jit_fallback)
         if len(argv) != len(checks):
             return False
         for a, c in zip(argv, checks, strict=True):
-            if c is None:
-                if isinstance(a, np.ndarray):
+            if type(c) is tuple and type(c[0]) is type:      # a scalar
+                if not isinstance(a, c) or (a is True or a is False) and bool not in c:
                     return False
             elif c == "KT":
                 if not _tuple_ok(a, n_kt):
