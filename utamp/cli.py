@@ -238,6 +238,8 @@ def cmd_plan(args) -> int:
                     encoding=args.encoding)
     wall = time.perf_counter() - t0
     res.stats.update(import_s=import_s, kernels=_kernels_mode())
+    if _OWN_PROCESS["yes"]:     # Python's start and the CLI's own imports (10 ms resolution)
+        res.stats["startup_s"] = max(0.0, t_import - _STARTED["at"])
     if res.solved and args.plan_file:
         _write_atomic(args.plan_file, res.plan_text())
     if args.json:
@@ -263,7 +265,9 @@ def cmd_plan(args) -> int:
                      f"translate {s.get('translate_s', 0.0):.3f}s, "
                      f"search {s.get('search_s', 0.0):.3f}s, kernel load "
                      f"{s.get('jit_s', 0.0):.3f}s ({s['kernels']}), imports "
-                     f"{import_s:.3f}s, total {wall:.3f}s"]
+                     f"{import_s:.3f}s"
+                     + (f", start-up {s['startup_s']:.3f}s" if "startup_s" in s else "")
+                     + f", total {wall + import_s + s.get('startup_s', 0.0):.3f}s"]
             if "expanded" in s:
                 lines.append(f"search: expanded {s['expanded']}, evaluated {s['evaluated']}, "
                              f"generated {s['generated']}, dead ends {s.get('dead_ends', 0)}, "
@@ -783,6 +787,10 @@ def _quiet_interrupts(unraisable) -> None:
 def run() -> None:
     """The console script: ``main`` in a process of its own."""
     _STARTED["at"] = limits.process_start()
+    # nothing utamp runs uses a threaded BLAS; OpenBLAS's thread pool alone costs 0.15 s of
+    # CPU at numpy's import, every process (a sweep runs one per core)
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     signal.signal(signal.SIGINT, limits.interrupt_once)
     sys.unraisablehook = _quiet_interrupts
     _OWN_PROCESS["yes"] = True
