@@ -201,3 +201,19 @@ def test_solve_still_names_the_function():
     import utamp.search.solve as also
     assert callable(utamp.search.solve) and utamp.search.solve is solve is also
     assert domain_text("gripper")
+
+
+def test_without_a_c_compiler_the_build_says_so_in_one_line(tmp_path):
+    """No C compiler (CC=/bin/false): the family is reported failed, in one line, no
+    traceback, and nothing is left in the target folder (the JIT runs that family)."""
+    code = ("import sys, json; from pathlib import Path; "
+            "from utamp.build_kernels import build_parallel; "
+            f"print(json.dumps(build_parallel(['arm'], Path({str(tmp_path)!r}), sys.stderr)))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(os.environ, CC="/bin/false"), timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout) == {"arm": "failed (exit 1)"}
+    assert "Traceback" not in r.stderr
+    assert "utamp: building the arm kernels failed: " in r.stderr
+    assert "numba compiles them at first use instead" in r.stderr
+    assert not [p for p in tmp_path.iterdir() if p.stat().st_size]

@@ -148,7 +148,13 @@ def writable_target() -> Path:
 def main(argv: list[str]) -> int:
     """``python -m utamp.build_kernels FAMILY OUT_DIR``: one family, progress on stderr."""
     family, out_dir = argv
-    build_family(family, Path(out_dir), sys.stderr)
+    try:
+        build_family(family, Path(out_dir), sys.stderr)
+    except Exception as exc:     # no compiler, no numba: one line, the caller falls back
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+        print(f"utamp: building the {family} kernels failed: {type(exc).__name__}: {first}",
+              file=sys.stderr, flush=True)
+        return 1
     return 0
 
 
