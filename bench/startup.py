@@ -294,7 +294,11 @@ def main() -> int:
                    check=False, capture_output=True)      # bytecode as an install has it
     from utamp.search import compiled
     kernels = compiled.status()["search"]
-    doc = dict(command="python3 bench/startup.py " + " ".join(sys.argv[1:]),
+    argv = sys.argv[1:]
+    if args.ipc:                          # the checkout's place is the reader's own
+        argv = [("DIR" if a == args.ipc else a) for a in argv]
+    kernels = kernels.replace(str(ROOT) + os.sep, "")
+    doc = dict(command="python3 bench/startup.py " + " ".join(argv),
                date=time.strftime("%Y-%m-%d"), python=platform.python_version(),
                machine=f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
                kernels=kernels, repeats=args.repeats)
