@@ -143,3 +143,19 @@ def test_scenes_lists_what_a_user_can_name(capsys):
     out = capsys.readouterr().out
     names = {line.split()[0] for line in out.splitlines() if line.startswith("  ")}
     assert set(shipped_scenes()) | set(BENCHMARKS) | set(arm_names()) <= names
+
+
+def test_output_closed_early_ends_quietly_with_141():
+    """`utamp scenes | head -1`: the reader leaves; no internal error, no traceback, the
+    code a shell gives a tool ended by SIGPIPE."""
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, PYTHONUNBUFFERED="1")   # a write a line: one comes after the close
+    p = subprocess.Popen([sys.executable, "-m", "utamp.cli", "scenes"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, bufsize=0, env=env)
+    p.stdout.readline()
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=60) == 141, err
+    assert err == ""

@@ -686,6 +686,9 @@ def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
 _OUTPUT_OPTIONS = ("plan_file", "output", "json", "png", "gif", "glb", "html")
 
 
+EXIT_PIPE_CLOSED = 141    # 128 + SIGPIPE: what a shell reports for a C tool in its place
+
+
 def _guarded(work) -> int:
     """``work()``'s exit code, with every user-facing failure turned into one line on
     stderr and its documented code."""
@@ -705,6 +708,13 @@ def _guarded(work) -> int:
     except KeyboardInterrupt:
         print("utamp: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:      # the reader left (`utamp scenes | head -1`): as SIGPIPE
+        try:                     # would end a C tool, quietly; and no second error when
+            devnull = os.open(os.devnull, os.O_WRONLY)    # Python flushes at exit
+            os.dup2(devnull, sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass
+        return EXIT_PIPE_CLOSED
     except Exception as exc:    # a bug of ours: one line, never a traceback
         if limits.was_interrupted():
             print("utamp: interrupted", file=sys.stderr)

@@ -21,7 +21,7 @@ MAX_STEP = 0.3          # radians: the largest joint step of one iteration (2-no
 ROT_SCALE = 0.1         # metres per radian when position and rotation errors are summed
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rotation(axis, angle):
     x, y, z = axis[0], axis[1], axis[2]
     c, s = np.cos(angle), np.sin(angle)
@@ -39,7 +39,7 @@ def _rotation(axis, angle):
     return R
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _mul(A, B, out):
     """out = A @ B for rigid 4x4 transforms (the last row is 0 0 0 1), no allocation."""
     for i in range(3):
@@ -96,7 +96,7 @@ def rotation_log(R):
     return axis * angle
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _relative(goal, T):
     """goal's rotation times T's transposed, by hand: both are slices of 4x4 arrays."""
     R = np.empty((3, 3))
@@ -106,7 +106,7 @@ def _relative(goal, T):
     return R
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _error(goal, T, e):
     e[0] = goal[0, 3] - T[0, 3]
     e[1] = goal[1, 3] - T[1, 3]
@@ -117,19 +117,60 @@ def _error(goal, T, e):
         e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _jacobian(axes, frames, p, J):
+    """The geometric Jacobian at the tool point ``p``, into ``J`` (scalars only)."""
     for i in range(frames.shape[0]):
         F, u = frames[i], axes[i]
-        a = np.array([F[0, 0] * u[0] + F[0, 1] * u[1] + F[0, 2] * u[2],
-                      F[1, 0] * u[0] + F[1, 1] * u[1] + F[1, 2] * u[2],
-                      F[2, 0] * u[0] + F[2, 1] * u[1] + F[2, 2] * u[2]])
-        o = F[:3, 3]
-        d = p - o
-        J[0, i] = a[1] * d[2] - a[2] * d[1]
-        J[1, i] = a[2] * d[0] - a[0] * d[2]
-        J[2, i] = a[0] * d[1] - a[1] * d[0]
-        J[3, i], J[4, i], J[5, i] = a[0], a[1], a[2]
+        a0 = F[0, 0] * u[0] + F[0, 1] * u[1] + F[0, 2] * u[2]
+        a1 = F[1, 0] * u[0] + F[1, 1] * u[1] + F[1, 2] * u[2]
+        a2 = F[2, 0] * u[0] + F[2, 1] * u[1] + F[2, 2] * u[2]
+        d0, d1, d2 = p[0] - F[0, 3], p[1] - F[1, 3], p[2] - F[2, 3]
+        J[0, i] = a1 * d2 - a2 * d1
+        J[1, i] = a2 * d0 - a0 * d2
+        J[2, i] = a0 * d1 - a1 * d0
+        J[3, i], J[4, i], J[5, i] = a0, a1, a2
+
+
+@njit(cache=True, inline="always")
+def _damped_step(J, e, A, y, dq):
+    """dq = J^T (J J^T + DAMPING I)^-1 e: the 6x6 system is symmetric positive definite,
+    so a Cholesky factorisation in place of a general solver (no LAPACK call, no
+    allocation: the IK's inner loop)."""
+    n = J.shape[1]
+    for r in range(6):
+        for c in range(r + 1):
+            acc = 0.0
+            for k in range(n):
+                acc += J[r, k] * J[c, k]
+            A[r, c] = acc
+        A[r, r] += DAMPING
+    for c in range(6):                      # A = L L^T, L in the lower triangle
+        acc = A[c, c]
+        for k in range(c):
+            acc -= A[c, k] * A[c, k]
+        d = np.sqrt(acc)
+        A[c, c] = d
+        for r in range(c + 1, 6):
+            acc = A[r, c]
+            for k in range(c):
+                acc -= A[r, k] * A[c, k]
+            A[r, c] = acc / d
+    for r in range(6):                      # L z = e
+        acc = e[r]
+        for k in range(r):
+            acc -= A[r, k] * y[k]
+        y[r] = acc / A[r, r]
+    for r in range(5, -1, -1):              # L^T y = z
+        acc = y[r]
+        for k in range(r + 1, 6):
+            acc -= A[k, r] * y[k]
+        y[r] = acc / A[r, r]
+    for k in range(n):
+        acc = 0.0
+        for r in range(6):
+            acc += J[r, k] * y[r]
+        dq[k] = acc
 
 
 @njit(cache=True)
@@ -142,6 +183,9 @@ def solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol):
     e = np.empty(6)
     e2 = np.empty(6)
     J = np.empty((6, n))
+    A = np.empty((6, 6))
+    y = np.empty(6)
+    dq = np.empty(n)
     T = forward(origins, axes, tip, q, frames)
     err = _error(goal, T, e)
     for _ in range(iterations):
@@ -149,12 +193,8 @@ def solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol):
                 np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2) < tol:
             break
         _jacobian(axes, frames, T[:3, 3], J)
-        dq = np.zeros(n)
         for _pass in range(3):        # hold joints the step pushes past a limit
-            A = J @ J.T
-            for k in range(6):
-                A[k, k] += DAMPING
-            dq = J.T @ np.linalg.solve(A, e)
+            _damped_step(J, e, A, y, dq)
             again = False
             for i in range(n):
                 if (q[i] <= lower[i] and dq[i] < 0.0) or (q[i] >= upper[i] and dq[i] > 0.0):

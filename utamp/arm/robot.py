@@ -234,7 +234,8 @@ class RobotArm:
     def target_pose(self, q: np.ndarray) -> Pose:
         """Forward kinematics: where the grasp target is at ``q`` (world frame)."""
         T = K.forward(*self._arrays(), np.asarray(q, float), self._frames)
-        return self.base @ Pose(T[:3, 3], T[:3, :3])
+        # a product of rotations: a rotation, finite (the check costs 20 us a call here)
+        return self.base @ Pose._of_checked(T[:3, 3].copy(), T[:3, :3].copy())
 
     def pybullet_target_pose(self, q: np.ndarray) -> Pose:
         """The same from pybullet's own forward kinematics (an independent check)."""
@@ -276,8 +277,10 @@ class RobotArm:
         if len(self._restarts) < restarts:
             rng = np.random.default_rng(0)
             self._restarts = rng.uniform(self.lower, self.upper, (restarts, self.n_joints))
-        first = np.stack([self.rest if seed is None else np.asarray(seed, float), self.rest])
-        seeds = np.concatenate([first, self._restarts[:restarts]])
+        # the seed, the ready pose, the restarts; without a seed the ready pose once (a
+        # second solve from the same start gives the same answer)
+        first = [self.rest] if seed is None else [np.asarray(seed, float), self.rest]
+        seeds = np.concatenate([np.stack(first), self._restarts[:restarts]])
         c = self.chain
         q, pe, ae = K.solve_seeds(c.origins, c.axes, c.tip, c.lower, c.upper,
                                   self.local_goal(hand), seeds, ITERATIONS,
