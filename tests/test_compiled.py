@@ -217,3 +217,31 @@ def test_without_a_c_compiler_the_build_says_so_in_one_line(tmp_path):
     assert "utamp: building the arm kernels failed: " in r.stderr
     assert "numba compiles them at first use instead" in r.stderr
     assert not [p for p in tmp_path.iterdir() if p.stat().st_size]
+
+
+def test_a_stale_build_in_the_package_gives_way_to_a_fresh_one_in_the_cache(tmp_path):
+    """`utamp warm-up` on a read-only install builds into the user's cache folder; the
+    loader takes that build when the package's own is stale (an edited arm kernel here,
+    rebuilt into XDG_CACHE_HOME, as warm-up does where the package takes no file)."""
+    _need_build()
+    pkg = tmp_path / "site" / "utamp"
+    shutil.copytree(ROOT / "utamp", pkg, ignore=shutil.ignore_patterns(
+        "__pycache__", "*.nbi", "*.nbc"))
+    with open(pkg / "arm" / "kernels.py", "a") as f:
+        f.write("\n# an edit\n")
+    env = dict(os.environ, PYTHONPATH=str(pkg.parent), XDG_CACHE_HOME=str(tmp_path / "cache"))
+    env.pop("UTAMP_KERNELS", None)
+    code = ("import json, sys; from utamp.search import compiled; "
+            "from utamp.build_kernels import build_parallel; "
+            "print(json.dumps(build_parallel(['arm'], compiled.build_folder(), None)))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=env, cwd=tmp_path, timeout=600)
+    assert r.returncode == 0, r.stderr
+    built = json.loads(r.stdout)["arm"]
+    assert built.startswith(str(tmp_path / "cache" / "utamp")), built
+    code = "import json; from utamp.search import compiled; print(json.dumps(compiled.status()))"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=env, cwd=tmp_path, timeout=120)
+    st = json.loads(r.stdout)
+    assert st["arm"] == f"ahead of time ({built})", st
+    assert st["search"].startswith("ahead of time") and str(pkg) in st["search"]

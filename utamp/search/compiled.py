@@ -143,28 +143,28 @@ LOAD_S: dict[str, float] = {}
 
 
 def _find(family: str):
-    """The family's compiled module if it loads and matches the source, else why not."""
+    """The family's compiled module if one loads and matches the source (the package's
+    own, else ``utamp warm-up``'s in the user's cache folder), else why not."""
     name = module_name(family)
+    why = []
     for folder in (ROOT, build_folder()):
-        spec = None
-        for suffix in importlib.machinery.EXTENSION_SUFFIXES:
-            path = folder / (name + suffix)
-            if path.exists():
-                spec = importlib.util.spec_from_file_location(f"utamp.{name}", path)
-                break
-        if spec is None:
+        path = next((folder / (name + sfx) for sfx in importlib.machinery.EXTENSION_SUFFIXES
+                     if (folder / (name + sfx)).exists()), None)
+        if path is None or path.stat().st_size == 0:   # 0 bytes: setup.py's placeholder
             continue
-        if path.stat().st_size == 0:     # setup.py's placeholder: the build failed there
-            continue
+        spec = importlib.util.spec_from_file_location(f"utamp.{name}", path)
         try:
             mod = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(mod)
         except Exception as exc:   # an ABI or CPU the build does not fit: use the JIT
-            return f"{path} does not load ({type(exc).__name__}: {exc})"
+            why.append(f"{path} does not load ({type(exc).__name__}: {exc})")
+            continue
         if int(mod.digest()) != source_digest(family):
-            return f"{path} was built from other source (utamp warm-up rebuilds it)"
+            why.append(f"{path} was built from other source (utamp warm-up rebuilds it)")
+            continue
         return mod
-    return "not built (pip install builds it where it finds a C compiler; utamp warm-up too)"
+    return why[0] if why else ("not built (pip install builds it where it finds a C "
+                               "compiler; utamp warm-up too)")
 
 
 def family(fam: str):
