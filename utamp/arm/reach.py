@@ -37,10 +37,12 @@ RESTARTS = 16
 def _key(hand: Pose) -> bytes:
     """The pose to 10 micrometres and 1e-6 of a rotation entry (one rounding, as bytes:
     the pass asks some 20,000 times on a 10-object table)."""
-    v = np.empty(12)
-    v[:3] = hand.position * 1e5
-    v[3:] = hand.rotation.ravel() * 1e6
-    return np.round(v).tobytes()
+    v = np.concatenate((hand.position, hand.rotation.ravel()))
+    v *= _KEY_SCALE
+    return np.rint(v, out=v).tobytes()
+
+
+_KEY_SCALE = np.array([1e5] * 3 + [1e6] * 9)
 
 
 @dataclass
