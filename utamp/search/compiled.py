@@ -183,12 +183,6 @@ def family(fam: str):
     return _LOADED[fam]
 
 
-def forget() -> None:
-    """Look for the builds again (after ``utamp warm-up`` made them)."""
-    _LOADED.clear()
-    LOAD_S.clear()
-
-
 def uses_aot(fam: str) -> bool:
     return not isinstance(family(fam), str)
 
