@@ -40,61 +40,56 @@ def _tasks() -> list[tuple[str, str, str]]:
     return out
 
 
-_JIT_SOLVER = r"""
-import json, sys
-from utamp.search import solve, compiled
-assert not compiled.uses_aot("search")
-out = []
-for name, d, p in json.loads(sys.argv[1]):
-    for enc in ("fdr", "strips"):
-        for h in ("ff", "add"):
-            r = solve(d, p, heuristic=h, encoding=enc)
-            out.append([name, enc, h, r.status, r.plan, r.stats["expanded"],
-                        r.stats["evaluated"], r.stats["generated"]])
-print(json.dumps(out))
-"""
+def _plans(tasks) -> list:
+    """Status, plan and search counts of every task, both encodings, ff and add."""
+    out = []
+    for name, d, p in tasks:
+        for enc in ("fdr", "strips"):
+            for h in ("ff", "add"):
+                r = solve(d, p, heuristic=h, encoding=enc)
+                out.append([name, enc, h, r.status, r.plan, r.stats["expanded"],
+                            r.stats["evaluated"], r.stats["generated"]])
+    return out
+
+
+def _arm_answers(args: dict) -> dict:
+    """The arm kernels' answers on the chain and the inputs in ``args`` (JSON-able)."""
+    from utamp.arm import kernels as K
+    o, a, t, lo, up = (np.array(args[k], dtype=float) for k in ("o", "a", "t", "lo", "up"))
+    seeds, goals = np.array(args["seeds"]), np.array(args["goals"])
+    frames = np.empty((len(lo), 4, 4))
+    return {"fwd": [K.forward(o, a, t, s, frames).tolist() for s in seeds],
+            "ik": [[x.tolist() if hasattr(x, "tolist") else x
+                    for x in K.solve_seeds(o, a, t, lo, up, g, seeds, 60, 1e-4, 1e-3, 1e-2)]
+                   for g in goals],
+            "track": [x.tolist() for x in K.track(o, a, t, lo, up, goals, seeds[0], 60, 1e-4,
+                                                  1, 1e-3, 1e-2)],
+            "sweeps": K.link_sweeps(o, a, t, seeds, np.full(len(lo), 0.05)).tolist()}
+
+
+def _on_the_jit(helper: str, family: str, arg) -> object:
+    """``helper(arg)`` of this module in a process on numba's JIT (UTAMP_KERNELS=jit)."""
+    code = (f"import json, sys; sys.path.insert(0, {str(ROOT)!r}); "
+            "from utamp.search import compiled; "
+            f"assert not compiled.uses_aot({family!r}); "
+            f"from tests.test_compiled import {helper}; "
+            f"print(json.dumps({helper}(json.loads(sys.argv[1]))))")
+    r = subprocess.run([sys.executable, "-c", code, json.dumps(arg)],
+                       env=dict(os.environ, UTAMP_KERNELS="jit"), capture_output=True,
+                       text=True, timeout=1200)
+    assert r.returncode == 0, r.stderr[-2000:]
+    return json.loads(r.stdout.strip().splitlines()[-1])
 
 
 def test_ahead_of_time_and_jit_find_the_same_plans_with_the_same_expansions():
     _need_build()
     tasks = _tasks()
-    env = dict(os.environ, UTAMP_KERNELS="jit")
-    jit = subprocess.run([sys.executable, "-c", _JIT_SOLVER, json.dumps(tasks)], env=env,
-                         capture_output=True, text=True, timeout=1200)
-    assert jit.returncode == 0, jit.stderr[-2000:]
-    want = json.loads(jit.stdout)
-    got = []
-    for name, d, p in tasks:
-        for enc in ("fdr", "strips"):
-            for h in ("ff", "add"):
-                r = solve(d, p, heuristic=h, encoding=enc)
-                got.append([name, enc, h, r.status, r.plan, r.stats["expanded"],
-                            r.stats["evaluated"], r.stats["generated"]])
+    want = _on_the_jit("_plans", "search", tasks)
+    got = _plans(tasks)
     assert len(got) == len(want) == 20
     for g, w in zip(got, want, strict=True):
         assert g == w, (g[:3], g[3:], w[3:])
     assert all(g[3] == "solved" and g[4] for g in got)
-
-
-_JIT_ARM = r"""
-import json, sys
-import numpy as np
-from utamp.arm import kernels as K
-from utamp.search import compiled
-assert not compiled.uses_aot("arm")
-args = json.loads(sys.argv[1])
-o, a, t, lo, up = (np.array(args[k], dtype=float) for k in ("o", "a", "t", "lo", "up"))
-seeds, goals = np.array(args["seeds"]), np.array(args["goals"])
-frames = np.empty((len(lo), 4, 4))
-res = {"fwd": [K.forward(o, a, t, s, frames).tolist() for s in seeds],
-       "ik": [[x.tolist() if hasattr(x, "tolist") else x
-               for x in K.solve_seeds(o, a, t, lo, up, g, seeds, 60, 1e-4, 1e-3, 1e-2)]
-              for g in goals],
-       "track": [x.tolist() for x in K.track(o, a, t, lo, up, goals, seeds[0], 60, 1e-4, 1,
-                                             1e-3, 1e-2)],
-       "sweeps": K.link_sweeps(o, a, t, seeds, np.full(len(lo), 0.05)).tolist()}
-print(json.dumps(res))
-"""
 
 
 def test_the_arm_kernels_ahead_of_time_answer_as_the_jit_does():
@@ -113,19 +108,9 @@ def test_the_arm_kernels_ahead_of_time_answer_as_the_jit_does():
     args = dict(o=c.origins.tolist(), a=c.axes.tolist(), t=c.tip.tolist(),
                 lo=c.lower.tolist(), up=c.upper.tolist(), seeds=seeds.tolist(),
                 goals=goals.tolist())
-    env = dict(os.environ, UTAMP_KERNELS="jit")
-    jit = subprocess.run([sys.executable, "-c", _JIT_ARM, json.dumps(args)], env=env,
-                         capture_output=True, text=True, timeout=900)
-    assert jit.returncode == 0, jit.stderr[-2000:]
-    want = json.loads(jit.stdout)
-    o, a, t, lo, up = c.origins, c.axes, c.tip, c.lower, c.upper
-    got = {"fwd": [K.forward(o, a, t, s, frames).tolist() for s in seeds],
-           "ik": [[x.tolist() if hasattr(x, "tolist") else x
-                   for x in K.solve_seeds(o, a, t, lo, up, g, seeds, 60, 1e-4, 1e-3, 1e-2)]
-                  for g in goals],
-           "track": [x.tolist() for x in K.track(o, a, t, lo, up, goals, seeds[0], 60, 1e-4,
-                                                 1, 1e-3, 1e-2)],
-           "sweeps": K.link_sweeps(o, a, t, seeds, np.full(len(lo), 0.05)).tolist()}
+    want = _on_the_jit("_arm_answers", "arm", args)
+    got = _arm_answers(args)
+    assert set(got) == set(want)
     for key in want:
         np.testing.assert_allclose(_flat(got[key]), _flat(want[key]), rtol=0, atol=1e-12,
                                    err_msg=key)

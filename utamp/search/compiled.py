@@ -239,14 +239,13 @@ def _array_ok(a, dtype, ndim) -> bool:
             and a.flags.c_contiguous)
 
 
+_INT32 = np.dtype(np.int32)
+
+
 def _tuple_ok(t, n) -> bool:
-    if not isinstance(t, tuple) or len(t) != n:
-        return False
-    for a in t:
-        if not (type(a) is np.ndarray and a.dtype == np.int32 and a.ndim == 1
-                and a.flags.c_contiguous):
-            return False
-    return True
+    """A named tuple of ``n`` contiguous int32 arrays (KernelTask, Scratch)."""
+    return (isinstance(t, tuple) and len(t) == n
+            and all(_array_ok(a, _INT32, 1) for a in t))
 
 
 def _checked(qualname: str, compiled: list, sigs: tuple[str, ...], jit_fallback):
