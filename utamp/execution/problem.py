@@ -8,6 +8,7 @@ from .. import geometry as G
 from ..domains import domain_text
 from ..domains import vocabulary as V
 from ..geometry import GeometryError, Percept, perceive
+from ..geometry.symmetry import UPRIGHT, is_full, one_per_mirror, upright_placements
 from ..scene.model import Goal, Scene
 from ..scene.robots import NO_ARM
 from .reach import ArmFacts, arm_facts, mirrored
@@ -23,6 +24,8 @@ class UTampTask:
     arm: ArmFacts | None = None           # kin "arm": the arm's facts, their cost, and
     #                                       the objects no pick can take where they stand
     note: str = ""                        # why the test differs from the scene's, if it does
+    symmetry: tuple[str, ...] = ()        # the reductions by the boxes' symmetry applied
+    #                                       ("mirror grasps", "upright placements")
 
 
 def goal_facts(goal: Goal, percept: Percept, tables: frozenset[str] = frozenset()
@@ -106,7 +109,16 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
     kin, note, arm = scene.task.kin, "", None
-    grasps = scene.task.grasps
+    grasps, placements = scene.task.grasps, scene.task.placements
+    reduced: list[str] = []         # by the boxes' symmetry (utamp.geometry.symmetry)
+    full = scene.task.symmetry and is_full(grasps, placements)
+    if full and kin != "arm":       # the arm test asks both finger orders of the arm
+        grasps = tuple(one_per_mirror(grasps))
+        reduced.append("mirror grasps")
+    if full and scene.task.mode == "support" and held is None and _all_upright(
+            scene, percept):
+        placements = tuple(upright_placements(placements))
+        reduced.append("upright placements")
     if kin == "arm":
         from ..arm import available
         missing = available() if scene.robot.model != NO_ARM else "the scene has no arm"
@@ -114,8 +126,8 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
             kin, note = "paper", f"the arm test needs the arm ({missing}): the paper's Kin"
         else:
             grasps = tuple(mirrored(grasps))
-            arm = arm_facts(scene, percept, grasps, scene.task.placements)
-    init += static_facts(grasps, scene.task.placements, kin)
+            arm = arm_facts(scene, percept, grasps, placements)
+    init += static_facts(grasps, placements, kin)
     if arm is not None:
         init += [str(f) for f in arm.facts]
     init += [a for a in known if a not in init]
@@ -139,7 +151,16 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
     return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), problem,
-                     percept, tuple(goal), kin, arm, note)
+                     percept, tuple(goal), kin, arm, note, tuple(reduced))
+
+
+def _all_upright(scene: Scene, percept: Percept) -> bool:
+    """Does every object stand on its ``under`` side or lie in a space (the condition of
+    the upright reduction, utamp.geometry.symmetry)?"""
+    objects = {i.name for i in scene.items if i.kind == "object"}
+    rests = V.resting(percept.facts, objects)
+    return all(o in percept.absorbed or (o in rests and rests[o][1] == UPRIGHT)
+               for o in objects)
 
 
 def paper_notation(step: str) -> str:

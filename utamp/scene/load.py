@@ -314,12 +314,16 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
     the arm can do, computed; "paper" for the floating hand)."""
     if not isinstance(t, dict):
         raise SceneError(path, "task", "expected a table")
-    _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal", "kin"},
+    _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal", "kin",
+                                           "symmetry"},
                 {"mode", "goal"})
     kin = t.get("kin", kin_default)
     if kin not in KIN_TESTS:
         raise SceneError(path, "task.kin", f"expected one of {', '.join(KIN_TESTS)}, got "
                                            f"{_short(kin)}")
+    symmetry = t.get("symmetry", True)
+    if not isinstance(symmetry, bool):
+        raise SceneError(path, "task.symmetry", f"expected true or false, got {_short(symmetry)}")
     mode = t["mode"]
     if not isinstance(mode, str) or mode not in MODES:
         raise SceneError(path, "task.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
@@ -342,4 +346,4 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
         if g.relation == "on" and kinds.get(g.target) == "table" and mode == "container":
             raise SceneError(path, f"task.goal[{i}]", f"'{g.text()}': putting on a table "
                              "needs Pick and Place: mode \"support\" or \"hybrid\"")
-    return Task(mode, grasps, placements, parsed, kin)
+    return Task(mode, grasps, placements, parsed, kin, symmetry)

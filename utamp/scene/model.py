@@ -91,6 +91,8 @@ class Task:
     goal: tuple[Goal, ...]
     kin: str = "paper"          # the kinematic test: "paper" | "base-or-top" | "arm" (the
     #                             default with an arm: what it can do, docs/arm.md)
+    symmetry: bool = True       # plan the default grasps and placements up to the boxes'
+    #                             symmetry (utamp.geometry.symmetry; docs/search.md)
 
 
 ARM_MODELS = arm_names()        # the files of utamp/scene/robots/, then "none"
