@@ -89,3 +89,65 @@ position = [0.1, 0.1, 0.025]
 # one block 75 cm from a Panda, front grasps, the paper's Kin: planned, then the arm fails
 # the first pick and no replan is left (a failing execution for the pictures and replay)
 FAR_PANDA = far_scene(kin="paper", x=0.75)
+
+
+def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
+                         robot: str | None = 'model = "none"', symmetry: bool = True) -> str:
+    """One scene (TOML text) of the defaults a user leaves: no grasps, no placements.
+
+    The distribution: ``n`` boxes (3 to 10 by default), each a cube (probability 0.6, edge
+    uniform in [4, 6] cm) or a box (footprint sides each uniform in [4, 6] cm, height in
+    [3, 8] cm), turned about the vertical by up to 0.5 rad, at centres uniform in
+    x in [0.35, 0.65] m and y in [-0.3, 0.3] m of the robot's base (12 cm apart), on a
+    60 x 80 cm table; with probability 0.4 one box starts on another whose footprint is at
+    least as large. Goals: a tower of 2 to 4 boxes (each on one at least as large with
+    probability 0.7, else in random order: such goals are often impossible, and must be
+    said so), with probability 0.5 the box that started on another put on the table (a
+    transfer), with probability 0.2 a second tower of two, then the hand empty. The table
+    has free tabletop parts with probability 0.3 (else its places are where boxes stood).
+    ``robot``: the ``[robot]`` body (default the floating hand; None: no section, the
+    Panda); ``symmetry``: the task's ``symmetry`` key."""
+    rng = random.Random(seed)
+    n = rng.randint(n_min, n_max)
+    pos = spread(rng, n, (0.35, 0.65), (-0.3, 0.3), 0.12)
+    size = []
+    for _ in range(n):
+        if rng.random() < 0.6:
+            e = round(rng.uniform(0.04, 0.06), 4)
+            size.append((e, e, e))
+        else:
+            size.append((round(rng.uniform(0.04, 0.06), 4), round(rng.uniform(0.04, 0.06), 4),
+                         round(rng.uniform(0.03, 0.08), 4)))
+    yaw = [round(rng.uniform(-0.5, 0.5), 3) for _ in range(n)]
+    z = [s[2] / 2 for s in size]
+    top = None
+    if rng.random() < 0.4:
+        pairs = [(a, b) for a in range(n) for b in range(n) if a != b
+                 and size[a][0] <= size[b][0] and size[a][1] <= size[b][1]]
+        if pairs:
+            top, bottom = rng.choice(pairs)
+            pos[top], yaw[top], z[top] = pos[bottom], yaw[bottom], size[bottom][2] + z[top]
+    k = rng.randint(2, min(4, n))
+    tower = rng.sample(range(n), k)
+    if rng.random() < 0.7:
+        tower.sort(key=lambda i: -(size[i][0] * size[i][1]))
+    goal = [f"b{tower[j + 1]} on b{tower[j]}" for j in range(k - 1)]
+    if top is not None and top not in tower and rng.random() < 0.5:
+        goal.append(f"b{top} on table")
+    rest = [i for i in range(n) if i not in tower]
+    if len(rest) >= 2 and rng.random() < 0.2:
+        a, b = rng.sample(rest, 2)
+        goal.append(f"b{a} on b{b}")
+    lines = [f'[scene]\nname = "defaults-{seed}"\nrobot_base = [0.0, 0.0, 0.0]\n'
+             f'free_tabletop_parts = {"true" if rng.random() < 0.3 else "false"}\n']
+    if robot is not None:
+        lines.append(f"[robot]\n{robot}\n")
+    lines.append('[task]\nmode = "support"\n' + ("" if symmetry else "symmetry = false\n") +
+                 "goal = [" + ", ".join(f'"{g}"' for g in goal) + ', "hand empty"]\n')
+    lines.append('[[table]]\nname = "table"\nsize = [0.6, 0.8, 0.05]\n'
+                 'position = [0.5, 0.0, -0.025]\n')
+    for i in range(n):
+        lines.append(f'[[object]]\nname = "b{i}"\nsize = [{size[i][0]}, {size[i][1]}, '
+                     f'{size[i][2]}]\nposition = [{pos[i][0]:.4f}, {pos[i][1]:.4f}, '
+                     f'{z[i]!r}]\nrpy = [0, 0, {yaw[i]}]\n')
+    return "\n".join(lines)

@@ -111,8 +111,9 @@ def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str
     return out
 
 
-def _flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
-    """The box's two extents across ``up`` (its top face and footprint), sorted."""
+def flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
+    """The box's two extents across ``up`` (its top face and footprint), sorted: what
+    ``can-support`` compares, side by side (a box turned about ``up`` fits as well)."""
     k = int(np.argmax(np.abs(box.pose.rotation.T @ up)))
     return np.sort(np.delete(box.size, k))
 
@@ -122,7 +123,7 @@ def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
     as large as o's footprint, side by side. One comparison over all pairs at once."""
     if not things:
         return
-    dims = np.array([_flat_dims(b, up) for b in things])              # (n, 2)
+    dims = np.array([flat_dims(b, up) for b in things])              # (n, 2)
     obj = np.array([b.kind == "object" for b in things])
     fits = np.all(dims[None, :, :] >= dims[obj][:, None, :] - 1e-9, axis=2)  # (objects, n)
     names = [b.name for b in things]
