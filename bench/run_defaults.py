@@ -103,7 +103,7 @@ def write(rows: list[dict], args, out: Path) -> None:
              "(3-10 cubes and boxes, towers of 2-4, transfers; "
              + ("no `[robot]` section: the Panda and its arm test" if arm else
                 "the floating hand") + "). *Reduced*: planned up to the boxes' symmetry "
-             "(the default; docs/search.md, \"Symmetry\"); *full*: `[task] symmetry = "
+             "(the default; docs/scenes.md, \"Grasps and placements up to symmetry\"); *full*: `[task] symmetry = "
              "false`. Time: `solve_scene` (perception, "
              + ("arm facts, " if arm else "") + "grounding, search, trajectories).", "",
              "| task | tasks | solved | impossible, with the reason | unsolvable, no reason "

@@ -384,7 +384,8 @@ def test_every_pose_a_plan_under_the_arm_test_chooses_is_reached_by_ik(seed):
     """Random tabletop tasks a user would write (tests/scene_gen.py, 3-4 cubes, the default
     arm and test): every grasp, place and pre-pose of the plan is reached by the arm's IK
     (64 restarts, as the follower) from where its base stands, and each pick and place
-    the plan makes had its arm fact in the task."""
+    the plan makes had its arm fact in the task, each place in the finger order the hand
+    picked with."""
     from utamp.domains import vocabulary as V
 
     from .scene_gen import random_stack_scene
@@ -400,6 +401,9 @@ def test_every_pose_a_plan_under_the_arm_test_chooses_is_reached_by_ik(seed):
         if r.roles.picks or r.roles.places:
             make = V.arm_pick if r.roles.picks else V.arm_place
             assert str(make(r.obj, r.support, *r.placement, *r.grasp[:2])) in init, s
+    for a in sol.actions:     # each place as the hand makes it: in the order it picked with
+        if a.kind == "moveH":
+            assert str(V.arm_place(a.obj, a.support, *a.placement, *a.grasp[:2])) in init, a
     arm = Panda(scene.robot_base, yaw=scene.base_yaw)
     try:
         for a in sol.actions:
@@ -408,3 +412,19 @@ def test_every_pose_a_plan_under_the_arm_test_chooses_is_reached_by_ik(seed):
                     assert arm.ik(pose).reached, (a.step, a.kind, arm.ik(pose).reason)
     finally:
         arm.close()
+
+
+@pytest.mark.parametrize("seed", [8, 10])
+def test_a_place_is_the_arms_in_the_finger_order_the_hand_picked_with(seed):
+    """The task's state does not tell a grasp from its mirror (the same parts touch the
+    hand), so a plan may pick with fingers (left, right) and place naming (right, left);
+    the hand keeps the order it picked with. These two tables once planned such a place
+    whose arm fact held only for the order not held (and the arm failed it at execution)."""
+    from utamp.domains import vocabulary as V
+
+    from .scene_gen import random_stack_scene
+    sol = solve_scene(load_scene(random_stack_scene(seed)), time_limit=60)
+    assert sol.solved
+    held = [a for a in sol.actions if a.kind == "moveH"]
+    assert held and all(str(V.arm_place(a.obj, a.support, *a.placement, *a.grasp[:2]))
+                        in sol.task.problem for a in held)

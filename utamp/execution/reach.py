@@ -164,8 +164,13 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                         res[g] = (why, again)
                     return res
 
-                for g, (why, again) in cached(("place", geo[o1][2], geo[o2], a, b,
-                                               tuple(grasps)), place_and_repick).items():
+                judged = cached(("place", geo[o1][2], geo[o2], a, b, tuple(grasps)),
+                                place_and_repick)
+                for g, (why, again) in judged.items():
+                    # the hand keeps the finger order it picked with, and the task's state
+                    # does not tell the two apart (the same parts touch the hand): a place
+                    # is the arm's only if it can make it in both orders
+                    why = why or judged.get(mirror(g), ("",))[0]
                     if why:
                         placed_why.setdefault((o1, o2), why)
                         continue

@@ -165,8 +165,10 @@ def _change(why: str) -> str:
 
 
 def _arm_stats(task) -> dict:
+    """The task's kinematic test, the reductions by symmetry, and the arm facts' cost."""
     if task.arm is None:
-        return {"kin": task.kin}
+        return {"kin": task.kin, "symmetry": list(task.symmetry)}
     a = task.arm
-    return {"kin": task.kin, "arm_facts": len(a.facts), "arm_facts_s": a.seconds,
+    return {"kin": task.kin, "symmetry": list(task.symmetry), "arm_facts": len(a.facts),
+            "arm_facts_s": a.seconds,
             "arm_poses_asked": a.asked, "arm_poses_computed": a.computed}

@@ -4,7 +4,8 @@ when it leaves both at their defaults (all 24 grasps, all 37 placements).
 The abstraction sees a box only through its six labelled parts, and its static tables
 (the legal grasps and placements, opposite sides, ``base2base``, the Kin tests) do not
 change when a box's labels are turned by any of the cube's 24 rotations. Two reductions
-follow, each keeping a plan for every task that has one (docs/search.md, "Symmetry"):
+follow, each keeping a plan for every task that has one (docs/scenes.md, "Grasps and
+placements up to symmetry"):
 
 1. **Mirror grasps.** (palm, f1, f2) and (palm, f2, f1) touch the same three parts, so a
    Pick with either leaves the same state: one of each pair is kept. Not under the arm
