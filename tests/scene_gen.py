@@ -100,9 +100,10 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
     [3, 8] cm), turned about the vertical by up to 0.5 rad, at centres uniform in
     x in [0.35, 0.65] m and y in [-0.3, 0.3] m of the robot's base (12 cm apart), on a
     60 x 80 cm table; with probability 0.4 one box starts on another whose footprint is at
-    least as large. Goals: a tower of 2 to 4 boxes (each on one at least as large with
-    probability 0.7, else in random order: such goals are often impossible, and must be
-    said so), with probability 0.5 the box that started on another put on the table (a
+    least as large. Goals: a tower of up to 2 to 4 boxes (with probability 0.7 a
+    chain from a random bottom, each next box one that fits on the last along its x and y,
+    as Place puts it; else, or when no such chain of 2 exists, random boxes, larger
+    footprint lower: such goals are often impossible, and must be said so), with probability 0.5 the box that started on another put on the table (a
     transfer), with probability 0.2 a second tower of two, then the hand empty. The table
     has free tabletop parts with probability 0.3 (else its places are where boxes stood).
     ``robot``: the ``[robot]`` body (default the floating hand; None: no section, the
@@ -129,8 +130,15 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
             pos[top], yaw[top], z[top] = pos[bottom], yaw[bottom], size[bottom][2] + z[top]
     k = rng.randint(2, min(4, n))
     tower = rng.sample(range(n), k)
-    if rng.random() < 0.7:
-        tower.sort(key=lambda i: -(size[i][0] * size[i][1]))
+    if rng.random() < 0.7:          # each on one it fits on (put on a box, a box is turned
+        order = rng.sample(range(n), n)   # to its axes: x on x, y on y)
+        tower = [order[0]]
+        for i in order[1:]:
+            if len(tower) < k and size[i][0] <= size[tower[-1]][0] and \
+                    size[i][1] <= size[tower[-1]][1]:
+                tower.append(i)
+        if len(tower) < 2:
+            tower = sorted(rng.sample(range(n), k), key=lambda i: -(size[i][0] * size[i][1]))
     goal = [f"b{tower[j + 1]} on b{tower[j]}" for j in range(k - 1)]
     if top is not None and top not in tower and rng.random() < 0.5:
         goal.append(f"b{top} on table")

@@ -37,13 +37,14 @@ CASES = [
      "the goal puts b1 and b3 on b2, which has room for one"),
     (_three_blocks('["b1 on b2"]', size1=0.07),
      "'b1 on b2': b2's top (5.0 x 5.0 cm) is smaller than b1's footprint (7.0 x 7.0 cm)"),
-    # the sizes compared, not the extents of the boxes as turned on the table
+    # the sizes compared (along the lower box's axes, as Place turns the upper one), not the
+    # extents of the boxes as turned on the table
     (_three_blocks('["b1 on b2"]').replace(
         'name = "b1"\nsize = [0.05, 0.05, 0.05]', 'name = "b1"\nsize = [0.06, 0.047, 0.05]')
      .replace('name = "b2"\nsize = [0.05, 0.05, 0.05]\nposition = [0.0, 0.2, 0.025]',
               'name = "b2"\nsize = [0.05, 0.05, 0.05]\nposition = [0.0, 0.2, 0.025]\n'
               'rpy = [0, 0, 0.5]'),
-     "'b1 on b2': b2's top (5.0 x 5.0 cm) is smaller than b1's footprint (4.7 x 6.0 cm)"),
+     "'b1 on b2': b2's top (5.0 x 5.0 cm) is smaller than b1's footprint (6.0 x 4.7 cm)"),
     (scene_path("shelf").read_text().replace('goal = ["b1 in sbl", "b2 at start", "hand empty"]',
                                              'goal = ["b1 in sbl", "b2 in sbl"]'),
      "the goal puts b1 and b2 in sbl, which holds one"),

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..domains import vocabulary as V
 from ..geometry import Percept
-from ..geometry.perception import flat_dims
+from ..geometry.perception import footprints
 from ..scene.model import Goal, Scene
 
 
@@ -75,9 +75,10 @@ def goal_conflict(scene: Scene, percept: Percept) -> str:
     for s, (rel, t, text) in where.items():
         if rel != "on" or t not in items or items[t].kind == "table" or (t, s) in fits:
             continue
-        return (f"'{text}': {t}'s top ({_area(items[t], scene.up)}) is smaller than "
-                f"{s}'s footprint ({_area(items[s], scene.up)}); a box rests only on one "
-                "at least as large, side by side")
+        foot, top = footprints(items[s].box(), items[t].box(), scene.up)
+        return (f"'{text}': {t}'s top ({_cm2(top)}) is smaller than {s}'s footprint "
+                f"({_cm2(foot)}); a box rests only on one at least as large, side by side "
+                "(put on a box, a box is turned to its axes)")
     for rel, t, text in where.values():
         if rel == "in" and t in items and V.ROOM_TAG in items[t].tags:
             return (f"'{text}': {t} is hand room (tags = [\"room\"]): nothing may be put "
@@ -85,10 +86,7 @@ def goal_conflict(scene: Scene, percept: Percept) -> str:
     return ""
 
 
-def _area(item, up) -> str:
-    """The box's two extents across the table as it stands, the smaller first (what
-    ``can-support`` compares)."""
-    d = flat_dims(item, up)
+def _cm2(d) -> str:
     return f"{d[0] * 100:.1f} x {d[1] * 100:.1f} cm"
 
 

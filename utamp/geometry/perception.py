@@ -118,14 +118,31 @@ def flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
     return np.sort(np.delete(box.size, k))
 
 
+def footprints(o: Box, s: Box, up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """What ``can-support s o`` compares: ``o``'s footprint and ``s``'s top, side by side.
+    On a box standing upright Place puts ``o`` upright in that box's frame (the (under,
+    on) placement turns it to the support's axes), so both are taken along the box's x and
+    y: a 6 x 4 cm box does not fit on a 4 x 6 cm one, whose top it would overhang by 2 cm.
+    On a support (a tabletop part, a plate) and on a box not upright, the two extents
+    across ``up`` sorted (turned to fit)."""
+    if s.kind == "object" and abs(float(s.pose.rotation[:, 2] @ up)) > 0.999:
+        return o.size[:2], s.size[:2]
+    return flat_dims(o, up), flat_dims(s, up)
+
+
 def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
     """``(can-support s o)`` for every object o and box s (not o) whose top face is at least
-    as large as o's footprint, side by side. One comparison over all pairs at once."""
+    as large as o's footprint (``footprints``). One comparison over all pairs at once."""
     if not things:
         return
     dims = np.array([flat_dims(b, up) for b in things])              # (n, 2)
+    own = np.array([b.size[:2] for b in things])                     # (n, 2)
     obj = np.array([b.kind == "object" for b in things])
-    fits = np.all(dims[None, :, :] >= dims[obj][:, None, :] - 1e-9, axis=2)  # (objects, n)
+    upright = np.array([b.kind == "object" and abs(float(b.pose.rotation[:, 2] @ up)) > 0.999
+                        for b in things])
+    sorted_fit = np.all(dims[None, :, :] >= dims[obj][:, None, :] - 1e-9, axis=2)
+    aligned_fit = np.all(own[None, :, :] >= own[obj][:, None, :] - 1e-9, axis=2)
+    fits = np.where(upright[None, :], aligned_fit, sorted_fit)           # (objects, n)
     names = [b.name for b in things]
     objects = [n for n, o in zip(names, obj, strict=True) if o]
     facts.update(can_support(names[j], objects[i]) for i, j in zip(*np.nonzero(fits), strict=True)

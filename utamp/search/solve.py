@@ -62,12 +62,14 @@ def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr",
 def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heuristic: str = "ff",
           preferred: bool = True, time_limit: float | None = None,
           memory_limit_mb: float | None = None, progress: bool = False,
-          encoding: str = "fdr") -> SearchResult:
+          encoding: str = "fdr", agenda: list[list[str]] | None = None) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
     finite-domain translation, built in-house) or ``"strips"`` (facts with complement
-    facts). Raises :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad
+    facts). ``agenda``: goal atoms in stages (utamp.search.agenda), searched for stage by
+    stage first; when a stage finds no plan, the whole goal is searched for at once, as
+    without it. Raises :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad
     input; every other outcome, unsolvable included, is a status of the result.
     """
     t0 = time.perf_counter()
@@ -81,9 +83,15 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         return SearchResult("timeout", [], dict(parse_s=t1 - t0, reason=str(exc),
                                                 total_s=time.perf_counter() - t0))
     t2 = time.perf_counter()
-    res = solve_task(task, heuristic=heuristic, preferred=preferred,
-                     time_limit=None if time_limit is None else time_limit - (t2 - t0),
-                     memory_limit_mb=memory_limit_mb, progress=progress)
+    res = None
+    if agenda and len(agenda) > 1 and not task.relaxed_unsolvable:
+        res = _solve_agenda(task, agenda, heuristic, preferred, memory_limit_mb,
+                            None if time_limit is None else time_limit - (t2 - t0))
+    if res is None:
+        res = solve_task(task, heuristic=heuristic, preferred=preferred,
+                         time_limit=None if time_limit is None else
+                         time_limit - (time.perf_counter() - t0),
+                         memory_limit_mb=memory_limit_mb, progress=progress)
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
@@ -93,6 +101,26 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         if k in task.stats:
             res.stats[k] = task.stats[k]
     return res
+
+
+def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
+                  preferred: bool, memory_limit_mb: float | None,
+                  time_limit: float | None) -> SearchResult | None:
+    """The plan of the staged searches (utamp.search.agenda), or None."""
+    from .agenda import staged
+    from .lazy_search import lazy_gbfs, warm_up
+    t0 = time.perf_counter()
+    jit = warm_up()
+    got = staged(task, agenda, lambda sub, left: lazy_gbfs(
+        sub, heuristic=heuristic, preferred=preferred, time_limit=left,
+        memory_limit_mb=memory_limit_mb), time_limit)
+    if got is None:
+        return None
+    plan, stats = got
+    stats.update(parse_s=0.0, ground_s=0.0, ground_actions=task.n_ops, facts=task.n_facts,
+                 reachable_actions=task.stats.get("reachable_actions", task.n_ops),
+                 jit_s=stats.get("jit_s", 0.0) + jit, total_s=time.perf_counter() - t0)
+    return SearchResult("solved", [Step(*task.op_step(o)) for o in plan], stats, task)
 
 
 def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = True,
