@@ -139,7 +139,7 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
                 tower.append(i)
         if len(tower) < 2:
             tower = sorted(rng.sample(range(n), k), key=lambda i: -(size[i][0] * size[i][1]))
-    goal = [f"b{tower[j + 1]} on b{tower[j]}" for j in range(k - 1)]
+    goal = [f"b{tower[j + 1]} on b{tower[j]}" for j in range(len(tower) - 1)]
     if top is not None and top not in tower and rng.random() < 0.5:
         goal.append(f"b{top} on table")
     rest = [i for i in range(n) if i not in tower]
