@@ -115,6 +115,9 @@ class RobotArm:
         self.rest = self.model.rest
         self.finger_travel = self.model.finger_travel
         self.hand_to_target = hand_to_tool(model)
+        self._hand_offset = float(np.linalg.norm(self.hand_to_target.position))
+        self._tool_m = self.hand_to_target.matrix()
+        self._wrist_in_hand: np.ndarray | None = None     # the last joint, in the hand frame
         self.chain = arm_chain(model)
         self.n_joints = len(self.chain.names)
         warm_kernels(model)
@@ -127,7 +130,7 @@ class RobotArm:
             d = (np.zeros(2) if facing is None else np.asarray(facing, float)[:2] - base[:2])
             yaw = float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0
         self.yaw = float(yaw)
-        self.base = Pose(base, rotation_from_rpy(0.0, 0.0, yaw))
+        self._set_base(Pose(base, rotation_from_rpy(0.0, 0.0, yaw)))
         # self-collision on (pybullet leaves out each link's parent); utamp.arm.obstacles
         # ignores the pairs that touch by construction
         self.robot = pb.loadURDF(self.model.urdf, base.tolist(), _quat_xyzw(self.base.rotation),
@@ -186,6 +189,10 @@ class RobotArm:
     def close(self) -> None:
         self.pb.disconnect(self.client)
 
+    def _set_base(self, base: Pose) -> None:
+        self.base = base
+        self._base_inv_m = base.inverse().matrix()      # the goal of every IK asks for it
+
     def move_base(self, position: np.ndarray) -> None:
         """Put the base at ``position`` (a rail moves it), its rotation kept. pybullet
         places a base by its inertial frame, which the URDF puts 5 cm above the link's."""
@@ -195,7 +202,7 @@ class RobotArm:
         base = object.__new__(Pose)          # the rotation is the checked one, kept
         object.__setattr__(base, "position", position)
         object.__setattr__(base, "rotation", self.base.rotation)
-        self.base = base
+        self._set_base(base)
         com = position + self.base.rotation @ self._base_inertia
         self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(), self._base_quat,
                                                 physicsClientId=self.client)
@@ -254,15 +261,17 @@ class RobotArm:
 
     def local_goal(self, hand: Pose) -> np.ndarray:
         """The grasp target's 4x4 goal in the base frame for utamp's hand at ``hand``."""
-        return (self.base.inverse() @ hand @ self.hand_to_target).matrix()
+        return self._base_inv_m @ hand.matrix() @ self._tool_m
 
     def wrist_beyond(self, hand: Pose) -> float:
         """How much farther from the shoulder than its links allow the last joint would
         have to be for the hand to be at ``hand`` (> 0: no configuration reaches it)."""
-        tool = hand @ self.hand_to_target
-        wrist = tool.position + tool.rotation @ self.wrist_in_tool
-        return float(np.linalg.norm(wrist - self.base.apply(self.shoulder))
-                     - (self.reach - self.tool_offset))
+        if self._wrist_in_hand is None:
+            H = self.hand_to_target
+            self._wrist_in_hand = H.position + H.rotation @ self.wrist_in_tool
+        wrist = hand.position + hand.rotation @ self._wrist_in_hand
+        shoulder = self.base.position + self.base.rotation @ self.shoulder
+        return float(np.linalg.norm(wrist - shoulder) - (self.reach - self.tool_offset))
 
     def shoulder_distance(self, hand: Pose) -> float:
         """From the shoulder (joint 2) to where the grasp target must go."""
@@ -285,6 +294,14 @@ class RobotArm:
         q, pe, ae = K.solve_seeds(c.origins, c.axes, c.tip, c.lower, c.upper,
                                   self.local_goal(hand), seeds, ITERATIONS,
                                   SOLVE_TOL, POSITION_TOL, ANGLE_TOL)
+        # the kernel's errors are the grasp target's: the hand turns by the same angle, and
+        # its origin, fixed in the target's frame, misses by at most the target's miss
+        # plus that angle times its distance from the target. Within both tolerances by
+        # that bound the pose is reached (what ``result`` would find), without a second
+        # forward kinematics in Python; else ``result`` judges it exactly.
+        bound = pe + ae * self._hand_offset
+        if ae <= ANGLE_TOL * (1 - 1e-6) and bound <= POSITION_TOL * (1 - 1e-6):
+            return IKResult(q, True, bound, ae, "")
         return self.result(hand, q)
 
     def at_limits(self, q: np.ndarray) -> list[str]:
