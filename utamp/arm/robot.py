@@ -132,10 +132,11 @@ class RobotArm:
         self.yaw = float(yaw)
         self._set_base(Pose(base, rotation_from_rpy(0.0, 0.0, yaw)))
         # self-collision on (pybullet leaves out each link's parent); utamp.arm.obstacles
-        # ignores the pairs that touch by construction
+        # ignores the pairs that touch by construction. No visual shapes: nothing here
+        # draws with pybullet, and reading the meshes was 0.3 s of the 0.33 s load
         self.robot = pb.loadURDF(self.model.urdf, base.tolist(), _quat_xyzw(self.base.rotation),
-                                 useFixedBase=True, flags=pb.URDF_USE_SELF_COLLISION,
-                                 physicsClientId=self.client)
+                                 useFixedBase=True, flags=pb.URDF_USE_SELF_COLLISION
+                                 | pb.URDF_IGNORE_VISUAL_SHAPES, physicsClientId=self.client)
         self.links: dict[str, int] = {}
         self.joints: list[int] = []
         self.fingers: list[int] = []
