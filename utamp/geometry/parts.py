@@ -51,11 +51,18 @@ def opposite(part: str) -> str:
     return _OPPOSITE[check_part(part, allow_in=False)]
 
 
+_NORMAL_ARRAY = {p: np.array(_NORMAL[p], dtype=float) for p in SIDES}
+_SIDE_OF_AXIS = np.array([[next(p for p in SIDES if _NORMAL[p][k] == sign) for sign in (-1, 1)]
+                          for k in range(3)], dtype=object)
+
+
 def part_from_normal(n, tol: float = 1e-6) -> str:
     """The side whose normal is ``n`` (a unit axis vector), or GeometryError."""
     n = np.asarray(n, dtype=float)
-    for p in SIDES:
-        if np.allclose(n, _NORMAL[p], atol=tol):
+    if n.shape == (3,):
+        k = int(np.argmax(np.abs(n)))          # the one side it can be (np.allclose is
+        p = _SIDE_OF_AXIS[k, int(n[k] > 0)]    # 100 us a call: base2base makes 222)
+        if np.all(np.abs(n - _NORMAL_ARRAY[p]) <= tol):
             return p
     raise GeometryError(f"{np.round(n, 6).tolist()} is not the normal of a box side")
 
