@@ -128,7 +128,8 @@ def write(rows: list[dict], args, out: Path) -> None:
         r["status"] == "unsolvable" and not r["reason"]))]
     if odd:
         lines += ["Reduced tasks not solved and executed, nor refused with a reason:", ""]
-        lines += [f"- {r['seed']}: {r['status']} {r.get('failure', '')}" for r in odd]
+        lines += [f"- {r['seed']} ({r['objects']} boxes, goal {', '.join(r['goal'])}): "
+                  f"{r['status']}: {r.get('failure') or r['reason']}" for r in odd]
         lines.append("")
     reasons = {}
     for r in rows:
@@ -152,7 +153,14 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--robot", default=None, help="no [robot] section: the default arm")
+    ap.add_argument("--report", action="store_true",
+                    help="write the .md again from the .json of the last run")
     args = ap.parse_args()
+    name = "benchmarks-defaults" + ("-panda" if args.robot else "")
+    if args.report:
+        rows = json.loads((ROOT / "docs" / f"{name}.json").read_text())["rows"]
+        write(rows, args, ROOT / "docs" / name)
+        return 0
     robot = None if args.robot else 'model = "none"'
     one(10**6, True, args.limit, robot)                 # kernels loaded, untimed
     rows = []
@@ -165,7 +173,6 @@ def main() -> int:
                   f"{row['seconds']:7.3f} s {row['ground_actions']} actions "
                   f"{'goal' if row.get('goal_reached') else ''} {row['reason'][:70]}",
                   flush=True)
-    name = "benchmarks-defaults" + ("-panda" if args.robot else "")
     write(rows, args, ROOT / "docs" / name)
     print(f"wrote docs/{name}.md, .json")
     return 0
