@@ -65,6 +65,28 @@ def test_upright_placement_loses_no_move(test):
             assert picks and _misses(test, picks, ["under"]) == 0
 
 
+@pytest.mark.parametrize("test", ["paper", "base-or-top"])
+def test_a_top_grasp_can_be_made_wherever_any_grasp_can(test):
+    """For a box standing upright with any of its horizontal sides blocked by a neighbour,
+    any horizontal side nearest the robot, put down upright on any support whose side
+    nearest the robot is horizontal: when some grasp can take it and put it down, a top
+    grasp can."""
+    horizontal = ["left", "right", "front", "back"]
+    tops = [g for g in GRASPS if g[0] == "on"]
+    cases = 0
+    for n in range(5):
+        for blocked in itertools.combinations(horizontal, n):
+            for base, b2 in itertools.product(horizontal, horizontal):
+                def ok(g):
+                    return ("under" not in g and not set(g) & set(blocked)
+                            and _kin(test, base, "on", g[0])
+                            and _place_ok(test, g, "under", b2, "on"))
+                if any(map(ok, GRASPS)):
+                    cases += 1
+                    assert any(map(ok, tops)), (blocked, base, b2)
+    assert cases > 100
+
+
 def test_a_box_from_a_space_is_why_hybrid_scenes_keep_every_placement():
     """Taken from a space with room on its front, left and right only, a box is held with
     the palm on its front; put down upright where the robot faces its back, the palm would
@@ -131,7 +153,7 @@ def test_reduced_and_full_tasks_agree(tmp_path, seed, kin):
     reduced = load_scene(_scene(random.Random(seed), kin, True))
     full = load_scene(_scene(random.Random(seed), kin, False))
     r, f = solve_scene(reduced, time_limit=60), solve_scene(full, time_limit=60)
-    assert r.task.symmetry == ("mirror grasps", "upright placements")
+    assert r.task.symmetry == ("mirror grasps", "upright placements", "top grasps")
     assert not f.task.symmetry
     assert r.status != "timeout"
     if f.status != "timeout":

@@ -8,7 +8,14 @@ from .. import geometry as G
 from ..domains import domain_text
 from ..domains import vocabulary as V
 from ..geometry import GeometryError, Percept, perceive
-from ..geometry.symmetry import UPRIGHT, is_full, one_per_mirror, upright_placements
+from ..geometry.symmetry import (
+    HORIZONTAL,
+    TOP_GRASPS,
+    UPRIGHT,
+    is_full,
+    one_per_mirror,
+    upright_placements,
+)
 from ..scene.model import Goal, Scene
 from ..scene.robots import NO_ARM
 from .reach import ArmFacts, arm_facts, mirrored
@@ -25,7 +32,8 @@ class UTampTask:
     #                                       the objects no pick can take where they stand
     note: str = ""                        # why the test differs from the scene's, if it does
     symmetry: tuple[str, ...] = ()        # the reductions by the boxes' symmetry applied
-    #                                       ("mirror grasps", "upright placements")
+    #                                       ("mirror grasps", "upright placements",
+    #                                       "top grasps")
 
 
 def goal_facts(goal: Goal, percept: Percept, tables: frozenset[str] = frozenset()
@@ -119,6 +127,10 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
             scene, percept):
         placements = tuple(upright_placements(placements))
         reduced.append("upright placements")
+        if kin != "arm" and all(f[2] in HORIZONTAL for f in percept.facts
+                                if f[0] == "base"):
+            grasps = TOP_GRASPS
+            reduced.append("top grasps")
     if kin == "arm":
         from ..arm import available
         missing = available() if scene.robot.model != NO_ARM else "the scene has no arm"

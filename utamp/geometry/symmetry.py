@@ -21,6 +21,15 @@ placements up to symmetry"):
    boxes all stand upright and none is in the hand. A box taken from a space may have only
    grasps whose palm would face away from the robot once put down upright (the tests show
    such cases), so hybrid scenes keep every placement; container scenes have no Place.
+3. **Top grasps.** With placements upright, a box put down is in the same state whatever
+   grasp it was held with (its sides face air again, its base follows from the support's),
+   so grasps differ only in whether they can be made. A top grasp (palm on ``on``, the
+   fingers on either horizontal pair) can be made wherever any grasp of a box standing
+   upright can: its top must be clear for any pick, and any other grasp that avoids the
+   contact face holds the box by a horizontal pair, which a top grasp can take too; and
+   the palm on top is never opposite a horizontal base side (the paper's Kin) and is the
+   top (base-or-top). So the two top grasps are kept, when every box's side nearest the
+   robot is horizontal. Not under the arm test, whose answers differ grasp by grasp.
 """
 
 from __future__ import annotations
@@ -29,6 +38,8 @@ from .grasps import Grasp, legal_grasps
 from .placements import Placement, legal_placements
 
 UPRIGHT = "under"          # the side a box is put down on in the reduced task
+TOP_GRASPS: tuple[Grasp, ...] = (("on", "left", "right"), ("on", "front", "back"))
+HORIZONTAL = ("left", "right", "front", "back")
 
 
 def one_per_mirror(grasps) -> list[Grasp]:
@@ -52,4 +63,5 @@ def upright_placements(placements) -> list[Placement]:
     return [p for p in placements if p[0] in (UPRIGHT, "in")]
 
 
-__all__ = ["UPRIGHT", "is_full", "one_per_mirror", "upright_placements"]
+__all__ = ["HORIZONTAL", "TOP_GRASPS", "UPRIGHT", "is_full", "one_per_mirror",
+           "upright_placements"]
