@@ -177,3 +177,14 @@ def test_explicit_lists_are_planned_as_written():
         '[task]\n', '[task]\ngrasps = [["on", "left", "right"], ["on", "right", "left"]]\n')
     task = utamp_task(load_scene(text))
     assert not task.symmetry and "(isgrasp on right left)" in task.problem
+
+
+def test_the_cli_says_the_task_was_reduced_and_how_to_plan_it_whole(tmp_path, capsys):
+    from utamp.cli import main
+    for symmetry in (True, False):
+        scene = tmp_path / f"s{symmetry}.toml"
+        scene.write_text(_scene(random.Random(5), "paper", symmetry))
+        assert main(["solve", str(scene)]) == 0
+        err = capsys.readouterr().err
+        assert ("up to the boxes' symmetry: mirror grasps, upright placements, top grasps"
+                in err) == symmetry, err

@@ -377,7 +377,12 @@ def cmd_solve(args) -> int:
                       f"plan length: {len(sol.plan)}; TAMP actions: {len(sol.actions)} "
                       f"({moves} spline trajectories)"]
         if "facts" in s:      # absent when the run stopped before the task was ground
-            lines.append(f"ground: {s['facts']} facts, {s['ground_actions']} actions")
+            lines.append(f"ground: {s['facts']} facts, {s['ground_actions']} actions"
+                         + (f" (up to the boxes' symmetry: {', '.join(s['symmetry'])}; "
+                            "[task] symmetry = false plans every grasp and placement)"
+                            if s.get("symmetry") else ""))
+        if s.get("agenda_stages"):
+            lines.append(f"goal agenda: {s['agenda_stages']} stages, bottom up")
         if s.get("method") == "agnostic":
             lines.append(f"agnostic: {s['rounds']} rounds of plan, refine and learn, "
                          f"{s['candidates']} candidate actions checked in the simulator, "
