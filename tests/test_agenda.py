@@ -4,7 +4,7 @@ whole goal at once when a stage walks into a dead end."""
 from __future__ import annotations
 
 from utamp.execution import solve_scene
-from utamp.execution.solve import tower_stages
+from utamp.execution.agenda import goal_stages
 from utamp.scene import load_scene
 from utamp.search import solve
 
@@ -51,8 +51,16 @@ def test_an_atom_the_task_lacks_gives_way_to_the_whole_goal():
 def test_tower_stages_go_bottom_up():
     atoms = ("(oc under c1 c2)", "(oc on c2 c1)", "(resting-on c1 c2)",
              "(oc under c2 c0)", "(oc on c0 c2)", "(resting-on c2 c0)", "(oc in hand air)")
-    assert tower_stages(atoms) == [list(atoms[3:6]), [*atoms[:3], atoms[6]]]
-    assert tower_stages(atoms[:3] + atoms[6:]) is None     # one item: no stages
+    assert goal_stages(atoms) == [list(atoms[3:6]), [*atoms[:3], atoms[6]]]
+    assert goal_stages(atoms[:3] + atoms[6:]) is None     # one item: no stages
+    assert goal_stages(atoms, "none") is None
+
+
+def test_item_stages_one_object_each_towers_first():
+    atoms = ("(cooked x)", "(oc in s1 x)", "(oc under c1 c2)", "(oc on c2 c1)",
+             "(resting-on c1 c2)", "(on-table y table)", "(oc in hand air)")
+    assert goal_stages(atoms, "items") == [list(atoms[2:5]), list(atoms[:2]),
+                                           [atoms[5], atoms[6]]]
 
 
 def test_a_tower_is_built_bottom_up_without_detours(tmp_path):

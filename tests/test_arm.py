@@ -365,7 +365,10 @@ def test_a_denial_at_a_tabletop_part_keeps_that_part_for_the_replans(tmp_path):
     from utamp.search import parse_domain, parse_problem
 
     from .scene_gen import random_stack_scene
-    scene = load_scene(random_stack_scene(2, 3, 5, kin="paper"))   # no arm test: denials
+    # no arm test, every grasp (planned up to symmetry, the paper's Kin keeps the grasps
+    # from above, which this arm makes: no denial to test)
+    scene = load_scene(random_stack_scene(2, 3, 5, kin="paper").replace(
+        "[task]\n", "[task]\nsymmetry = false\n"))
     sol = solve_scene(scene)
     r = execute(scene, sol)
     assert r.arm_replans, "the case needs a denial to test anything"

@@ -89,6 +89,8 @@ def test_a_mutated_scene_loads_or_names_its_key(key, value):
     (('model = "none"', 'model = "none"\nrail = [0, "x"]'), "robot.rail"),
     (('model = "none"', 'model = "none"\nreach = 2'), "robot"),
     (('mode = "support"', 'mode = "support"\nkin = "strict"'), "task.kin"),
+    (('mode = "support"', 'mode = "support"\nsymmetry = "yes"'), "task.symmetry"),
+    (('mode = "support"', 'mode = "support"\nagenda = "fast"'), "task.agenda"),
 ])
 def test_bad_scene_values_are_named(tmp_path, capsys, edit, key):
     path = tmp_path / "bad.toml"

@@ -195,6 +195,8 @@ def arm_place(obj: str, where: str, part: str, where_part: str, palm: str, finge
 
 
 KIN_TESTS = ("paper", "base-or-top", "arm")
+# the goal agendas a scene task may ask for (utamp.execution.agenda)
+AGENDAS = ("towers", "items", "none")
 # the domain's Kin lines and the stricter tests', swapped in by domain_text
 KIN_DECLARATION = "(kin-palm ?b ?t ?p - part)"
 ARM_DECLARATIONS = ("(arm-pick ?o ?s - thing ?p ?q ?h ?f - part)",

@@ -99,7 +99,8 @@ def static_facts(grasps=None, placements=None, kin: str = "paper") -> list[str]:
 def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                known: tuple[str, ...] = (),
                held: tuple[str, tuple[str, str, str]] | None = None,
-               denied: tuple[V.Fact, ...] = ()) -> UTampTask:
+               denied: tuple[V.Fact, ...] = (), percept: Percept | None = None,
+               arm_pass: bool = True) -> UTampTask:
     """The scene's task as PDDL (domain and problem text) with what perception saw.
 
     ``goal_atoms`` replaces the scene's goal (replanning after a disturbance keeps the
@@ -107,8 +108,11 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     atoms join the initial state: what the executor did that no camera sees
     (``(cleaned o)``, ``(cooked o)``). ``held`` (object, grasp sides): the hand holds that
     object, which perception then leaves out (:func:`held_facts`). ``denied``: what the
-    arm was found unable to do (``vocabulary.denied``), kept out of the plan."""
-    percept = perceive(scene, exclude=(held[0],) if held else ())
+    arm was found unable to do (``vocabulary.denied``), kept out of the plan. ``percept``:
+    the scene perceived already (without a held object); ``arm_pass=False`` skips the
+    arm's feasibility pass (a task refused before planning: the paper's Kin stands in)."""
+    if percept is None or held:
+        percept = perceive(scene, exclude=(held[0],) if held else ())
     names = sorted({b.name for b in scene.boxes})
     tags = {i.name: i.tags for i in scene.items}
     # spaces tagged "room" only give the hand room: (room s) keeps Place-space out of them
@@ -128,9 +132,11 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
         placements = tuple(upright_placements(placements))
         reduced.append("upright placements")
         if kin != "arm" and all(f[2] in HORIZONTAL for f in percept.facts
-                                if f[0] == "base"):
+                                if f[0] == V.base("?", "?").pred):
             grasps = TOP_GRASPS
             reduced.append("top grasps")
+    if kin == "arm" and not arm_pass:
+        kin, note = "paper", "refused before the arm's feasibility pass: the paper's Kin"
     if kin == "arm":
         from ..arm import available
         missing = available() if scene.robot.model != NO_ARM else "the scene has no arm"

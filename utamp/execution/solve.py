@@ -7,9 +7,10 @@ import time
 
 from ..domains import vocabulary as V
 from ..errors import PDDLError
-from ..geometry import Pose
+from ..geometry import Pose, perceive
 from ..scene.model import Scene
 from ..search import solve
+from .agenda import goal_stages
 from .explain import conflicting_items, goal_conflict, unreachable_goal
 from .problem import utamp_task
 from .solution import Solution, plan_solution
@@ -47,10 +48,13 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     This is the "utamp" method of the run layer's registry (:mod:`utamp.run.methods`),
     where the other methods (the agnostic baseline) are chosen."""
     t0 = time.perf_counter()
-    task = utamp_task(scene, goal_atoms, known, held, tuple(denied))
+    fresh = goal_atoms is None and held is None
+    percept = perceive(scene) if fresh else None
+    conflict = goal_conflict(scene, percept) if fresh else ""   # before the arm's pass
+    task = utamp_task(scene, goal_atoms, known, held, tuple(denied), percept=percept,
+                      arm_pass=not conflict)
     t1 = time.perf_counter()
-    refused = (goal_conflict(scene, task.percept) or _out_of_reach(scene, task)
-               if goal_atoms is None and held is None else "")
+    refused = conflict or (_out_of_reach(scene, task) if fresh else "")
     if refused:
         out = plan_solution(scene, task, None, status="unsolvable")
         out.stats.update(reason=refused, perceive_s=t1 - t0, plan_length=0,
@@ -65,7 +69,7 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         res = solve(task.domain, task.problem,
                     time_limit=None if time_limit is None else time_limit - (t1 - t0),
                     progress=progress, encoding=encoding,
-                    agenda=tower_stages(task.goal_atoms))
+                    agenda=goal_stages(task.goal_atoms, scene.task.agenda))
     except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None
@@ -91,32 +95,6 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if task.note:
         out.stats["kin_note"] = task.note
     return out
-
-
-def tower_stages(goal_atoms) -> list[list[str]] | None:
-    """The goal in stages, bottom up (utamp.search.agenda): each ``A on B`` item after
-    the item that puts B on something, the rest of the goal with the last; None for a goal
-    with no such item on another."""
-    under = {}
-    for a in goal_atoms:
-        f = V.Fact.parse(a)
-        if f.pred == V.resting_on("?", "?").pred:
-            under[f.args[0]] = f.args[1]
-
-    def depth(o: str, seen: tuple = ()) -> int:
-        b = under.get(o)
-        return 1 if b not in under or b in seen else 1 + depth(b, (*seen, o))
-
-    item = {str(x): o for o, b in under.items()
-            for x in (*V.rests_on(o, b), V.resting_on(o, b))}
-    level = {o: depth(o) for o in under}
-    last = max(level.values(), default=1)
-    if last < 2:
-        return None
-    stages: list[list[str]] = [[] for _ in range(last)]
-    for a in goal_atoms:
-        stages[level[item[a]] - 1 if a in item else last - 1].append(a)
-    return stages
 
 
 def _search_ended(res, time_limit: float | None, together=None) -> str:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..domains.vocabulary import KIN_TESTS, PROCESS_GOALS
+from ..domains.vocabulary import AGENDAS, KIN_TESTS, PROCESS_GOALS
 from ..errors import PlanningError
 from ..geometry import GeometryError, Pose, legal_grasps, legal_placements, rotation_from_rpy
 from ..geometry.collision import boxes_overlap
@@ -315,7 +315,7 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
     if not isinstance(t, dict):
         raise SceneError(path, "task", "expected a table")
     _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal", "kin",
-                                           "symmetry"},
+                                           "symmetry", "agenda"},
                 {"mode", "goal"})
     kin = t.get("kin", kin_default)
     if kin not in KIN_TESTS:
@@ -324,6 +324,10 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
     symmetry = t.get("symmetry", True)
     if not isinstance(symmetry, bool):
         raise SceneError(path, "task.symmetry", f"expected true or false, got {_short(symmetry)}")
+    agenda = t.get("agenda", "towers")
+    if agenda not in AGENDAS:
+        raise SceneError(path, "task.agenda", f"expected one of {', '.join(AGENDAS)}, got "
+                                              f"{_short(agenda)}")
     mode = t["mode"]
     if not isinstance(mode, str) or mode not in MODES:
         raise SceneError(path, "task.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
@@ -346,4 +350,4 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
         if g.relation == "on" and kinds.get(g.target) == "table" and mode == "container":
             raise SceneError(path, f"task.goal[{i}]", f"'{g.text()}': putting on a table "
                              "needs Pick and Place: mode \"support\" or \"hybrid\"")
-    return Task(mode, grasps, placements, parsed, kin, symmetry)
+    return Task(mode, grasps, placements, parsed, kin, symmetry, agenda)

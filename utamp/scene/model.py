@@ -92,7 +92,9 @@ class Task:
     kin: str = "paper"          # the kinematic test: "paper" | "base-or-top" | "arm" (the
     #                             default with an arm: what it can do, docs/arm.md)
     symmetry: bool = True       # plan the default grasps and placements up to the boxes'
-    #                             symmetry (utamp.geometry.symmetry; docs/search.md)
+    #                             symmetry (utamp.geometry.symmetry; docs/scenes.md)
+    agenda: str = "towers"      # the goal in stages: "towers" | "items" | "none"
+    #                             (utamp.execution.agenda; docs/search.md)
 
 
 ARM_MODELS = arm_names()        # the files of utamp/scene/robots/, then "none"
