@@ -8,6 +8,7 @@ from .. import geometry as G
 from ..domains import domain_text
 from ..domains import vocabulary as V
 from ..geometry import GeometryError, Percept, perceive
+from ..geometry.grasps import FINGER_LENGTH
 from ..geometry.symmetry import (
     HORIZONTAL,
     TOP_GRASPS,
@@ -132,7 +133,8 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
         placements = tuple(upright_placements(placements))
         reduced.append("upright placements")
         if kin != "arm" and all(f[2] in HORIZONTAL for f in percept.facts
-                                if f[0] == V.base("?", "?").pred):
+                                if f[0] == V.base("?", "?").pred) and all(
+                i.size[2] >= FINGER_LENGTH - 1e-9 for i in scene.items if i.kind == "object"):
             grasps = TOP_GRASPS
             reduced.append("top grasps")
     if kin == "arm" and not arm_pass:

@@ -20,6 +20,11 @@ from .pose import Pose, frozen
 
 Grasp = tuple[str, str, str]  # (palm, finger1, finger2)
 
+# how far the simulated hand's fingers reach beyond the palm (utamp.sim.hand): a grasp
+# whose palm is on a box's top needs the box at least this tall, or the fingertips meet
+# the surface it stands on
+FINGER_LENGTH = 0.04
+
 
 @cache
 def legal_grasps() -> tuple[Grasp, ...]:

@@ -29,7 +29,10 @@ placements up to symmetry"):
    contact face holds the box by a horizontal pair, which a top grasp can take too; and
    the palm on top is never opposite a horizontal base side (the paper's Kin) and is the
    top (base-or-top). So the two top grasps are kept, when every box's side nearest the
-   robot is horizontal. Not under the arm test, whose answers differ grasp by grasp.
+   robot is horizontal and every box is at least as tall as the hand's fingers are long
+   (``grasps.FINGER_LENGTH``: from the top, the fingertips of a shorter box's grasp meet
+   the table, which the abstraction does not see). Not under the arm test, whose answers
+   differ grasp by grasp.
 """
 
 from __future__ import annotations

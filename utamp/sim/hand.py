@@ -13,13 +13,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry import Pose
+from ..geometry.grasps import FINGER_LENGTH
 from ..geometry.parts import axis
 
 PALM_THICKNESS = 0.01   # metres, along the approach axis
 PALM_HEIGHT = 0.03      # along x_hand
 FINGER_THICKNESS = 0.008
 FINGER_WIDTH = 0.015    # along x_hand
-FINGER_LENGTH = 0.04    # along the approach axis, at most the object's depth
+# along the approach axis, at most the object's depth (utamp.geometry.grasps, where the
+# abstraction's top-grasp reduction asks for it too)
 
 
 @dataclass(frozen=True)
