@@ -103,8 +103,9 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
     least as large. Goals: a tower of up to 2 to 4 boxes (with probability 0.7 a
     chain from a random bottom, each next box one that fits on the last along its x and y,
     as Place puts it; else, or when no such chain of 2 exists, random boxes, larger
-    footprint lower: such goals are often impossible, and must be said so), with probability 0.5 the box that started on another put on the table (a
-    transfer), with probability 0.2 a second tower of two, then the hand empty. The table
+    footprint lower: such goals are often impossible, and must be said so), with
+    probability 0.5 the box that started on another put on the table (a transfer), with
+    probability 0.2 a second tower of two, then the hand empty. The table
     has free tabletop parts with probability 0.3 (else its places are where boxes stood).
     ``robot``: the ``[robot]`` body (default the floating hand; None: no section, the
     Panda); ``symmetry``: the task's ``symmetry`` key."""

@@ -77,7 +77,7 @@ def test_a_top_grasp_can_be_made_wherever_any_grasp_can(test):
     for n in range(5):
         for blocked in itertools.combinations(horizontal, n):
             for base, b2 in itertools.product(horizontal, horizontal):
-                def ok(g):
+                def ok(g, blocked=blocked, base=base, b2=b2):
                     return ("under" not in g and not set(g) & set(blocked)
                             and _kin(test, base, "on", g[0])
                             and _place_ok(test, g, "under", b2, "on"))

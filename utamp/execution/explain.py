@@ -24,8 +24,6 @@ preconditions, with the object fixed, over the relaxed-reachable atoms.
 
 from __future__ import annotations
 
-import numpy as np
-
 from ..domains import vocabulary as V
 from ..geometry import Percept
 from ..geometry.perception import footprints

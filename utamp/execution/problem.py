@@ -122,21 +122,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     init += [str(fact(n)) for n in names for tag, fact in V.TAG_FACTS.items()
              if tag in tags.get(n, ())]
     kin, note, arm = scene.task.kin, "", None
-    grasps, placements = scene.task.grasps, scene.task.placements
-    reduced: list[str] = []         # by the boxes' symmetry (utamp.geometry.symmetry)
-    full = scene.task.symmetry and is_full(grasps, placements)
-    if full and kin != "arm":       # the arm test asks both finger orders of the arm
-        grasps = tuple(one_per_mirror(grasps))
-        reduced.append("mirror grasps")
-    if full and scene.task.mode == "support" and held is None and _all_upright(
-            scene, percept):
-        placements = tuple(upright_placements(placements))
-        reduced.append("upright placements")
-        if kin != "arm" and all(f[2] in HORIZONTAL for f in percept.facts
-                                if f[0] == V.base("?", "?").pred) and all(
-                i.size[2] >= FINGER_LENGTH - 1e-9 for i in scene.items if i.kind == "object"):
-            grasps = TOP_GRASPS
-            reduced.append("top grasps")
+    grasps, placements, reduced = _reduced(scene, percept, kin, held is not None)
     if kin == "arm" and not arm_pass:
         kin, note = "paper", "refused before the arm's feasibility pass: the paper's Kin"
     if kin == "arm":
@@ -171,7 +157,31 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                "  (:init\n    " + "\n    ".join(init) + ")\n"
                "  (:goal (and " + " ".join(goal) + ")))\n")
     return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), problem,
-                     percept, tuple(goal), kin, arm, note, tuple(reduced))
+                     percept, tuple(goal), kin, arm, note, reduced)
+
+
+def _reduced(scene: Scene, percept: Percept, kin: str, holding: bool
+             ) -> tuple[tuple, tuple, tuple[str, ...]]:
+    """The task's grasps and placements, reduced by the boxes' symmetry where the
+    reductions keep every plan (utamp.geometry.symmetry, whose conditions these are), and
+    the names of the reductions made."""
+    grasps, placements = scene.task.grasps, scene.task.placements
+    if not (scene.task.symmetry and is_full(grasps, placements)):
+        return grasps, placements, ()
+    reduced = []
+    if kin != "arm":                # the arm test asks both finger orders of the arm
+        grasps = tuple(one_per_mirror(grasps))
+        reduced.append("mirror grasps")
+    if scene.task.mode == "support" and not holding and _all_upright(scene, percept):
+        placements = tuple(upright_placements(placements))
+        reduced.append("upright placements")
+        bases = [f[2] for f in percept.facts if f[0] == V.base("?", "?").pred]
+        heights = [i.size[2] for i in scene.items if i.kind == "object"]
+        if kin != "arm" and all(b in HORIZONTAL for b in bases) and all(
+                h >= FINGER_LENGTH - 1e-9 for h in heights):
+            grasps = TOP_GRASPS
+            reduced.append("top grasps")
+    return grasps, placements, tuple(reduced)
 
 
 def _all_upright(scene: Scene, percept: Percept) -> bool:
