@@ -151,11 +151,16 @@ def test_output_closed_early_ends_quietly_with_141():
     import os
     import subprocess
     import sys
-    env = dict(os.environ, PYTHONUNBUFFERED="1")   # a write a line: one comes after the close
-    p = subprocess.Popen([sys.executable, "-m", "utamp.cli", "scenes"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, bufsize=0, env=env)
-    p.stdout.readline()
-    p.stdout.close()
-    err = p.stderr.read().decode()
-    assert p.wait(timeout=60) == 141, err
+    # the reader gone before the first write, every time (reading a line and then closing
+    # raced the writer: the whole listing fits in the pipe, and once it had all been written
+    # before the close the run ended 0, correctly)
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        p = subprocess.run([sys.executable, "-m", "utamp.cli", "scenes"], stdout=write_end,
+                           stderr=subprocess.PIPE, timeout=60)
+    finally:
+        os.close(write_end)
+    err = p.stderr.decode()
+    assert p.returncode == 141, err
     assert err == ""
