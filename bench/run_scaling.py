@@ -30,6 +30,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(ROOT))
 
 from utamp.bench import contenders as C  # noqa: E402
 from utamp.execution.problem import utamp_task  # noqa: E402
@@ -38,7 +39,8 @@ from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
 
 FIT_FLOOR_S = 0.5
-FAMILIES = {"non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
+FAMILIES = {"tables": [5, 10, 20, 30, 50, 70, 100],
+            "non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
             "kitchen": [1, 2, 4, 6, 8, 12, 16],
             "sort-clutter": [1, 2, 4, 8, 12, 16, 24],
             "hanoi": [3, 4, 5, 6, 7, 8, 9, 10]}
@@ -48,8 +50,27 @@ def objects(scene) -> int:
     return sum(i.kind == "object" for i in scene.items)
 
 
+def tables(n: int):
+    """A random table of ``n`` boxes with the default grasps and placements
+    (tests/scene_gen.random_default_scene, its area grown with ``n``, the floating hand):
+    the first seed whose goal can hold, and that seed."""
+    from tests.scene_gen import random_default_scene
+    from utamp.execution.explain import goal_conflict
+    from utamp.geometry import perceive
+    from utamp.scene import load_scene
+    for seed in range(100 * n, 100 * n + 100):
+        scene = load_scene(random_default_scene(seed, n, n, grow=True))
+        if not goal_conflict(scene, perceive(scene)):
+            return scene, seed
+    raise RuntimeError(f"no table of {n} boxes with a goal that can hold")
+
+
 def point(spec: str, limit: float, repeats: int, run_fd: bool, run_utamp: dict) -> dict:
-    scene = open_scene(spec)
+    if spec.startswith("tables:"):
+        scene, seed = tables(int(spec.split(":")[1]))
+        spec = f"{spec}:{seed}"
+    else:
+        scene = open_scene(spec)
     task = utamp_task(scene)
     row = {"spec": spec, "objects": objects(scene)}
     with tempfile.TemporaryDirectory() as tmp:
@@ -133,9 +154,16 @@ def plot(data: dict, path: Path) -> None:
 
 
 def report(data: dict) -> str:
+    dates = data.get("dates", {})
+    when = ", ".join(f"{f} {d}" for f, d in dates.items()) if dates else data["when"]
     L = ["# Benchmarks: scaling with the number of objects", "",
-         f"Measured {data['when']} by `python3 bench/run_scaling.py --limit {data['limit']:g}`"
-         " (numba warm, one run per point). *utamp fdr* / *utamp strips*: parse, ground and "
+         f"Measured ({when}) by `python3 bench/run_scaling.py --limit {data['limit']:g}`"
+         " (numba warm, one run per point; `--families F ...` measures those again and keeps "
+         "the others). *tables*: random tables of N boxes with the default grasps and "
+         "placements, as planned up to the boxes' symmetry (`tests/scene_gen."
+         "random_default_scene` grown with N, the first seed whose goal can hold; "
+         "docs/scenes.md); the other families are utamp.scene.benchmarks'. "
+         "*utamp fdr* / *utamp strips*: parse, ground and "
          "search of the exported PDDL in utamp's process, finite-domain and STRIPS encodings; "
          "*FD*: Fast Downward's whole process on the same PDDL (lazy GBFS, h_FF, preferred "
          "operators). Plans checked by VAL.", "", "![time against objects, log-log]"
@@ -193,7 +221,13 @@ def main() -> None:
         return
     warm_up()
     data = {"when": time.strftime("%Y-%m-%d"), "limit": args.limit, "families": {}}
+    if set(args.families) != set(FAMILIES) and out.with_suffix(".json").exists():
+        old = json.loads(out.with_suffix(".json").read_text())    # the others kept
+        dates = old.get("dates", {f: old["when"] for f in old["families"]})
+        data = {**old, "dates": dates}
+    data.setdefault("dates", {})
     for fam in args.families:
+        data["dates"][fam] = time.strftime("%Y-%m-%d")
         rows = []
         go = {"fdr": True, "strips": True}
         fd_on = True

@@ -92,7 +92,8 @@ FAR_PANDA = far_scene(kin="paper", x=0.75)
 
 
 def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
-                         robot: str | None = 'model = "none"', symmetry: bool = True) -> str:
+                         robot: str | None = 'model = "none"', symmetry: bool = True,
+                         grow: bool = False) -> str:
     """One scene (TOML text) of the defaults a user leaves: no grasps, no placements.
 
     The distribution: ``n`` boxes (3 to 10 by default), each a cube (probability 0.6, edge
@@ -108,10 +109,15 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
     probability 0.2 a second tower of two, then the hand empty. The table
     has free tabletop parts with probability 0.3 (else its places are where boxes stood).
     ``robot``: the ``[robot]`` body (default the floating hand; None: no section, the
-    Panda); ``symmetry``: the task's ``symmetry`` key."""
+    Panda); ``symmetry``: the task's ``symmetry`` key; ``grow``: the area and the table
+    grow with ``n`` (a square of side 0.2 m x sqrt(n) from x = 0.35 m, for the scaling
+    benchmark's tables of up to 100 boxes; else the 30 x 60 cm area above)."""
     rng = random.Random(seed)
     n = rng.randint(n_min, n_max)
-    pos = spread(rng, n, (0.35, 0.65), (-0.3, 0.3), 0.12)
+    side = 0.2 * n ** 0.5 if grow else None
+    xs, ys = ((0.35, 0.35 + side), (-side / 2, side / 2)) if side else ((0.35, 0.65),
+                                                                         (-0.3, 0.3))
+    pos = spread(rng, n, xs, ys, 0.12)
     size = []
     for _ in range(n):
         if rng.random() < 0.6:
@@ -153,8 +159,12 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
         lines.append(f"[robot]\n{robot}\n")
     lines.append('[task]\nmode = "support"\n' + ("" if symmetry else "symmetry = false\n") +
                  "goal = [" + ", ".join(f'"{g}"' for g in goal) + ', "hand empty"]\n')
-    lines.append('[[table]]\nname = "table"\nsize = [0.6, 0.8, 0.05]\n'
-                 'position = [0.5, 0.0, -0.025]\n')
+    if side:
+        lines.append(f'[[table]]\nname = "table"\nsize = [{side + 0.2:.3f}, {side + 0.2:.3f}, '
+                     f'0.05]\nposition = [{0.35 + side / 2:.3f}, 0.0, -0.025]\n')
+    else:
+        lines.append('[[table]]\nname = "table"\nsize = [0.6, 0.8, 0.05]\n'
+                     'position = [0.5, 0.0, -0.025]\n')
     for i in range(n):
         lines.append(f'[[object]]\nname = "b{i}"\nsize = [{size[i][0]}, {size[i][1]}, '
                      f'{size[i][2]}]\nposition = [{pos[i][0]:.4f}, {pos[i][1]:.4f}, '
