@@ -73,6 +73,8 @@ def point(spec: str, limit: float, repeats: int, run_fd: bool, run_utamp: dict) 
         scene = open_scene(spec)
     task = utamp_task(scene)
     row = {"spec": spec, "objects": objects(scene)}
+    if scene.free_tabletop_parts:
+        row["free_parts"] = True
     with tempfile.TemporaryDirectory() as tmp:
         d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
         d.write_text(task.domain)
@@ -194,12 +196,20 @@ def report(data: dict) -> str:
                 if v["status"] != "solved":
                     return v["status"]
                 return f.format(v=v)
-            L.append(f"| {r['spec']} | {r['objects']} | {cell('fdr', '{v[s]:.3f}')} | "
+            name = r["spec"] + (" (free parts)" if r.get("free_parts") else "")
+            L.append(f"| {name} | {r['objects']} | {cell('fdr', '{v[s]:.3f}')} | "
                      f"{cell('strips', '{v[s]:.3f}')} | {cell('fd', '{v[s]:.3f}')} | "
                      f"{cell('fdr', '{v[ground]:,}')} / {cell('fd', '{v[ground]}')} | "
                      f"{cell('fdr', '{v[expanded]:,}')} / {cell('strips', '{v[expanded]:,}')}"
                      f" / {cell('fd', '{v[expanded]}')} | {cell('fdr', '{v[length]}')} / "
                      f"{cell('strips', '{v[length]}')} / {cell('fd', '{v[length]}')} |")
+        if fam == "tables":
+            L += ["", "One random table a size, so the curve is not smooth: what a size costs "
+                  "depends on its goal and its places. A table marked *free parts* "
+                  "(`free_tabletop_parts = true`) covers its free room with places, each a "
+                  "place for every box: its actions grow with boxes x places, and grounding "
+                  "them is most of the time; on the others a box's places are the spots "
+                  "where boxes stood."]
         L.append("")
     return "\n".join(L) + "\n"
 
