@@ -71,3 +71,12 @@ def test_a_tower_is_built_bottom_up_without_detours(tmp_path):
         assert sol.solved and sol.stats["agenda_stages"] == 2
         assert len(sol.steps) == 4, sol.plan
         assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+
+
+def test_a_staged_plan_longer_than_the_whole_goals_gives_way():
+    """Towers of Hanoi: staged bottom up, GBFS's stages made 42 steps where the plain search
+    makes 30; the shorter is kept, and stats say which."""
+    from utamp.scene import open_scene
+    staged = solve_scene(open_scene("hanoi-panda:4"))
+    assert staged.solved and len(staged.steps) == 30
+    assert staged.stats["agenda_longer"] > 30 and "agenda_stages" not in staged.stats

@@ -87,6 +87,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     if agenda and len(agenda) > 1 and not task.relaxed_unsolvable:
         res = _solve_agenda(task, agenda, heuristic, preferred, memory_limit_mb,
                             None if time_limit is None else time_limit - (t2 - t0))
+        if res is not None and res.stats["total_s"] <= AGENDA_COMPARE_S:
+            res = _shorter(res, task, heuristic, preferred, memory_limit_mb, time_limit, t0)
     if res is None:
         res = solve_task(task, heuristic=heuristic, preferred=preferred,
                          time_limit=None if time_limit is None else
@@ -101,6 +103,31 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         if k in task.stats:
             res.stats[k] = task.stats[k]
     return res
+
+
+# a staged plan found within this many seconds is compared with the whole goal's search,
+# given twice that time, and the shorter plan kept: staging halves tower plans, but on
+# Towers of Hanoi it made them 6-40% longer (docs/search.md)
+AGENDA_COMPARE_S = 0.5
+
+
+def _shorter(staged: SearchResult, task: GroundTask, heuristic: str, preferred: bool,
+             memory_limit_mb: float | None, time_limit: float | None,
+             t0: float) -> SearchResult:
+    """The staged plan, or the whole goal's plan when that search finds a shorter one in
+    twice the staged search's time (within the time limit)."""
+    budget = max(0.05, 2 * staged.stats["total_s"])
+    if time_limit is not None:
+        budget = min(budget, time_limit - (time.perf_counter() - t0))
+    if budget <= 0:
+        return staged
+    whole = solve_task(task, heuristic=heuristic, preferred=preferred, time_limit=budget,
+                       memory_limit_mb=memory_limit_mb)
+    if whole.solved and len(whole.steps) < len(staged.steps):
+        whole.stats["agenda_longer"] = len(staged.steps)     # the staged plan's length
+        return whole
+    staged.stats["agenda_compared"] = len(whole.steps) if whole.solved else None
+    return staged
 
 
 def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
