@@ -8,7 +8,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from utamp.cli import main
@@ -50,6 +50,7 @@ _VALUES = st.one_of(
 
 @settings(max_examples=sized(150), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(_KEYS), _VALUES)
+@example(("size = [0.05, 0.05, 0.05]", "object[0].size"), [1.0, 1.0, 0.03125])  # into b2
 def test_a_mutated_scene_loads_or_names_its_key(key, value):
     start, path = key
     lines = STACK.splitlines()
@@ -67,8 +68,9 @@ def test_a_mutated_scene_loads_or_names_its_key(key, value):
         msg = exc.format()
         assert msg.startswith("<scene>: ") and "\n" not in msg
         # the key the bad value was given to is named, or, for a value that is fine alone
-        # but breaks the layout (an object moved into the table), the object by its name
-        assert path in msg or (path.startswith("object[0]") and "object b1:" in msg), msg
+        # but breaks the layout (an object moved into the table, or grown into b2: "object
+        # b2: overlaps object b1"), the object by its name
+        assert path in msg or (path.startswith("object[0]") and "object b1" in msg), msg
         return
     assert scene.name and scene.task.goal
 
