@@ -117,7 +117,6 @@ class RobotArm:
         self.hand_to_target = hand_to_tool(model)
         self._hand_offset = float(np.linalg.norm(self.hand_to_target.position))
         self._tool_m = self.hand_to_target.matrix()
-        self._wrist_in_hand: np.ndarray | None = None     # the last joint, in the hand frame
         self.chain = arm_chain(model)
         self.n_joints = len(self.chain.names)
         warm_kernels(model)
@@ -166,6 +165,8 @@ class RobotArm:
         # the last joint's origin lies on its axis: fixed in the tool's frame whatever the
         # joints, and at most reach - tool_offset from the shoulder (the links between)
         self.wrist_in_tool = tool[:3, :3].T @ (self._frames[-1, :3, 3] - tool[:3, 3])
+        H = self.hand_to_target                       # and so in utamp's hand frame
+        self._wrist_in_hand = H.position + H.rotation @ self.wrist_in_tool
 
     _pool: dict[tuple[str, float], list[RobotArm]] = {}
 
@@ -267,9 +268,6 @@ class RobotArm:
     def wrist_beyond(self, hand: Pose) -> float:
         """How much farther from the shoulder than its links allow the last joint would
         have to be for the hand to be at ``hand`` (> 0: no configuration reaches it)."""
-        if self._wrist_in_hand is None:
-            H = self.hand_to_target
-            self._wrist_in_hand = H.position + H.rotation @ self.wrist_in_tool
         wrist = hand.position + hand.rotation @ self._wrist_in_hand
         shoulder = self.base.position + self.base.rotation @ self.shoulder
         return float(np.linalg.norm(wrist - shoulder) - (self.reach - self.tool_offset))

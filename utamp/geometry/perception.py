@@ -111,7 +111,7 @@ def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str
     return out
 
 
-def flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
+def _flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
     """The box's two extents across ``up`` (its top face and footprint), sorted: what
     ``can-support`` compares, side by side (a box turned about ``up`` fits as well)."""
     k = int(np.argmax(np.abs(box.pose.rotation.T @ up)))
@@ -125,9 +125,15 @@ def footprints(o: Box, s: Box, up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     y: a 6 x 4 cm box does not fit on a 4 x 6 cm one, whose top it would overhang by 2 cm.
     On a support (a tabletop part, a plate) and on a box not upright, the two extents
     across ``up`` sorted (turned to fit)."""
-    if s.kind == "object" and abs(float(s.pose.rotation[:, 2] @ up)) > 0.999:
+    if _aligned(s, up):
         return o.size[:2], s.size[:2]
-    return flat_dims(o, up), flat_dims(s, up)
+    return _flat_dims(o, up), _flat_dims(s, up)
+
+
+def _aligned(s: Box, up: np.ndarray) -> bool:
+    """Does Place turn a box put on ``s`` to ``s``'s axes (``s`` an object standing
+    upright), so that ``footprints`` compares x with x and y with y?"""
+    return s.kind == "object" and abs(float(s.pose.rotation[:, 2] @ up)) > 0.999
 
 
 def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
@@ -135,11 +141,10 @@ def _support_sizes(facts: set, things: list[Box], up: np.ndarray) -> None:
     as large as o's footprint (``footprints``). One comparison over all pairs at once."""
     if not things:
         return
-    dims = np.array([flat_dims(b, up) for b in things])              # (n, 2)
+    dims = np.array([_flat_dims(b, up) for b in things])             # (n, 2)
     own = np.array([b.size[:2] for b in things])                     # (n, 2)
     obj = np.array([b.kind == "object" for b in things])
-    upright = np.array([b.kind == "object" and abs(float(b.pose.rotation[:, 2] @ up)) > 0.999
-                        for b in things])
+    upright = np.array([_aligned(b, up) for b in things])
     sorted_fit = np.all(dims[None, :, :] >= dims[obj][:, None, :] - 1e-9, axis=2)
     aligned_fit = np.all(own[None, :, :] >= own[obj][:, None, :] - 1e-9, axis=2)
     fits = np.where(upright[None, :], aligned_fit, sorted_fit)           # (objects, n)

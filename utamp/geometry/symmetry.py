@@ -38,11 +38,12 @@ placements up to symmetry"):
 from __future__ import annotations
 
 from .grasps import Grasp, legal_grasps
+from .parts import SIDES
 from .placements import Placement, legal_placements
 
 UPRIGHT = "under"          # the side a box is put down on in the reduced task
 TOP_GRASPS: tuple[Grasp, ...] = (("on", "left", "right"), ("on", "front", "back"))
-HORIZONTAL = ("left", "right", "front", "back")
+HORIZONTAL = tuple(p for p in SIDES if p not in ("on", UPRIGHT))   # across "up"
 
 
 def one_per_mirror(grasps) -> list[Grasp]:

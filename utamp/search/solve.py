@@ -144,10 +144,15 @@ def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
     if got is None:
         return None
     plan, stats = got
-    stats.update(parse_s=0.0, ground_s=0.0, ground_actions=task.n_ops, facts=task.n_facts,
-                 reachable_actions=task.stats.get("reachable_actions", task.n_ops),
-                 jit_s=stats.get("jit_s", 0.0) + jit, total_s=time.perf_counter() - t0)
+    stats.update(_task_stats(task), jit_s=stats.get("jit_s", 0.0) + jit,
+                 total_s=time.perf_counter() - t0)
     return SearchResult("solved", [Step(*task.op_step(o)) for o in plan], stats, task)
+
+
+def _task_stats(task: GroundTask) -> dict:
+    """What every search of ``task`` reports of the task itself."""
+    return dict(parse_s=0.0, ground_s=0.0, ground_actions=task.n_ops, facts=task.n_facts,
+                reachable_actions=task.stats.get("reachable_actions", task.n_ops))
 
 
 def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = True,
@@ -155,8 +160,7 @@ def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = Tru
                progress: bool = False) -> SearchResult:
     """Search an already grounded task (from :func:`ground` or :func:`read_sas`)."""
     t0 = time.perf_counter()
-    stats = dict(parse_s=0.0, ground_s=0.0, ground_actions=task.n_ops, facts=task.n_facts,
-                 reachable_actions=task.stats.get("reachable_actions", task.n_ops))
+    stats = _task_stats(task)
     if task.relaxed_unsolvable:
         stats.update(search_s=0.0, expanded=0, evaluated=0, generated=0,
                      reason="the goal is unreachable even ignoring delete effects")
