@@ -40,9 +40,9 @@ def one(seed: int, kin: str, limit: float, robot: str | None = None) -> dict:
     return {"seed": seed, "kin": kin, **plan_and_execute(scene, limit)}
 
 
-def plan_and_execute(scene, limit: float) -> dict:
-    """One scene planned (timed) and, when solved, executed with its arm: the row's data
-    (bench/run_arm_scenes.py takes it too)."""
+def plan_and_execute(scene, limit: float, run: bool = True) -> dict:
+    """One scene planned (timed) and, when solved and ``run``, executed with its arm: the
+    row's data (bench/run_arm_scenes.py, run_defaults.py and run_agenda.py take it too)."""
     t0 = time.perf_counter()
     sol = solve_scene(scene, time_limit=limit)
     plan_s = time.perf_counter() - t0
@@ -51,8 +51,11 @@ def plan_and_execute(scene, limit: float) -> dict:
            "search_s": sol.stats.get("search_s"), "arm_facts": sol.stats.get("arm_facts"),
            "arm_facts_s": sol.stats.get("arm_facts_s"),
            "ground_actions": sol.stats.get("ground_actions"),
+           "expanded": sol.stats.get("expanded"),
+           "agenda_stages": sol.stats.get("agenda_stages"),
+           "reductions": list(sol.task.symmetry),
            "reason": sol.stats.get("reason", "")}
-    if not sol.solved:
+    if not (sol.solved and run):
         return row
     r = execute(scene, sol, time_limit=limit)
     row.update(ok=r.ok, goal=r.goal_reached, replans=len(r.arm_replans),

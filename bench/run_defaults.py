@@ -21,7 +21,6 @@ import json
 import platform
 import statistics
 import sys
-import time
 from datetime import date
 from pathlib import Path
 
@@ -30,29 +29,18 @@ ROOT = HERE.parent
 sys.path.insert(0, str(ROOT))
 
 from tests.scene_gen import random_default_scene  # noqa: E402
-from utamp.execution import solve_scene  # noqa: E402
-from utamp.run import execute  # noqa: E402
 from utamp.scene import load_scene  # noqa: E402
+
+sys.path.insert(0, str(HERE))
+from run_arm_tasks import plan_and_execute  # noqa: E402
 
 
 def one(seed: int, symmetry: bool, limit: float, robot: str | None) -> dict:
+    """The seed's table planned, the reduced one executed (``plan_and_execute``'s row)."""
     scene = load_scene(random_default_scene(seed, robot=robot, symmetry=symmetry))
-    t0 = time.perf_counter()
-    sol = solve_scene(scene, time_limit=limit)
-    seconds = time.perf_counter() - t0
-    row = {"seed": seed, "symmetry": symmetry, "status": sol.status, "seconds": seconds,
-           "objects": sum(i.kind == "object" for i in scene.items),
-           "goal": [g.text() for g in scene.task.goal],
-           "ground_actions": sol.stats.get("ground_actions"),
-           "expanded": sol.stats.get("expanded"), "plan_length": len(sol.steps),
-           "arm_facts_s": sol.stats.get("arm_facts_s"),
-           "reason": sol.stats.get("reason", ""), "reduced": list(sol.task.symmetry)}
-    if symmetry and sol.solved:
-        r = execute(scene, sol, time_limit=limit)
-        row.update(executed=bool(r.ok), goal_reached=bool(r.goal_reached),
-                   arm_replans=len(r.arm_replans),
-                   failure=str(r.failure) if r.failure else "")
-    return row
+    return {"seed": seed, "symmetry": symmetry,
+            "goal_items": [g.text() for g in scene.task.goal],
+            **plan_and_execute(scene, limit, run=symmetry)}
 
 
 def _median(xs) -> float | None:
@@ -68,13 +56,13 @@ def summary(rows: list[dict], symmetry: bool) -> dict:
             "unsolvable_no_reason": sum(r["status"] == "unsolvable" and not r["reason"]
                                         for r in rs),
             "timeout": sum(r["status"] == "timeout" for r in rs),
-            "median_s": _median(r["seconds"] for r in rs),
-            "max_s": max((r["seconds"] for r in rs), default=None),
-            "over_5s": sum(r["seconds"] > 5 for r in rs),
+            "median_s": _median(r["plan_s"] for r in rs),
+            "max_s": max((r["plan_s"] for r in rs), default=None),
+            "over_5s": sum(r["plan_s"] > 5 for r in rs),
             "median_ground_actions": _median(r["ground_actions"] for r in solved),
-            "executed": sum(bool(r.get("executed")) for r in solved),
-            "goal_reached": sum(bool(r.get("goal_reached")) for r in solved),
-            "zero_arm_replans": sum(r.get("arm_replans") == 0 and bool(r.get("executed"))
+            "executed": sum(bool(r.get("ok")) for r in solved),
+            "goal_reached": sum(bool(r.get("goal")) for r in solved),
+            "zero_arm_replans": sum(r.get("replans") == 0 and bool(r.get("ok"))
                                     for r in solved)}
 
 
@@ -90,7 +78,7 @@ def write(rows: list[dict], args, out: Path) -> None:
     agree = sum(p[True]["status"] == p[False]["status"] for p in pairs.values()
                 if p[False]["status"] != "timeout")
     decided = sum(p[False]["status"] != "timeout" for p in pairs.values())
-    ratio = [p[False]["seconds"] / p[True]["seconds"] for p in pairs.values()
+    ratio = [p[False]["plan_s"] / p[True]["plan_s"] for p in pairs.values()
              if p[True]["status"] == p[False]["status"] == "solved"]
     arm = args.robot is not None
     cmd = "python3 bench/run_defaults.py --tasks {}{}".format(
@@ -126,11 +114,11 @@ def write(rows: list[dict], args, out: Path) -> None:
               f"min {_f(min(ratio, default=None), '{:.1f}')}x, "
               f"max {_f(max(ratio, default=None), '{:.1f}')}x.", ""]
     odd = [r for r in rows if r["symmetry"] and (r["status"] == "timeout" or (
-        r["status"] == "solved" and not r.get("goal_reached")) or (
+        r["status"] == "solved" and not r.get("goal")) or (
         r["status"] == "unsolvable" and not r["reason"]))]
     if odd:
         lines += ["Reduced tasks not solved and executed, nor refused with a reason:", ""]
-        lines += [f"- {r['seed']} ({r['objects']} boxes, goal {', '.join(r['goal'])}): "
+        lines += [f"- {r['seed']} ({r['objects']} boxes, goal {', '.join(r['goal_items'])}): "
                   f"{r['status']}: {r.get('failure') or r['reason']}" for r in odd]
         lines.append("")
     reasons = {}
@@ -172,8 +160,8 @@ def main() -> int:
             row = one(seed, sym, args.limit, robot)
             rows.append(row)
             print(f"{seed} {'reduced' if sym else 'full   '} {row['status']:10} "
-                  f"{row['seconds']:7.3f} s {row['ground_actions']} actions "
-                  f"{'goal' if row.get('goal_reached') else ''} {row['reason'][:70]}",
+                  f"{row['plan_s']:7.3f} s {row['ground_actions']} actions "
+                  f"{'goal' if row.get('goal') else ''} {row['reason'][:70]}",
                   flush=True)
     write(rows, args, ROOT / "docs" / name)
     print(f"wrote docs/{name}.md, .json")
