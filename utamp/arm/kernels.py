@@ -177,6 +177,14 @@ def _damped_step(J, e, A, y, dq):
 def solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol):
     """Damped least squares from ``q0`` towards the tool pose ``goal`` (4x4): the
     configuration (within the limits), its position error (m) and angle error (rad)."""
+    return _solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol, 0)
+
+
+@njit(cache=True, inline="always")
+def _solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol, stall):
+    """:func:`solve`, given up when ``stall`` > 0 and the error has not fallen by a tenth
+    over the last ``stall`` iterations (a start that creeps along a limit or towards a
+    pose out of reach: the pass's restarts, not a trajectory)."""
     n = q0.shape[0]
     q = np.minimum(np.maximum(q0.copy(), lower), upper)
     frames = np.empty((n, 4, 4))
@@ -188,10 +196,15 @@ def solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol):
     dq = np.empty(n)
     T = forward(origins, axes, tip, q, frames)
     err = _error(goal, T, e)
-    for _ in range(iterations):
+    mark = err
+    for it in range(iterations):
         if np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2) < tol and \
                 np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2) < tol:
             break
+        if stall > 0 and it > 0 and it % stall == 0:
+            if err > 0.9 * mark:
+                break
+            mark = err
         _jacobian(axes, frames, T[:3, 3], J)
         for _pass in range(3):        # hold joints the step pushes past a limit
             _damped_step(J, e, A, y, dq)
@@ -238,6 +251,60 @@ def solve_seeds(origins, axes, tip, lower, upper, goal, seeds, iterations, tol, 
         if pe <= ptol and ae <= atol:
             break
     return best_q, best_p, best_a
+
+
+@njit(cache=True)
+def solve_batch(origins, axes, tip, lower, upper, goals, seed_of, flip, need, hints, rest,
+                restarts, iterations, tol, ptol, atol, stall):
+    """:func:`solve_seeds` for every goal of ``goals`` (M, 4, 4) in turn, each seeded by
+    the answers of earlier goals: the columns of ``seed_of[i]`` name them (-1: none), each
+    tried when it reached its own goal, with its last joint turned half round where
+    ``flip[i]`` says so (the same hand pose turned about the tool axis: a mirrored grasp);
+    then ``hints[i]`` (a row of NaN: none), ``rest``, and the ``restarts``. Goal ``i`` is
+    skipped (``done[i]`` false) when goal ``need[i]`` (>= 0) was not reached. Returns the
+    configurations, position and angle errors, and which goals were solved. ``stall``:
+    as in :func:`_solve` (0: never given up early)."""
+    M, n, K = goals.shape[0], rest.shape[0], seed_of.shape[1]
+    Q = np.empty((M, n))
+    pe = np.full(M, np.inf)
+    ae = np.full(M, np.inf)
+    done = np.zeros(M, np.bool_)
+    ok = np.zeros(M, np.bool_)
+    seed = np.empty(n)
+    last = n - 1
+    for i in range(M):
+        if need[i] >= 0 and not ok[need[i]]:
+            continue
+        done[i] = True
+        best = np.inf
+        for s in range(K + 2 + restarts.shape[0]):
+            if s < K:
+                j = seed_of[i, s]
+                if j < 0 or not ok[j]:
+                    continue
+                seed[:] = Q[j]
+                if flip[i, s]:
+                    v = seed[last] + np.pi
+                    if v > upper[last]:
+                        v -= 2.0 * np.pi
+                    seed[last] = v
+            elif s == K:
+                if np.isnan(hints[i, 0]):
+                    continue
+                seed[:] = hints[i]
+            elif s == K + 1:
+                seed[:] = rest
+            else:
+                seed[:] = restarts[s - K - 2]
+            q, p, a = _solve(origins, axes, tip, lower, upper, goals[i], seed, iterations,
+                             tol, stall)
+            if p + ROT_SCALE * a < best:
+                best = p + ROT_SCALE * a
+                Q[i], pe[i], ae[i] = q, p, a
+            if p <= ptol and a <= atol:
+                ok[i] = True
+                break
+    return Q, pe, ae, done
 
 
 @njit(cache=True)
@@ -325,6 +392,9 @@ def warm_up(origins, axes, tip, lower, upper) -> None:
     goal = forward(origins, axes, tip, q, frames).copy()
     solve(origins, axes, tip, lower, upper, goal, q, 2, 1e-6)
     solve_seeds(origins, axes, tip, lower, upper, goal, q[None], 2, 1e-6, 1e-3, 1e-2)
+    solve_batch(origins, axes, tip, lower, upper, goal[None], -np.ones((1, 2), np.int64),
+                np.zeros((1, 2), np.bool_), -np.ones(1, np.int64), q[None], q, q[None], 2,
+                1e-6, 1e-3, 1e-2, 10)
     track(origins, axes, tip, lower, upper, goal[None], q, 2, 1e-6, 1, 1e-3, 1e-2)
     Q = np.stack([q, q])
     tool_poses(origins, axes, tip, Q)

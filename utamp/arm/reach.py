@@ -32,6 +32,10 @@ class PoseAnswer:
 # random restarts of IK per pose (the follower takes 64): a pose missed here is a choice
 # the planner loses, never one it is wrongly given; docs/arm.md measures what 16 lose
 RESTARTS = 16
+# a start given up when its error has not fallen by a tenth in this many iterations: on
+# the 10-cube tables of bench/arm_pass.py the same poses reached as with none, in 0.55x
+# the kernel's time (the unreachable poses ran every iteration of every restart)
+STALL = 10
 
 
 def _key(hand: Pose) -> bytes:
@@ -43,6 +47,19 @@ def _key(hand: Pose) -> bytes:
 
 
 _KEY_SCALE = np.array([1e5] * 3 + [1e6] * 9)
+
+
+@dataclass
+class Ask:
+    """A pose to check (:meth:`PoseChecker.check_many`): ``label`` names it in the reason;
+    ``seeds``: asks of the same batch (index, turned half round about the tool axis) whose
+    answers start its IK; ``need``: an ask that must be reached for this one to be asked
+    (its pre-pose), -1 for none."""
+
+    hand: Pose
+    label: str
+    seeds: tuple[tuple[int, bool], ...] = ()
+    need: int = -1
 
 
 @dataclass
@@ -102,11 +119,133 @@ class PoseChecker:
             got = self.answers[k] = self._compute(hand, seed)
         return got if got.ok else PoseAnswer(False, f"{label} {got.reason}")
 
+    def check_many(self, asks: list[Ask]) -> list[PoseAnswer | None]:
+        """:meth:`check` for every ask at once: one kernel call for the poses not yet
+        answered, each seeded by the answers of the asks it names (its pre-pose, its
+        mirror turned half round) and by the last pose of its rotation; an ask whose
+        ``need`` was not reached is skipped (``None``, and not kept)."""
+        self.asked += len(asks)
+        keys = [_key(a.hand) for a in asks]
+        got: list[PoseAnswer | None] = [self.answers.get(k) for k in keys]
+        while True:
+            # the poses new to the checker, once each (its first ask), whose need is met
+            # or still to be answered; a second round for a pose first asked where its
+            # need failed and again where it held
+            slot: dict[bytes, int] = {}
+            rows: list[int] = []
+            for i, k in enumerate(keys):
+                if got[i] is None and k not in slot:
+                    j = asks[i].need
+                    if j >= 0 and got[j] is not None and not got[j].ok:
+                        continue
+                    if j >= 0 and got[j] is None and keys[j] not in slot:
+                        continue
+                    slot[k] = len(rows)
+                    rows.append(i)
+            if not rows:
+                break
+            self._open()
+            self._batch(asks, keys, rows, slot, got)
+        out: list[PoseAnswer | None] = []
+        for a, g in zip(asks, got, strict=True):
+            if g is None or g.ok:
+                out.append(g)
+            else:
+                out.append(PoseAnswer(False, f"{a.label} {g.reason}"))
+        return out
+
+    def _batch(self, asks, keys, rows, slot, got) -> None:
+        """Answer the asks of ``rows`` (poses new to the checker), into ``got``."""
+        arm = self.arm
+        assert arm is not None and self.obstacles is not None
+        M, n = len(rows), arm.n_joints
+        seed_of = np.full((M, 3), -1, np.int64)
+        flip = np.zeros((M, 3), np.bool_)
+        need = np.full(M, -1, np.int64)
+        hints = np.full((M, n), np.nan)
+        skip = np.zeros(M, np.bool_)
+        bases = np.empty((M, 3))
+        turn_row: dict[bytes, int] = {}
+        hands = [asks[i].hand for i in rows]
+        for r, i in enumerate(rows):
+            a = asks[i]
+            bases[r] = self.base_for(a.hand)
+            for c, (j, f) in enumerate(a.seeds[:2]):
+                known = got[j]
+                if known is not None:              # answered before: its q as the hint
+                    if known.ok and np.isnan(hints[r, 0]):
+                        q = known.q.copy()
+                        if f:
+                            q[-1] += np.pi if q[-1] + np.pi <= arm.upper[-1] else -np.pi
+                        hints[r] = q
+                elif keys[j] in slot:
+                    seed_of[r, c], flip[r, c] = slot[keys[j]], f
+            if a.need >= 0:
+                known = got[a.need]
+                if known is not None:
+                    skip[r] = not known.ok
+                elif slot[keys[a.need]] != r:
+                    need[r] = slot[keys[a.need]]
+            turn = np.round(a.hand.rotation.ravel() * 1e4).tobytes()
+            prev = turn_row.get(turn)
+            if prev is not None:
+                seed_of[r, 2] = prev
+            elif np.isnan(hints[r, 0]) and (near := self.near.get(turn)) is not None:
+                hints[r] = near
+            turn_row[turn] = r
+        # farther than every link reaches: no IK (the wrist bound, as in _compute)
+        wrist = (np.array([h.position for h in hands])
+                 + np.einsum("mij,j->mi", np.array([h.rotation for h in hands]),
+                             arm._wrist_in_hand))
+        shoulder = bases + arm.base.rotation @ arm.shoulder
+        beyond = np.linalg.norm(wrist - shoulder, axis=1) - (arm.reach - arm.tool_offset)
+        far = beyond > 0
+        out = far | skip
+        need[out] = np.flatnonzero(out)      # needing itself: never asked of the kernel
+        res = arm.ik_batch(hands, bases, seed_of, flip, need, hints, restarts=RESTARTS,
+                           stall=STALL)
+        held = np.zeros(M, np.bool_)          # rows answered yes
+        for r, i in enumerate(rows):
+            j = need[r]
+            if j != r and j >= 0 and not held[j]:
+                continue                     # its pre-pose is in a body: not asked
+            if far[r]:
+                ans = PoseAnswer(False, f"not reachable, {fmt_length(beyond[r])} beyond the "
+                                        "arm's reach")
+            elif skip[r] or res[r] is None:
+                continue
+            else:
+                ans = self._judged(hands[r], bases[r], res[r])
+            held[r] = ans.ok
+            self.computed += 1
+            self.answers[keys[i]] = ans
+            if ans.ok:
+                self.near[np.round(hands[r].rotation.ravel() * 1e4).tobytes()] = ans.q
+        for i, k in enumerate(keys):
+            if got[i] is None:
+                got[i] = self.answers.get(k)
+
+    def _judged(self, hand: Pose, base: np.ndarray, res) -> PoseAnswer:
+        """An IK answer checked for the arm's links in the static bodies."""
+        if not res.reached:
+            return PoseAnswer(False, res.reason)
+        arm = self.arm
+        assert arm is not None and self.obstacles is not None
+        if self.scene.robot.rail is not None:
+            arm.move_base(base)
+        arm.set_q(res.q, 2 * arm.finger_travel)
+        hit = self.obstacles.deepest(TOLERANCE)
+        if hit is not None:
+            return PoseAnswer(False, f"puts the arm's {hit.link} {fmt_length(hit.depth)} "
+                                     f"into {hit.other}")
+        return PoseAnswer(True, q=res.q)
+
     def _compute(self, hand: Pose, seed: np.ndarray | None) -> PoseAnswer:
         self._open()
         arm = self.arm
-        assert arm is not None and self.obstacles is not None
-        arm.move_base(self.base_for(hand))
+        assert arm is not None
+        base = self.base_for(hand)
+        arm.move_base(base)
         # the wrist bound is the tighter of the two: |tool - shoulder| - reach is never more
         beyond = arm.wrist_beyond(hand)
         if beyond > 0:                    # no IK needed: farther than every link reaches
@@ -116,15 +255,9 @@ class PoseChecker:
         if seed is None:
             seed = self.near.get(turn)
         res = arm.ik(hand, seed, restarts=RESTARTS)
-        if not res.reached:
-            return PoseAnswer(False, res.reason)
-        self.near[turn] = res.q
-        arm.set_q(res.q, 2 * arm.finger_travel)
-        hit = self.obstacles.deepest(TOLERANCE)
-        if hit is not None:
-            return PoseAnswer(False, f"puts the arm's {hit.link} {fmt_length(hit.depth)} "
-                                     f"into {hit.other}")
-        return PoseAnswer(True, q=res.q)
+        if res.reached:
+            self.near[turn] = res.q
+        return self._judged(hand, base, res)
 
     def opens(self) -> float:
         """How wide the gripper opens, metres."""

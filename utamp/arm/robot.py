@@ -303,6 +303,51 @@ class RobotArm:
             return IKResult(q, True, bound, ae, "")
         return self.result(hand, q)
 
+    def ik_batch(self, hands: list[Pose], bases: np.ndarray, seed_of: np.ndarray,
+                 flip: np.ndarray, need: np.ndarray, hints: np.ndarray,
+                 restarts: int = 64, stall: int = 0) -> list[IKResult | None]:
+        """:meth:`ik` for many hand poses in one kernel call (utamp.arm.kernels.solve_batch:
+        the seeds, the skipped poses), the base at ``bases[i]`` for pose ``i`` (a rail);
+        ``None`` for a pose skipped because the one it needs was not reached. The base is
+        left at the last pose's. ``stall``: give a start up when its error has not
+        fallen by a tenth in that many iterations (0: never)."""
+        M = len(hands)
+        if M == 0:
+            return []
+        if len(self._restarts) < restarts:
+            rng = np.random.default_rng(0)
+            self._restarts = rng.uniform(self.lower, self.upper, (restarts, self.n_joints))
+        H = np.zeros((M, 4, 4))
+        H[:, 3, 3] = 1.0
+        H[:, :3, :3] = [h.rotation for h in hands]
+        H[:, :3, 3] = [h.position for h in hands]
+        # the goal in the base's frame: the base turned by yaw, at bases[i]
+        Rt = self.base.rotation.T
+        inv = np.zeros((M, 4, 4))
+        inv[:, :3, :3] = Rt
+        inv[:, :3, 3] = -(np.asarray(bases, float) @ Rt.T)
+        inv[:, 3, 3] = 1.0
+        goals = np.ascontiguousarray(inv @ H @ self._tool_m)
+        c = self.chain
+        Q, pe, ae, done = K.solve_batch(
+            c.origins, c.axes, c.tip, c.lower, c.upper, goals,
+            np.ascontiguousarray(seed_of, np.int64), np.ascontiguousarray(flip, np.bool_),
+            np.ascontiguousarray(need, np.int64), np.ascontiguousarray(hints, float),
+            np.asarray(self.rest, float), self._restarts[:restarts], ITERATIONS, SOLVE_TOL,
+            POSITION_TOL, ANGLE_TOL, stall)
+        out: list[IKResult | None] = []
+        bound = pe + ae * self._hand_offset        # as in ik: the hand's miss at most this
+        within = (ae <= ANGLE_TOL * (1 - 1e-6)) & (bound <= POSITION_TOL * (1 - 1e-6))
+        for i in range(M):
+            if not done[i]:
+                out.append(None)
+            elif within[i]:
+                out.append(IKResult(Q[i], True, float(bound[i]), float(ae[i]), ""))
+            else:
+                self.move_base(bases[i])
+                out.append(self.result(hands[i], Q[i]))
+        return out
+
     def at_limits(self, q: np.ndarray) -> list[str]:
         """The joints of ``q`` at one of their limits, by name."""
         return [self.chain.names[i] for i in range(self.n_joints)

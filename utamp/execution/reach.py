@@ -70,7 +70,7 @@ _AXIS = {p: axis(p) for p in V.SIDES}
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
     ``grasps`` (mirrors included by the caller) and ``placements``."""
-    from ..arm.reach import PoseChecker
+    from ..arm.reach import Ask, PoseChecker
     t0 = time.perf_counter()
     boxes = {b.name: b for b in scene.boxes}
     static = [i.box() for i in scene.items if i.kind in ("table", "support")]
@@ -89,16 +89,24 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             start[o1] = (s, V.IN, V.IN)
 
     boxes_size = {n: b.size for n, b in boxes.items()}
+    # every pose asked of the arm in one batch (utamp.arm.reach.check_many), then the
+    # facts from the answers: first what to ask, each judgement a pair (its pre-pose, its
+    # pose) of asks or, where the gripper is too narrow, the reason
+    asks: list[Ask] = []
 
-    def judge(label: str, pose: Pose, pre: Pose, g) -> str:
-        if _width(boxes_size[o1], g[1]) > opens + 1e-9:
-            return (f"is {_cm(_width(boxes_size[o1], g[1]))} across its finger parts; the "
-                    f"gripper opens to {_cm(opens)}")
-        a = checker.check(pre, "pre-" + label)
-        if not a.ok:
-            return a.reason
-        a = checker.check(pose, label, a.q)     # a few cm on: seeded from the pre-pose
-        return a.reason
+    def ask(label: str, pose: Pose, pre: Pose, g, twin=None, need: int = -1):
+        """The asks of one judgement: the pre-pose, then the pose seeded from it; ``twin``:
+        the mirrored grasp's judgement at the same place (its answers seed these, turned
+        half round)."""
+        w = _width(boxes_size[o1], g[1])
+        if w > opens + 1e-9:
+            return (f"is {_cm(w)} across its finger parts; the gripper opens to "
+                    f"{_cm(opens)}")
+        pair = twin if isinstance(twin, tuple) else None
+        asks.append(Ask(pre, "pre-" + label, ((pair[0], True),) if pair else (), need))
+        asks.append(Ask(pose, label, ((len(asks) - 1, False),)
+                        + (((pair[1], True),) if pair else ()), len(asks) - 1))
+        return (len(asks) - 2, len(asks) - 1)
 
     # judgements by geometry alone (the boxes' rounded poses and sizes, the parts, the
     # grasp), kept with the checker: a replan, or the same scene again, recomputes only
@@ -106,33 +114,25 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     geo = {n: (tuple(np.round(b.pose.position, 6)), tuple(np.round(b.pose.rotation, 6).ravel()),
                tuple(np.round(b.size, 6))) for n, b in boxes.items()}
     memo = checker.memo
-
-    def cached(key, compute):
-        got = memo.get(key)
-        if got is None:
-            got = memo[key] = compute()
-        return got
-    placed: set[tuple[str, str]] = set()
-    placed_why: dict[tuple[str, str], str] = {}
+    todo: dict = {}                  # memo key -> the judgements' asks, until answered
+    steps: list = []                 # what the facts are made from, in order
     for o1 in objects:
         b1 = boxes[o1]
-        reasons: list[str] = []
         here = start.get(o1)
         # picks where it stands, at its perceived pose
         if here is not None:
             o2, a, b = here
+            picks = []
             for g in grasps:
                 if here[1] != V.IN and a in g:
                     continue                     # a grasp part on the contact face
-                why = cached(("grasp", geo[o1], g), lambda g=g, b1=b1: judge(
-                    "grasp", hand_pose_grasping(b1.pose, g, b1.size),
-                    pre_grasp_pose(b1.pose, g, b1.size), g))
-                if why:
-                    reasons.append(why)
-                else:
-                    out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
-            if not V.arm_allows(out.facts, o1):
-                out.stuck[o1] = _first_reason(reasons)
+                key = ("grasp", geo[o1], g)
+                if key not in memo and key not in todo:
+                    twin = todo.get(("grasp", geo[o1], mirror(g)))
+                    todo[key] = ask("grasp", hand_pose_grasping(b1.pose, g, b1.size),
+                                    pre_grasp_pose(b1.pose, g, b1.size), g, twin)
+                picks.append((g, key))
+            steps.append(("pick", o1, here, picks))
         # places (and picks from there) anywhere it could be put
         for o2, parts in sorted(force.items()):       # one order: IK seeds follow it
             if o2 == o1 or o2 not in boxes or (o2, o1) not in fits and V.IN not in parts:
@@ -143,41 +143,78 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             for a, b in ([V.IN_SPACE] if V.IN in parts else placements):
                 if b not in parts:
                     continue
-
-                def place_and_repick(a=a, b=b, b2=b2, b1=b1):
-                    """(why no place, why no pick again from there) per grasp."""
-                    if b == V.IN:
-                        target = in_space_pose(b2.pose, b2.size, b1.size)
-                    else:
-                        target = object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
-                    res = {}
-                    for g in grasps:
-                        if b != V.IN and a in g:
-                            continue
-                        hand = hand_pose_grasping(target, g, b1.size)
-                        pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
-                               pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
-                        why = judge("place", hand, pre, g)
-                        # picked again from there: the pose the place left it at
-                        again = "" if why else judge(
-                            "grasp", hand, pre_grasp_pose(target, g, b1.size), g)
-                        res[g] = (why, again)
-                    return res
-
-                judged = cached(("place", geo[o1][2], geo[o2], a, b, tuple(grasps)),
-                                place_and_repick)
-                for g, (why, again) in judged.items():
-                    # the hand keeps the finger order it picked with, and the task's state
-                    # does not tell the two apart (the same parts touch the hand): a place
-                    # is the arm's only if it can make it in both orders
-                    why = why or judged.get(mirror(g), ("",))[0]
-                    if why:
-                        placed_why.setdefault((o1, o2), why)
+                key = ("place", geo[o1][2], geo[o2], a, b, tuple(grasps))
+                steps.append(("place", o1, here, (o2, a, b), key))
+                if key in memo or key in todo:
+                    continue
+                if b == V.IN:
+                    target = in_space_pose(b2.pose, b2.size, b1.size)
+                else:
+                    target = object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
+                per: dict = {}
+                for g in grasps:
+                    if b != V.IN and a in g:
                         continue
-                    placed.add((o1, o2))
-                    out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
-                    if here != (o2, a, b) and not again:
-                        out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+                    hand = hand_pose_grasping(target, g, b1.size)
+                    pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
+                           pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
+                    twin = per.get(mirror(g), (None, None))
+                    place = ask("place", hand, pre, g, twin[0])
+                    # picked again from there: the pose the place left it at, asked only
+                    # when the place is made
+                    again = ask("grasp", hand, pre_grasp_pose(target, g, b1.size), g,
+                                twin[1], need=place[1] if isinstance(place, tuple) else -1)
+                    per[g] = (place, again)
+                todo[key] = per
+    answers = checker.check_many(asks)
+
+    def verdict(h) -> str:
+        if isinstance(h, str):
+            return h
+        pre, pose = answers[h[0]], answers[h[1]]
+        if pre is None or pose is None:
+            return "not asked"                   # its pre-pose or the place not reached
+        return pre.reason if not pre.ok else pose.reason
+
+    for key, h in todo.items():
+        if key[0] == "grasp":
+            memo[key] = verdict(h)
+        else:
+            res = {}
+            for g, (place, again) in h.items():
+                why = verdict(place)
+                res[g] = (why, "" if why else verdict(again))
+            memo[key] = res
+
+    placed: set[tuple[str, str]] = set()
+    placed_why: dict[tuple[str, str], str] = {}
+    for step in steps:
+        if step[0] == "pick":
+            _, o1, (o2, a, b), picks = step
+            reasons: list[str] = []
+            for g, key in picks:
+                why = memo[key]
+                if why:
+                    reasons.append(why)
+                else:
+                    out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+            if not V.arm_allows(out.facts, o1):
+                out.stuck[o1] = _first_reason(reasons)
+            continue
+        _, o1, here, (o2, a, b), key = step
+        judged = memo[key]
+        for g, (why, again) in judged.items():
+            # the hand keeps the finger order it picked with, and the task's state does
+            # not tell the two apart (the same parts touch the hand): a place is the arm's
+            # only if it can make it in both orders
+            why = why or judged.get(mirror(g), ("",))[0]
+            if why:
+                placed_why.setdefault((o1, o2), why)
+                continue
+            placed.add((o1, o2))
+            out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
+            if here != (o2, a, b) and not again:
+                out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
     out.unplaceable = {k: v for k, v in placed_why.items() if k not in placed}
     out.facts = list(dict.fromkeys(out.facts))
     out.seconds = time.perf_counter() - t0

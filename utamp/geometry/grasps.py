@@ -15,7 +15,7 @@ from functools import cache, lru_cache
 import numpy as np
 
 from .errors import GeometryError
-from .parts import SIDES, centroid, check_part, normal, opposite, part_from_normal
+from .parts import SIDES, centroid, check_part, normal, opposite, part_from_normal, size_key
 from .pose import Pose, frozen
 
 Grasp = tuple[str, str, str]  # (palm, finger1, finger2)
@@ -59,7 +59,7 @@ def grasp_rotation(palm: str, finger1: str, finger2: str) -> np.ndarray:
 
 def grasp_pose(palm: str, finger1: str, finger2: str, size) -> Pose:
     """1ξh: the hand pose in the object frame for this grasp of a box of ``size``."""
-    return _grasp_pose(palm, finger1, finger2, tuple(float(s) for s in np.ravel(size)))
+    return _grasp_pose(palm, finger1, finger2, size_key(size))
 
 
 @lru_cache(maxsize=4096)

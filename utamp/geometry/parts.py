@@ -37,6 +37,21 @@ def check_size(size, name: str = "size") -> np.ndarray:
     return s
 
 
+def size_key(size, name: str = "size") -> tuple[float, float, float]:
+    """:func:`check_size` as a tuple (a cache key), without numpy's reductions for the
+    usual case, a float array of three positive finite sizes (the arm's pass asks it some
+    5,000 times on a 10-object table)."""
+    if type(size) is np.ndarray and size.dtype == np.float64 and size.shape == (3,):
+        t = size.tolist()
+        if 0.0 < t[0] < _INF and 0.0 < t[1] < _INF and 0.0 < t[2] < _INF:
+            return (t[0], t[1], t[2])
+    t = check_size(size, name).tolist()
+    return (t[0], t[1], t[2])
+
+
+_INF = float("inf")
+
+
 def normal(part: str) -> np.ndarray:
     """Outward unit normal of a side in the object frame (zero for ``in``)."""
     return np.array(_NORMAL[check_part(part)], dtype=float)

@@ -19,7 +19,7 @@ from functools import cache, lru_cache
 import numpy as np
 
 from .errors import GeometryError
-from .parts import SIDES, axis, check_part, check_size, normal
+from .parts import SIDES, axis, check_part, normal, size_key
 from .pose import Pose, frozen
 
 Placement = tuple[str, str]  # (part1 of the placed object, part2 of the support)
@@ -67,8 +67,7 @@ def placement_rotation(part1: str, part2: str) -> np.ndarray:
 
 def placement_pose(part1: str, part2: str, size1, size2) -> Pose:
     """2ξ1: the pose of o1 (size ``size1``) in the frame of its support o2 (``size2``)."""
-    s1, s2 = check_size(size1, "size1"), check_size(size2, "size2")
-    return _placement_pose(part1, part2, tuple(s1.tolist()), tuple(s2.tolist()))
+    return _placement_pose(part1, part2, size_key(size1, "size1"), size_key(size2, "size2"))
 
 
 @lru_cache(maxsize=4096)

@@ -38,7 +38,7 @@ class ArmModel:
     def finger_values(self, opening: float) -> float:
         """The value to give each finger joint for the pads ``opening`` apart."""
         if self.finger_opening is None:
-            return float(np.clip(opening / 2.0, 0.0, self.finger_travel))
+            return min(max(opening / 2.0, 0.0), self.finger_travel)     # no numpy: per pose
         angle, width = self.finger_opening[:, 0], self.finger_opening[:, 1]
         return float(np.interp(opening, width[::-1], angle[::-1]))
 
