@@ -77,6 +77,8 @@ class PoseChecker:
     def __post_init__(self) -> None:
         self.arm: RobotArm | None = None
         self.obstacles = None
+        self._beside = None                          # the movable boxes (beside)
+        self._beside_sig: tuple | None = None
         # per hand rotation, the last configuration found: a seed for the next pose of
         # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
         self.near: dict[bytes, np.ndarray] = {}
@@ -258,6 +260,50 @@ class PoseChecker:
         if res.reached:
             self.near[turn] = res.q
         return self._judged(hand, base, res)
+
+    def beside(self, boxes: list[Box]) -> None:
+        """The movable boxes where they stand at the start, as bodies beside the arm for
+        :meth:`hits_beside` (left out of every other check): made again only when the
+        scene's boxes differ from the last ones."""
+        from .obstacles import Obstacles
+        self._open()
+        sig = tuple((b.name, tuple(np.round(b.pose.position, 6)),
+                     tuple(np.round(b.pose.rotation, 6).ravel()),
+                     tuple(np.round(b.size, 6))) for b in boxes)
+        if sig == self._beside_sig:
+            return
+        if self._beside is not None:
+            self._beside.remove()
+        assert self.arm is not None
+        self._beside = Obstacles(self.arm, [(b, b.kind) for b in boxes])
+        self._beside_sig = sig
+        for name in self._beside.bodies:
+            self._beside.enable(name, False)
+
+    def hits_beside(self, hand: Pose, q: np.ndarray, skip: str) -> str:
+        """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
+        of :meth:`beside` but ``skip`` (the one it grasps), or ""."""
+        arm, obs = self.arm, self._beside
+        assert arm is not None and obs is not None
+        for name in obs.bodies:
+            obs.enable(name, name != skip)
+        if self.scene.robot.rail is not None:
+            arm.move_base(self.base_for(hand))
+        arm.set_q(q, 2 * arm.finger_travel)
+        hit = obs.deepest(TOLERANCE)
+        if hit is None or hit.other not in obs.bodies:
+            return ""                 # (the arm into itself: the static check's)
+        return f"puts the arm's {hit.link} {fmt_length(hit.depth)} into {hit.other}"
+
+    def beside_off(self) -> None:
+        """The boxes of :meth:`beside` out of the arm's world again."""
+        if self._beside is not None:
+            for name in self._beside.bodies:
+                self._beside.enable(name, False)
+
+    def answer(self, hand: Pose) -> PoseAnswer | None:
+        """What the checker knows of ``hand`` (None: never asked)."""
+        return self.answers.get(_key(hand))
 
     def opens(self) -> float:
         """How wide the gripper opens, metres."""

@@ -48,6 +48,10 @@ class ArmFacts:
     seconds: float = 0.0
     asked: int = 0
     computed: int = 0
+    # picks where the objects stand left out for a link in a box standing beside them,
+    # and the objects that keep such picks, having no other
+    beside_blocked: int = 0
+    beside_kept: list[str] = field(default_factory=list)
 
 
 def mirrored(grasps) -> list[tuple[str, str, str]]:
@@ -131,7 +135,8 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                     twin = todo.get(("grasp", geo[o1], mirror(g)))
                     todo[key] = ask("grasp", hand_pose_grasping(b1.pose, g, b1.size),
                                     pre_grasp_pose(b1.pose, g, b1.size), g, twin)
-                picks.append((g, key))
+                picks.append((g, key, hand_pose_grasping(b1.pose, g, b1.size),
+                              pre_grasp_pose(b1.pose, g, b1.size)))
             steps.append(("pick", o1, here, picks))
         # places (and picks from there) anywhere it could be put
         for o2, parts in sorted(force.items()):       # one order: IK seeds follow it
@@ -186,18 +191,41 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 res[g] = (why, "" if why else verdict(again))
             memo[key] = res
 
+    # a pick where the object stands on a support, against the boxes standing beside it
+    # then: a link in one of them is the state's (the loop's denial) for a pick made
+    # later, but the start is known now. An object whose every such pick is blocked so
+    # keeps them (the neighbour may be moved first; the loop's denial decides). Objects in
+    # spaces are left to the hand-room rule (the spaces at the palm and fingers empty)
+    checker.beside([boxes[o] for o in objects])
     placed: set[tuple[str, str]] = set()
     placed_why: dict[tuple[str, str], str] = {}
     for step in steps:
         if step[0] == "pick":
             _, o1, (o2, a, b), picks = step
             reasons: list[str] = []
-            for g, key in picks:
+            free, blocked = [], []
+            for g, key, hand, pre in picks:
                 why = memo[key]
                 if why:
                     reasons.append(why)
-                else:
-                    out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+                    continue
+                hit = ""
+                # (in a space, the hand room the grasp asks for is empty by then)
+                for label, pose in (() if a == V.IN else (("pre-grasp", pre),
+                                                          ("grasp", hand))):
+                    ans = checker.answer(pose)
+                    if ans is not None and ans.ok:
+                        hit = hit or checker.hits_beside(pose, ans.q, o1)
+                        if hit:
+                            hit = f"{label} {hit}"
+                (blocked if hit else free).append(g)
+                if hit:
+                    reasons.append(hit)
+            out.beside_blocked += len(blocked)
+            if not free and blocked:
+                out.beside_kept.append(o1)
+            for g in free or blocked:
+                out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
             if not V.arm_allows(out.facts, o1):
                 out.stuck[o1] = _first_reason(reasons)
             continue
@@ -215,6 +243,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
             if here != (o2, a, b) and not again:
                 out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+    checker.beside_off()
     out.unplaceable = {k: v for k, v in placed_why.items() if k not in placed}
     out.facts = list(dict.fromkeys(out.facts))
     out.seconds = time.perf_counter() - t0

@@ -95,12 +95,21 @@ class Checks:
                              "the hand is"), hand
         w = self.world
         size = w.size[w.index[a.obj]] if a.obj in w.index else np.full(3, 0.08)
-        if self.held is None:
+        grasp = self.opening[0] if self.held else a.grasp
+        if self.held is None and grasp is not None:
             # an empty hand keeps the fingers as wide as the last release left them, and
             # opens them to the next object's width before it sets off: never narrower
-            # than what it let go of (a smaller object next to a larger one, Hanoi)
-            size = np.maximum(size, self.opening[1])
-        grasp = self.opening[0] if self.held else a.grasp
+            # than what it let go of (a smaller object next to a larger one, Hanoi); they
+            # reach no deeper than they did at the release nor than they will when they
+            # close (hand_parts: the fingers reach at most the object's depth): they
+            # leave a short box on a stack without entering the box below it, and come
+            # down on one without entering the table
+            last, opened = self.opening
+            k, d = axis(grasp[1]), axis(grasp[0])
+            size = size.copy()
+            size[k] = max(size[k], float(opened[axis(last[1])]) if last else float(opened[k]))
+            if last:
+                size[d] = min(size[d], float(opened[axis(last[0])]))
         parts = hand_parts(grasp, size)
         offsets = [(p.offset, p.size, f"hand {p.name}") for p in parts]
         if self.held is not None:
