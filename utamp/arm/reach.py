@@ -124,30 +124,35 @@ class PoseChecker:
     def check_many(self, asks: list[Ask]) -> list[PoseAnswer | None]:
         """:meth:`check` for every ask at once: one kernel call for the poses not yet
         answered, each seeded by the answers of the asks it names (its pre-pose, its
-        mirror turned half round) and by the last pose of its rotation; an ask whose
-        ``need`` was not reached is skipped (``None``, and not kept)."""
+        mirror turned half round) and by the last pose of its rotation. A pose is not
+        asked (``None``, and not kept) when every ask of it needs a pose that was not
+        reached or is in a body."""
         self.asked += len(asks)
         keys = [_key(a.hand) for a in asks]
         got: list[PoseAnswer | None] = [self.answers.get(k) for k in keys]
-        while True:
-            # the poses new to the checker, once each (its first ask), whose need is met
-            # or still to be answered; a second round for a pose first asked where its
-            # need failed and again where it held
-            slot: dict[bytes, int] = {}
-            rows: list[int] = []
-            for i, k in enumerate(keys):
-                if got[i] is None and k not in slot:
-                    j = asks[i].need
-                    if j >= 0 and got[j] is not None and not got[j].ok:
-                        continue
-                    if j >= 0 and got[j] is None and keys[j] not in slot:
-                        continue
-                    slot[k] = len(rows)
-                    rows.append(i)
-            if not rows:
-                break
+        slot: dict[bytes, int] = {}            # a pose new to the checker: its row
+        rows: list[int] = []                   # the first ask of each row
+        needs: list[set[int] | None] = []      # per row: the rows one of which it needs
+        for i, k in enumerate(keys):
+            if got[i] is not None:
+                continue
+            r = slot.get(k)
+            if r is None:
+                r = slot[k] = len(rows)
+                rows.append(i)
+                needs.append(set())
+            if needs[r] is None:
+                continue                        # some ask of it needs nothing
+            j = asks[i].need
+            known = got[j] if j >= 0 else None
+            if j < 0 or (known is not None and known.ok):
+                needs[r] = None
+            elif known is None:
+                needs[r].add(slot[keys[j]])    # asked before i: slotted already
+            # (a need known to fail adds nothing)
+        if rows:
             self._open()
-            self._batch(asks, keys, rows, slot, got)
+            self._batch(asks, keys, rows, slot, got, needs)
         out: list[PoseAnswer | None] = []
         for a, g in zip(asks, got, strict=True):
             if g is None or g.ok:
@@ -156,16 +161,20 @@ class PoseChecker:
                 out.append(PoseAnswer(False, f"{a.label} {g.reason}"))
         return out
 
-    def _batch(self, asks, keys, rows, slot, got) -> None:
-        """Answer the asks of ``rows`` (poses new to the checker), into ``got``."""
+    def _batch(self, asks, keys, rows, slot, got, needs) -> None:
+        """Answer the asks of ``rows`` (poses new to the checker), into ``got``;
+        ``needs[r]``: rows one of which must be reached and clear for row ``r`` to be
+        asked (None: none; empty: none can be, so it is not asked)."""
         arm = self.arm
         assert arm is not None and self.obstacles is not None
         M, n = len(rows), arm.n_joints
         seed_of = np.full((M, 3), -1, np.int64)
         flip = np.zeros((M, 3), np.bool_)
+        # the kernel's need: one earlier row (-1: none; the row itself: skipped); a row
+        # needing one of several, or a later one, is asked regardless
         need = np.full(M, -1, np.int64)
-        hints = np.full((M, n), np.nan)
         skip = np.zeros(M, np.bool_)
+        hints = np.full((M, n), np.nan)
         bases = np.empty((M, 3))
         turn_row: dict[bytes, int] = {}
         hands = [asks[i].hand for i in rows]
@@ -182,12 +191,12 @@ class PoseChecker:
                         hints[r] = q
                 elif keys[j] in slot:
                     seed_of[r, c], flip[r, c] = slot[keys[j]], f
-            if a.need >= 0:
-                known = got[a.need]
-                if known is not None:
-                    skip[r] = not known.ok
-                elif slot[keys[a.need]] != r:
-                    need[r] = slot[keys[a.need]]
+            nd = needs[r]
+            if nd is not None:
+                if not nd:
+                    skip[r] = True
+                elif len(nd) == 1 and (j := next(iter(nd))) < r:
+                    need[r] = j
             turn = np.round(a.hand.rotation.ravel() * 1e4).tobytes()
             prev = turn_row.get(turn)
             if prev is not None:
@@ -208,13 +217,14 @@ class PoseChecker:
                            stall=STALL)
         held = np.zeros(M, np.bool_)          # rows answered yes
         for r, i in enumerate(rows):
-            j = need[r]
-            if j != r and j >= 0 and not held[j]:
-                continue                     # its pre-pose is in a body: not asked
+            nd = needs[r]
+            if skip[r] or (nd and not any(held[j] for j in nd if j < r)
+                           and all(j < r for j in nd)):
+                continue                     # every pose it needs is out or in a body
             if far[r]:
                 ans = PoseAnswer(False, f"not reachable, {fmt_length(beyond[r])} beyond the "
                                         "arm's reach")
-            elif skip[r] or res[r] is None:
+            elif res[r] is None:
                 continue
             else:
                 ans = self._judged(hands[r], bases[r], res[r])

@@ -165,10 +165,16 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                            pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
                     twin = per.get(mirror(g), (None, None))
                     place = ask("place", hand, pre, g, twin[0])
-                    # picked again from there: the pose the place left it at, asked only
-                    # when the place is made
-                    again = ask("grasp", hand, pre_grasp_pose(target, g, b1.size), g,
-                                twin[1], need=place[1] if isinstance(place, tuple) else -1)
+                    again = place
+                    if isinstance(place, tuple):
+                        # picked again from there: the pose the place left it at (the
+                        # place's own ask), from its pre-grasp pose, asked only when the
+                        # place is made
+                        mate = twin[1] if isinstance(twin[1], tuple) else None
+                        asks.append(Ask(pre_grasp_pose(target, g, b1.size), "pre-grasp",
+                                        ((place[1], False),) + (((mate[0], True),)
+                                                                if mate else ()), place[1]))
+                        again = (len(asks) - 1, place[1])
                     per[g] = (place, again)
                 todo[key] = per
     answers = checker.check_many(asks)

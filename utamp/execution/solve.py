@@ -88,6 +88,12 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
                                "object on a table, whose only places are where objects "
                                "stood at the start: [scene] free_tabletop_parts = true "
                                "gives it free room")
+    elif res.status == "unsolvable" and not scene.free_tabletop_parts and res.stats.get(
+            "expanded") and (stacked := _stacked(scene, task)):
+        res.stats["reason"] = (res.stats.get("reason", "no plan") + f"; {stacked} stands "
+                               "on another box at the start, and the table's only places "
+                               "are where objects stood then: [scene] free_tabletop_parts "
+                               "= true gives it free room")
     out = plan_solution(scene, task, res.steps if res.solved else None, hand=hand,
                         retreat=retreat, samples=samples, status=res.status, held=held)
     out.stats.update(res.stats, perceive_s=t1 - t0, execution_s=time.perf_counter() - t2,
@@ -95,6 +101,14 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if task.note:
         out.stats["kin_note"] = task.note
     return out
+
+
+def _stacked(scene, task) -> str:
+    """The objects resting on other objects at the start (they have no place of their own
+    on the table), named, or ""."""
+    objects = {b.name for b in scene.boxes if b.kind == "object"}
+    on = sorted(o for o, s in V.resting(task.percept.facts, objects).items() if s[0] in objects)
+    return ", ".join(on[:3]) + (" and others" if len(on) > 3 else "")
 
 
 def _search_ended(res, time_limit: float | None, together=None) -> str:
