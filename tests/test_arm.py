@@ -431,3 +431,92 @@ def test_a_place_is_the_arms_in_the_finger_order_the_hand_picked_with(seed):
     held = [a for a in sol.actions if a.kind == "moveH"]
     assert held and all(str(V.arm_place(a.obj, a.support, *a.placement, *a.grasp[:2]))
                         in sol.task.problem for a in held)
+
+
+@settings(max_examples=sized(15), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10**6))
+def test_the_batched_pass_says_yes_only_to_poses_the_arm_holds(seed):
+    """Every pose the arm's batched pass (PoseChecker.check_many: one kernel call, seeds
+    from pre-poses, mirrors and neighbours' answers) says the arm can take is reproduced
+    by the chain's forward kinematics at the configuration it found, within 1 mm and 1
+    degree and the joint limits, with no link in a static body; an ask whose pre-pose is
+    out of reach is not asked; a pose asked twice gets one answer."""
+    from utamp.arm.reach import Ask, PoseChecker, forget_answers
+    from utamp.geometry import hand_pose_grasping, pre_grasp_pose
+    from utamp.geometry.grasps import legal_grasps
+
+    from .scene_gen import random_stack_scene
+    forget_answers()
+    scene = load_scene(random_stack_scene(seed, 3, 5))
+    static = [i.box() for i in scene.items if i.kind in ("table", "support")]
+    checker = PoseChecker.shared(scene, static)
+    asks: list[Ask] = []
+    for b in scene.boxes:
+        if b.kind != "object":
+            continue
+        for g in legal_grasps():
+            asks.append(Ask(pre_grasp_pose(b.pose, g, b.size), "pre-grasp"))
+            asks.append(Ask(hand_pose_grasping(b.pose, g, b.size), "grasp",
+                            ((len(asks) - 1, False),), len(asks) - 1))
+    far = Pose(np.array([3.0, 0.0, 0.5]), np.eye(3))
+    asks.append(Ask(far, "pre-grasp"))
+    asks.append(Ask(Pose(np.array([3.0, 0.0, 0.45]), np.eye(3)), "grasp", (), len(asks) - 1))
+    asks.append(Ask(asks[1].hand, "grasp"))                     # the same pose again
+    got = checker.check_many(asks)
+    assert got[-3] is not None and not got[-3].ok and "beyond the arm's reach" in got[-3].reason
+    assert got[-2] is None                                      # its pre-pose is out of reach
+    assert (got[-1] is None) == (got[1] is None) and (got[-1] is None or
+                                                      got[-1].ok == got[1].ok)
+    arm = checker.arm
+    yes = [(a, g) for a, g in zip(asks, got, strict=True) if g is not None and g.ok]
+    assert yes, "no pose of the table reached"
+    for a, g in yes:
+        arm.move_base(checker.base_for(a.hand))
+        assert np.all(g.q >= arm.lower - 1e-9) and np.all(g.q <= arm.upper + 1e-9)
+        h = arm.hand_pose(g.q)
+        assert np.linalg.norm(h.position - a.hand.position) <= POSITION_TOL + 1e-9, a.label
+        assert angle_between(h.rotation, a.hand.rotation) <= ANGLE_TOL + 1e-9, a.label
+        arm.set_q(g.q, 2 * arm.finger_travel)
+        assert checker.obstacles.deepest(1e-3) is None, a.label
+
+
+def test_a_pick_that_puts_the_hand_into_a_box_beside_it_is_left_out():
+    """A 4 cm cube with a 12 cm box 2 cm to its left: grasped from the top with the fingers
+    left and right, the Panda's hand (some 20 cm across the fingers) comes down into the
+    box; with the fingers front and back it does not. The pass leaves the first out of the
+    task's facts (before, the motion failed at execution and the loop denied the palm)."""
+    from utamp.domains import vocabulary as V
+    from utamp.execution.problem import utamp_task
+    text = """
+[scene]
+name = "beside"
+robot_base = [0.0, 0.0, 0.0]
+[task]
+mode = "support"
+goal = ["c on d", "hand empty"]
+[[table]]
+name = "table"
+size = [0.6, 0.8, 0.05]
+position = [0.5, 0.0, -0.025]
+[[object]]
+name = "c"
+size = [0.04, 0.04, 0.04]
+position = [0.5, 0.0, 0.02]
+[[object]]
+name = "tall"
+size = [0.04, 0.04, 0.12]
+position = [0.5, 0.06, 0.06]
+[[object]]
+name = "d"
+size = [0.06, 0.06, 0.06]
+position = [0.45, -0.25, 0.03]
+"""
+    task = utamp_task(load_scene(text))
+    facts = {str(f) for f in task.arm.facts}
+    spot = V.resting(task.percept.facts, {"c"})["c"][0]       # the table part under c
+    top = {g[2] for g in (("on", "left", "right"), ("on", "right", "left"),
+                          ("on", "front", "back"), ("on", "back", "front"))
+           if str(V.arm_pick("c", spot, "under", "on", *g[:2])) in facts}
+    assert task.arm.beside_blocked > 0
+    assert top == {"front", "back"}, top            # fingers front and back only

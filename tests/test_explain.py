@@ -267,3 +267,44 @@ def test_a_goal_refused_up_front_has_no_plan_indeed(seed):
         assert res.status in ("unsolvable", "timeout"), (why, res.plan)   # cycle may
         if res.status == "unsolvable":                  # run for minutes: the issue's
             assert_fd_finds_no_plan(task.domain, task.problem)              # point)
+
+
+def test_a_stacked_start_with_no_table_room_is_said_with_the_remedy():
+    """b0 stands on b2 at the start; the goal wants b2 on b1 and b0 back on b2. Without
+    free tabletop parts the table's only places are the two where b1 and b2 stood, so b0
+    can go only onto b1, and then b2 cannot: every state is searched. The reason names b0
+    and free_tabletop_parts, and with free room the same task is solved."""
+    text = """
+[scene]
+name = "stacked"
+robot_base = [0.0, 0.0, 0.0]
+free_tabletop_parts = false
+[robot]
+model = "none"
+[task]
+mode = "support"
+goal = ["b2 on b1", "b0 on b2", "hand empty"]
+[[table]]
+name = "table"
+size = [0.6, 0.8, 0.05]
+position = [0.5, 0.0, -0.025]
+[[object]]
+name = "b0"
+size = [0.04, 0.04, 0.04]
+position = [0.6, -0.15, 0.09]
+[[object]]
+name = "b1"
+size = [0.06, 0.06, 0.07]
+position = [0.4, 0.18, 0.035]
+[[object]]
+name = "b2"
+size = [0.05, 0.05, 0.07]
+position = [0.6, -0.15, 0.035]
+"""
+    sol = solve_scene(load_scene(text))
+    assert sol.status == "unsolvable"
+    why = sol.stats["reason"]
+    assert "b0 stands on another box" in why and "free_tabletop_parts = true" in why, why
+    free = solve_scene(load_scene(text.replace("free_tabletop_parts = false",
+                                               "free_tabletop_parts = true")))
+    assert free.solved

@@ -186,3 +186,42 @@ def test_an_object_nudged_into_the_hand_path_is_reported(cells, data):
     assert not r.ok and not r.goal_reached
     assert (r.failure.action, r.failure.check) == (first, "collision")
     assert bystander in r.failure.objects
+
+
+def test_a_box_lower_than_the_fingers_is_taken_from_the_top_and_put_down():
+    """A 2.5 cm box taken from the top: the fingers reach at most its depth when they
+    close (utamp.sim.hand), and so on the way down, empty (they came down 4 cm long and
+    entered the table); and after the release, rising empty from a short box on a stack,
+    no deeper than at the release."""
+    text = """
+[scene]
+name = "short-box"
+robot_base = [0.0, 0.0, 0.0]
+[robot]
+model = "none"
+[task]
+mode = "support"
+grasps = [["on", "front", "back"]]
+placements = [["under", "on"]]
+goal = ["s on big", "t on s", "hand empty"]
+[[table]]
+name = "table"
+size = [0.6, 0.8, 0.05]
+position = [0.5, 0.0, -0.025]
+[[object]]
+name = "s"
+size = [0.045, 0.04, 0.025]
+position = [0.45, 0.1, 0.0125]
+[[object]]
+name = "t"
+size = [0.04, 0.04, 0.05]
+position = [0.55, 0.1, 0.025]
+[[object]]
+name = "big"
+size = [0.06, 0.06, 0.06]
+position = [0.5, -0.1, 0.03]
+"""
+    sol = solve_scene(load_scene(text))
+    assert sol.solved
+    report = execute(sol.scene, sol)
+    assert report.ok, str(report.failure)

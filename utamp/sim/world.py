@@ -82,7 +82,7 @@ class Hit:
     sample: int        # index of the sample in the queried motion
     part: int          # index of the moving part
     other: str         # the solid it enters
-    depth: float       # footprint penetration, metres
+    depth: float       # metres in: the footprints' penetration or the heights' overlap
 
 
 class World:
@@ -169,7 +169,11 @@ class World:
             found = self._footprint_hits(c, np.flatnonzero(near[k, p]))
             if found:
                 j, depth = found[0]
-                return Hit(int(k), int(p), self.names[j], depth)
+                # said as the shallower of the footprints' penetration and the heights'
+                # overlap: a finger 15 mm into a table top is "15 mm", not the 30 cm it
+                # would take to leave the table's footprint sideways
+                rise = min(hi[k, p, 2], self.hi[j, 2]) - max(lo[k, p, 2], self.lo[j, 2])
+                return Hit(int(k), int(p), self.names[j], float(min(depth, rise)))
         return None
 
     def overlaps(self, pose: Pose, size, skip: set[str] = frozenset()) -> list[str]:
