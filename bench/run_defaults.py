@@ -85,7 +85,7 @@ def write(rows: list[dict], args, out: Path) -> None:
     arm = args.robot is not None
     cmd = "python3 bench/run_defaults.py --tasks {}{}{}".format(
         args.tasks, f" --robot {args.robot}" if arm else "",
-        " --reduced-only" if getattr(args, "reduced_only", False) else "")
+        " --reduced-only" if args.reduced_only else "")
     title = "# Random tables with the default grasps and placements"
     lines = [title + (" (the Panda)" if arm else ""),
              "",
@@ -104,8 +104,7 @@ def write(rows: list[dict], args, out: Path) -> None:
              "| time-outs | median s | max s | over 5 s | ground actions (median, solved) "
              "| executed | goal by the poses" + (" | 0 arm replans" if arm else "") + " |",
              "|---" * (12 + arm) + "|"]
-    for name, s in (("reduced (default)", red), ("full", full))[:1 if not full["tasks"]
-                                                                 else 2]:
+    for name, s in [("reduced (default)", red)] + ([("full", full)] if full["tasks"] else []):
         lines.append(f"| {name} | {s['tasks']} | {s['solved']} | {s['impossible']} | "
                      f"{s['unsolvable_no_reason']} | {s['timeout']} | {_f(s['median_s'])} | "
                      f"{_f(s['max_s'])} | {s['over_5s']} | "

@@ -12,6 +12,7 @@ one at least as large), then the hand empty.
 
 from __future__ import annotations
 
+import json
 import random
 
 
@@ -25,6 +26,20 @@ def spread(rng: random.Random, n: int, xs: tuple[float, float], ys: tuple[float,
         if all((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 >= gap ** 2 for q in pos):
             pos.append(p)
     return pos
+
+
+def table_scene(name: str, goal: list[str], boxes: dict[str, tuple[list[float], list[float]]],
+                scene: str = "", robot: str = "", task: str = "") -> str:
+    """A support-mode scene on the 60 x 80 cm table in front of a base at the origin:
+    ``boxes`` maps each object's name to its (size, position); ``scene``, ``robot`` and
+    ``task``: more lines of those sections (a ``[robot]`` section only when given)."""
+    out = [f'[scene]\nname = "{name}"\nrobot_base = [0.0, 0.0, 0.0]\n{scene}',
+           f"[robot]\n{robot}" if robot else "",
+           f'[task]\nmode = "support"\ngoal = {json.dumps(goal)}\n{task}',
+           '[[table]]\nname = "table"\nsize = [0.6, 0.8, 0.05]\nposition = [0.5, 0.0, -0.025]']
+    for n, (size, pos) in boxes.items():
+        out.append(f'[[object]]\nname = "{n}"\nsize = {list(size)}\nposition = {list(pos)}')
+    return "\n".join(out) + "\n"
 
 
 def random_stack_scene(seed: int, n_min: int = 3, n_max: int = 7, robot: str | None = None,

@@ -488,30 +488,12 @@ def test_a_pick_that_puts_the_hand_into_a_box_beside_it_is_left_out():
     task's facts (before, the motion failed at execution and the loop denied the palm)."""
     from utamp.domains import vocabulary as V
     from utamp.execution.problem import utamp_task
-    text = """
-[scene]
-name = "beside"
-robot_base = [0.0, 0.0, 0.0]
-[task]
-mode = "support"
-goal = ["c on d", "hand empty"]
-[[table]]
-name = "table"
-size = [0.6, 0.8, 0.05]
-position = [0.5, 0.0, -0.025]
-[[object]]
-name = "c"
-size = [0.04, 0.04, 0.04]
-position = [0.5, 0.0, 0.02]
-[[object]]
-name = "tall"
-size = [0.04, 0.04, 0.12]
-position = [0.5, 0.06, 0.06]
-[[object]]
-name = "d"
-size = [0.06, 0.06, 0.06]
-position = [0.45, -0.25, 0.03]
-"""
+
+    from .scene_gen import table_scene
+    text = table_scene("beside", ["c on d", "hand empty"], {
+        "c": ([0.04, 0.04, 0.04], [0.5, 0.0, 0.02]),
+        "tall": ([0.04, 0.04, 0.12], [0.5, 0.06, 0.06]),
+        "d": ([0.06, 0.06, 0.06], [0.45, -0.25, 0.03])})
     task = utamp_task(load_scene(text))
     facts = {str(f) for f in task.arm.facts}
     spot = V.resting(task.percept.facts, {"c"})["c"][0]       # the table part under c

@@ -10,7 +10,7 @@ from utamp.execution import solve_scene
 from utamp.scene import load_scene, scene_path, shipped_scenes
 
 from .conftest import sized
-from .scene_gen import random_stack_scene
+from .scene_gen import random_stack_scene, table_scene
 
 STACK_GOAL = 'goal = ["b1 on b2", "hand empty"]'
 
@@ -274,33 +274,11 @@ def test_a_stacked_start_with_no_table_room_is_said_with_the_remedy():
     free tabletop parts the table's only places are the two where b1 and b2 stood, so b0
     can go only onto b1, and then b2 cannot: every state is searched. The reason names b0
     and free_tabletop_parts, and with free room the same task is solved."""
-    text = """
-[scene]
-name = "stacked"
-robot_base = [0.0, 0.0, 0.0]
-free_tabletop_parts = false
-[robot]
-model = "none"
-[task]
-mode = "support"
-goal = ["b2 on b1", "b0 on b2", "hand empty"]
-[[table]]
-name = "table"
-size = [0.6, 0.8, 0.05]
-position = [0.5, 0.0, -0.025]
-[[object]]
-name = "b0"
-size = [0.04, 0.04, 0.04]
-position = [0.6, -0.15, 0.09]
-[[object]]
-name = "b1"
-size = [0.06, 0.06, 0.07]
-position = [0.4, 0.18, 0.035]
-[[object]]
-name = "b2"
-size = [0.05, 0.05, 0.07]
-position = [0.6, -0.15, 0.035]
-"""
+    text = table_scene("stacked", ["b2 on b1", "b0 on b2", "hand empty"], {
+        "b0": ([0.04, 0.04, 0.04], [0.6, -0.15, 0.09]),
+        "b1": ([0.06, 0.06, 0.07], [0.4, 0.18, 0.035]),
+        "b2": ([0.05, 0.05, 0.07], [0.6, -0.15, 0.035])},
+        scene="free_tabletop_parts = false\n", robot='model = "none"\n')
     sol = solve_scene(load_scene(text))
     assert sol.status == "unsolvable"
     why = sol.stats["reason"]

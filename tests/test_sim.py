@@ -193,34 +193,12 @@ def test_a_box_lower_than_the_fingers_is_taken_from_the_top_and_put_down():
     close (utamp.sim.hand), and so on the way down, empty (they came down 4 cm long and
     entered the table); and after the release, rising empty from a short box on a stack,
     no deeper than at the release."""
-    text = """
-[scene]
-name = "short-box"
-robot_base = [0.0, 0.0, 0.0]
-[robot]
-model = "none"
-[task]
-mode = "support"
-grasps = [["on", "front", "back"]]
-placements = [["under", "on"]]
-goal = ["s on big", "t on s", "hand empty"]
-[[table]]
-name = "table"
-size = [0.6, 0.8, 0.05]
-position = [0.5, 0.0, -0.025]
-[[object]]
-name = "s"
-size = [0.045, 0.04, 0.025]
-position = [0.45, 0.1, 0.0125]
-[[object]]
-name = "t"
-size = [0.04, 0.04, 0.05]
-position = [0.55, 0.1, 0.025]
-[[object]]
-name = "big"
-size = [0.06, 0.06, 0.06]
-position = [0.5, -0.1, 0.03]
-"""
+    from .scene_gen import table_scene
+    text = table_scene("short-box", ["s on big", "t on s", "hand empty"], {
+        "s": ([0.045, 0.04, 0.025], [0.45, 0.1, 0.0125]),
+        "t": ([0.04, 0.04, 0.05], [0.55, 0.1, 0.025]),
+        "big": ([0.06, 0.06, 0.06], [0.5, -0.1, 0.03])}, robot='model = "none"\n',
+        task='grasps = [["on", "front", "back"]]\nplacements = [["under", "on"]]\n')
     sol = solve_scene(load_scene(text))
     assert sol.solved
     report = execute(sol.scene, sol)

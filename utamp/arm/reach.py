@@ -49,6 +49,17 @@ def _key(hand: Pose) -> bytes:
 _KEY_SCALE = np.array([1e5] * 3 + [1e6] * 9)
 
 
+def _turn(hand: Pose) -> bytes:
+    """The hand's rotation to 1e-4 (the key of the last configuration found for it)."""
+    return np.round(hand.rotation.ravel() * 1e4).tobytes()
+
+
+def box_key(b: Box) -> tuple:
+    """A box by its name, pose and size to 1e-6: what an answer about it depends on."""
+    return (b.name, tuple(np.round(b.pose.position, 6)),
+            tuple(np.round(b.pose.rotation, 6).ravel()), tuple(np.round(b.size, 6)))
+
+
 @dataclass
 class Ask:
     """A pose to check (:meth:`PoseChecker.check_many`): ``label`` names it in the reason;
@@ -88,9 +99,7 @@ class PoseChecker:
         """One checker per arm, base, rail and set of static bodies in the process."""
         sig = (scene.robot.model, tuple(np.round(scene.robot_base, 6)),
                round(float(scene.base_yaw), 9), scene.robot.rail,
-               tuple((b.name, tuple(np.round(b.pose.position, 6)),
-                      tuple(np.round(b.pose.rotation, 6).ravel()),
-                      tuple(np.round(b.size, 6))) for b in static))
+               tuple(box_key(b) for b in static))
         got = _CHECKERS.get(sig)
         if got is None:
             got = _CHECKERS[sig] = cls(scene, static)
@@ -178,6 +187,7 @@ class PoseChecker:
         bases = np.empty((M, 3))
         turn_row: dict[bytes, int] = {}
         hands = [asks[i].hand for i in rows]
+        turns = [_turn(h) for h in hands]
         for r, i in enumerate(rows):
             a = asks[i]
             bases[r] = self.base_for(a.hand)
@@ -197,7 +207,7 @@ class PoseChecker:
                     skip[r] = True
                 elif len(nd) == 1 and (j := next(iter(nd))) < r:
                     need[r] = j
-            turn = np.round(a.hand.rotation.ravel() * 1e4).tobytes()
+            turn = turns[r]
             prev = turn_row.get(turn)
             if prev is not None:
                 seed_of[r, 2] = prev
@@ -205,11 +215,7 @@ class PoseChecker:
                 hints[r] = near
             turn_row[turn] = r
         # farther than every link reaches: no IK (the wrist bound, as in _compute)
-        wrist = (np.array([h.position for h in hands])
-                 + np.einsum("mij,j->mi", np.array([h.rotation for h in hands]),
-                             arm._wrist_in_hand))
-        shoulder = bases + arm.base.rotation @ arm.shoulder
-        beyond = np.linalg.norm(wrist - shoulder, axis=1) - (arm.reach - arm.tool_offset)
+        beyond = arm.wrist_beyond_many(hands, bases)
         far = beyond > 0
         out = far | skip
         need[out] = np.flatnonzero(out)      # needing itself: never asked of the kernel
@@ -232,7 +238,7 @@ class PoseChecker:
             self.computed += 1
             self.answers[keys[i]] = ans
             if ans.ok:
-                self.near[np.round(hands[r].rotation.ravel() * 1e4).tobytes()] = ans.q
+                self.near[turns[r]] = ans.q
         for i, k in enumerate(keys):
             if got[i] is None:
                 got[i] = self.answers.get(k)
@@ -263,7 +269,7 @@ class PoseChecker:
         if beyond > 0:                    # no IK needed: farther than every link reaches
             return PoseAnswer(False, f"not reachable, {fmt_length(beyond)} beyond the "
                                      "arm's reach")
-        turn = np.round(hand.rotation.ravel() * 1e4).tobytes()
+        turn = _turn(hand)
         if seed is None:
             seed = self.near.get(turn)
         res = arm.ik(hand, seed, restarts=RESTARTS)
@@ -277,9 +283,7 @@ class PoseChecker:
         scene's boxes differ from the last ones."""
         from .obstacles import Obstacles
         self._open()
-        sig = tuple((b.name, tuple(np.round(b.pose.position, 6)),
-                     tuple(np.round(b.pose.rotation, 6).ravel()),
-                     tuple(np.round(b.size, 6))) for b in boxes)
+        sig = tuple(box_key(b) for b in boxes)
         if sig == self._beside_sig:
             return
         if self._beside is not None:

@@ -268,9 +268,15 @@ class RobotArm:
     def wrist_beyond(self, hand: Pose) -> float:
         """How much farther from the shoulder than its links allow the last joint would
         have to be for the hand to be at ``hand`` (> 0: no configuration reaches it)."""
-        wrist = hand.position + hand.rotation @ self._wrist_in_hand
-        shoulder = self.base.position + self.base.rotation @ self.shoulder
-        return float(np.linalg.norm(wrist - shoulder) - (self.reach - self.tool_offset))
+        return float(self.wrist_beyond_many([hand], self.base.position[None])[0])
+
+    def wrist_beyond_many(self, hands: list[Pose], bases: np.ndarray) -> np.ndarray:
+        """:meth:`wrist_beyond` for each hand pose, the base at ``bases[i]`` for pose
+        ``i``."""
+        wrist = (np.array([h.position for h in hands])
+                 + np.array([h.rotation for h in hands]) @ self._wrist_in_hand)
+        shoulder = np.asarray(bases, float) + self.base.rotation @ self.shoulder
+        return np.linalg.norm(wrist - shoulder, axis=1) - (self.reach - self.tool_offset)
 
     def shoulder_distance(self, hand: Pose) -> float:
         """From the shoulder (joint 2) to where the grasp target must go."""
@@ -282,13 +288,10 @@ class RobotArm:
         limits, reproducing it to 1 mm and 1 degree. Damped least squares from ``seed``
         (continuity along a trajectory), then from the ready pose, then from ``restarts``
         random configurations (seeded: the same answer every time)."""
-        if len(self._restarts) < restarts:
-            rng = np.random.default_rng(0)
-            self._restarts = rng.uniform(self.lower, self.upper, (restarts, self.n_joints))
         # the seed, the ready pose, the restarts; without a seed the ready pose once (a
         # second solve from the same start gives the same answer)
         first = [self.rest] if seed is None else [np.asarray(seed, float), self.rest]
-        seeds = np.concatenate([np.stack(first), self._restarts[:restarts]])
+        seeds = np.concatenate([np.stack(first), self._restart_seeds(restarts)])
         c = self.chain
         q, pe, ae = K.solve_seeds(c.origins, c.axes, c.tip, c.lower, c.upper,
                                   self.local_goal(hand), seeds, ITERATIONS,
@@ -314,9 +317,6 @@ class RobotArm:
         M = len(hands)
         if M == 0:
             return []
-        if len(self._restarts) < restarts:
-            rng = np.random.default_rng(0)
-            self._restarts = rng.uniform(self.lower, self.upper, (restarts, self.n_joints))
         H = np.zeros((M, 4, 4))
         H[:, 3, 3] = 1.0
         H[:, :3, :3] = [h.rotation for h in hands]
@@ -333,7 +333,7 @@ class RobotArm:
             c.origins, c.axes, c.tip, c.lower, c.upper, goals,
             np.ascontiguousarray(seed_of, np.int64), np.ascontiguousarray(flip, np.bool_),
             np.ascontiguousarray(need, np.int64), np.ascontiguousarray(hints, float),
-            np.asarray(self.rest, float), self._restarts[:restarts], ITERATIONS, SOLVE_TOL,
+            np.asarray(self.rest, float), self._restart_seeds(restarts), ITERATIONS, SOLVE_TOL,
             POSITION_TOL, ANGLE_TOL, stall)
         out: list[IKResult | None] = []
         bound = pe + ae * self._hand_offset        # as in ik: the hand's miss at most this
@@ -347,6 +347,14 @@ class RobotArm:
                 self.move_base(bases[i])
                 out.append(self.result(hands[i], Q[i]))
         return out
+
+    def _restart_seeds(self, restarts: int) -> np.ndarray:
+        """The first ``restarts`` random configurations within the limits (seeded: the
+        same every time)."""
+        if len(self._restarts) < restarts:
+            rng = np.random.default_rng(0)
+            self._restarts = rng.uniform(self.lower, self.upper, (restarts, self.n_joints))
+        return self._restarts[:restarts]
 
     def at_limits(self, q: np.ndarray) -> list[str]:
         """The joints of ``q`` at one of their limits, by name."""

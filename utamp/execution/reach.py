@@ -74,7 +74,7 @@ _AXIS = {p: axis(p) for p in V.SIDES}
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
     ``grasps`` (mirrors included by the caller) and ``placements``."""
-    from ..arm.reach import Ask, PoseChecker
+    from ..arm.reach import Ask, PoseChecker, box_key
     t0 = time.perf_counter()
     boxes = {b.name: b for b in scene.boxes}
     static = [i.box() for i in scene.items if i.kind in ("table", "support")]
@@ -92,22 +92,21 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
         if o1 in objects:
             start[o1] = (s, V.IN, V.IN)
 
-    boxes_size = {n: b.size for n, b in boxes.items()}
     # every pose asked of the arm in one batch (utamp.arm.reach.check_many), then the
     # facts from the answers: first what to ask, each judgement a pair (its pre-pose, its
     # pose) of asks or, where the gripper is too narrow, the reason
     asks: list[Ask] = []
 
-    def ask(label: str, pose: Pose, pre: Pose, g, twin=None, need: int = -1):
-        """The asks of one judgement: the pre-pose, then the pose seeded from it; ``twin``:
-        the mirrored grasp's judgement at the same place (its answers seed these, turned
-        half round)."""
-        w = _width(boxes_size[o1], g[1])
+    def ask(label: str, pose: Pose, pre: Pose, g, size: np.ndarray, twin=None):
+        """The asks of one judgement of a box of ``size``: the pre-pose, then the pose
+        seeded from it; ``twin``: the mirrored grasp's judgement at the same place (its
+        answers seed these, turned half round)."""
+        w = _width(size, g[1])
         if w > opens + 1e-9:
             return (f"is {_cm(w)} across its finger parts; the gripper opens to "
                     f"{_cm(opens)}")
         pair = twin if isinstance(twin, tuple) else None
-        asks.append(Ask(pre, "pre-" + label, ((pair[0], True),) if pair else (), need))
+        asks.append(Ask(pre, "pre-" + label, ((pair[0], True),) if pair else ()))
         asks.append(Ask(pose, label, ((len(asks) - 1, False),)
                         + (((pair[1], True),) if pair else ()), len(asks) - 1))
         return (len(asks) - 2, len(asks) - 1)
@@ -115,8 +114,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     # judgements by geometry alone (the boxes' rounded poses and sizes, the parts, the
     # grasp), kept with the checker: a replan, or the same scene again, recomputes only
     # the pairs that moved
-    geo = {n: (tuple(np.round(b.pose.position, 6)), tuple(np.round(b.pose.rotation, 6).ravel()),
-               tuple(np.round(b.size, 6))) for n, b in boxes.items()}
+    geo = {n: box_key(b)[1:] for n, b in boxes.items()}      # (position, rotation, size)
     memo = checker.memo
     todo: dict = {}                  # memo key -> the judgements' asks, until answered
     steps: list = []                 # what the facts are made from, in order
@@ -131,12 +129,12 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 if here[1] != V.IN and a in g:
                     continue                     # a grasp part on the contact face
                 key = ("grasp", geo[o1], g)
+                hand = hand_pose_grasping(b1.pose, g, b1.size)
+                pre = pre_grasp_pose(b1.pose, g, b1.size)
                 if key not in memo and key not in todo:
                     twin = todo.get(("grasp", geo[o1], mirror(g)))
-                    todo[key] = ask("grasp", hand_pose_grasping(b1.pose, g, b1.size),
-                                    pre_grasp_pose(b1.pose, g, b1.size), g, twin)
-                picks.append((g, key, hand_pose_grasping(b1.pose, g, b1.size),
-                              pre_grasp_pose(b1.pose, g, b1.size)))
+                    todo[key] = ask("grasp", hand, pre, g, b1.size, twin)
+                picks.append((g, key, hand, pre))
             steps.append(("pick", o1, here, picks))
         # places (and picks from there) anywhere it could be put
         for o2, parts in sorted(force.items()):       # one order: IK seeds follow it
@@ -164,7 +162,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                     pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
                            pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
                     twin = per.get(mirror(g), (None, None))
-                    place = ask("place", hand, pre, g, twin[0])
+                    place = ask("place", hand, pre, g, b1.size, twin[0])
                     again = place
                     if isinstance(place, tuple):
                         # picked again from there: the pose the place left it at (the
@@ -183,9 +181,11 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
         if isinstance(h, str):
             return h
         pre, pose = answers[h[0]], answers[h[1]]
+        if pre is not None and not pre.ok:
+            return pre.reason
         if pre is None or pose is None:
-            return "not asked"                   # its pre-pose or the place not reached
-        return pre.reason if not pre.ok else pose.reason
+            return "not asked"                   # what it needs was not reached
+        return pose.reason
 
     for key, h in todo.items():
         if key[0] == "grasp":
@@ -221,9 +221,10 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                                                           ("grasp", hand))):
                     ans = checker.answer(pose)
                     if ans is not None and ans.ok:
-                        hit = hit or checker.hits_beside(pose, ans.q, o1)
+                        hit = checker.hits_beside(pose, ans.q, o1)
                         if hit:
                             hit = f"{label} {hit}"
+                            break
                 (blocked if hit else free).append(g)
                 if hit:
                     reasons.append(hit)
