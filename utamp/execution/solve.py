@@ -28,6 +28,9 @@ class GeneratedTaskError(RuntimeError):
 # centroid) still reads as free, puts a finger into it: 2 of 20 runs reached the goal; the
 # "strips" plans reached it on 20 of 20. See docs/sim.md, "Disturbances".
 SCENE_ENCODING = "strips"
+# operators a lookahead may apply per relaxed-plan operator (its repairs included), when
+# the scene's [task] lookahead is on (the default): docs/search.md, "Lookahead"
+SCENE_LOOKAHEAD = 2
 
 
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
@@ -69,7 +72,10 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         res = solve(task.domain, task.problem,
                     time_limit=None if time_limit is None else time_limit - (t1 - t0),
                     progress=progress, encoding=encoding,
-                    agenda=goal_stages(task.goal_atoms, scene.task.agenda))
+                    agenda=goal_stages(task.goal_atoms, scene.task.agenda),
+                    lookahead=SCENE_LOOKAHEAD if scene.task.lookahead else 0,
+                    items=goal_stages(task.goal_atoms, "items") if (
+                        scene.task.lookahead and scene.task.agenda == "towers") else None)
     except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None

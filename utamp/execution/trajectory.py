@@ -13,8 +13,6 @@ overshot them, back into the object just released."""
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicHermiteSpline
-from scipy.spatial.transform import Rotation, Slerp
 
 from ..geometry import Pose
 from ..geometry.motion import Trajectory
@@ -22,7 +20,13 @@ from ..geometry.motion import Trajectory
 
 def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
     """Through every waypoint in order (chord-length times in [0, 1]), at rest at both ends.
-    Consecutive equal waypoints are merged."""
+    Consecutive equal waypoints are merged.
+
+    The position between two waypoints is the cubic Hermite curve with zero end
+    velocities (``p0 + (3s^2 - 2s^3)(p1 - p0)``), the orientation the shortest-arc slerp
+    of their quaternions: what scipy's ``CubicHermiteSpline`` and ``Slerp`` give
+    (tests/test_trajectory.py compares them), written out since their set-up cost 2.8 ms
+    a motion, a second on a 400-step plan."""
     if samples < 3:
         raise ValueError(f"samples must be at least 3, got {samples}")
     pts: list[Pose] = []
@@ -36,8 +40,61 @@ def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
     seg = np.maximum(seg, 1e-6)  # pure rotations still take time
     key_t = np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
     t = np.linspace(0.0, 1.0, samples)
+    i = np.clip(np.searchsorted(key_t, t, side="right") - 1, 0, len(pts) - 2)
+    s = (t - key_t[i]) / (key_t[i + 1] - key_t[i])
     # piecewise cubic Hermite with zero velocity at every waypoint: each segment is a
     # straight, eased motion, so the path never overshoots a waypoint into an obstacle
-    pos = CubicHermiteSpline(key_t, P, np.zeros_like(P))(t)
-    rots = Slerp(key_t, Rotation.from_matrix(np.stack([w.rotation for w in pts])))
-    return Trajectory(t, pos, rots(t).as_matrix())
+    ease = (3.0 - 2.0 * s) * s * s
+    pos = P[i] + ease[:, None] * (P[i + 1] - P[i])
+    q = np.stack([_quaternion(w.rotation) for w in pts])
+    return Trajectory(t, pos, _matrices(_slerp(q[i], q[i + 1], s)))
+
+
+def _quaternion(R: np.ndarray) -> np.ndarray:
+    """The unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method: from the
+    largest of the trace and the diagonal, so never dividing by a small number)."""
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    k = int(np.argmax([tr, R[0, 0], R[1, 1], R[2, 2]]))
+    if k == 0:
+        r = np.sqrt(1.0 + tr) * 2.0
+        q = [0.25 * r, (R[2, 1] - R[1, 2]) / r, (R[0, 2] - R[2, 0]) / r,
+             (R[1, 0] - R[0, 1]) / r]
+    elif k == 1:
+        r = np.sqrt(1.0 + R[0, 0] - R[1, 1] - R[2, 2]) * 2.0
+        q = [(R[2, 1] - R[1, 2]) / r, 0.25 * r, (R[0, 1] + R[1, 0]) / r,
+             (R[0, 2] + R[2, 0]) / r]
+    elif k == 2:
+        r = np.sqrt(1.0 + R[1, 1] - R[0, 0] - R[2, 2]) * 2.0
+        q = [(R[0, 2] - R[2, 0]) / r, (R[0, 1] + R[1, 0]) / r, 0.25 * r,
+             (R[1, 2] + R[2, 1]) / r]
+    else:
+        r = np.sqrt(1.0 + R[2, 2] - R[0, 0] - R[1, 1]) * 2.0
+        q = [(R[1, 0] - R[0, 1]) / r, (R[0, 2] + R[2, 0]) / r, (R[1, 2] + R[2, 1]) / r,
+             0.25 * r]
+    q = np.asarray(q)
+    return q / np.linalg.norm(q)
+
+
+def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Row-wise spherical linear interpolation along the shorter arc."""
+    dot = np.einsum("ij,ij->i", q0, q1)
+    q1 = np.where(dot[:, None] < 0.0, -q1, q1)
+    dot = np.abs(dot)
+    theta = np.arccos(np.clip(dot, -1.0, 1.0))
+    sin = np.sin(theta)
+    small = sin < 1e-9
+    safe = np.where(small, 1.0, sin)
+    a = np.where(small, 1.0 - s, np.sin((1.0 - s) * theta) / safe)
+    b = np.where(small, s, np.sin(s * theta) / safe)
+    q = a[:, None] * q0 + b[:, None] * q1
+    return q / np.linalg.norm(q, axis=1, keepdims=True)
+
+
+def _matrices(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices of unit quaternions (w, x, y, z), one a row."""
+    w, x, y, z = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
+    ], axis=1)

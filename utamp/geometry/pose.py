@@ -72,8 +72,12 @@ class Pose:
         return m
 
     def isclose(self, other: Pose, atol: float = 1e-9) -> bool:
-        return bool(np.allclose(self.position, other.position, atol=atol)
-                    and np.allclose(self.rotation, other.rotation, atol=atol))
+        """``np.allclose`` of positions and rotations (its rtol of 1e-5), without its
+        overhead (a plan's trajectories called it thousands of times)."""
+        return bool((np.abs(self.position - other.position)
+                     <= atol + 1e-5 * np.abs(other.position)).all()
+                    and (np.abs(self.rotation - other.rotation)
+                         <= atol + 1e-5 * np.abs(other.rotation)).all())
 
 
 def frozen(p: Pose) -> Pose:

@@ -315,7 +315,7 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
     if not isinstance(t, dict):
         raise SceneError(path, "task", "expected a table")
     _check_keys(path, "task", t, {"mode", "grasps", "placements", "goal", "kin",
-                                           "symmetry", "agenda"},
+                                           "symmetry", "agenda", "lookahead"},
                 {"mode", "goal"})
     kin = t.get("kin", kin_default)
     if kin not in KIN_TESTS:
@@ -328,6 +328,10 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
     if agenda not in AGENDAS:
         raise SceneError(path, "task.agenda", f"expected one of {', '.join(AGENDAS)}, got "
                                               f"{_short(agenda)}")
+    lookahead = t.get("lookahead", True)
+    if not isinstance(lookahead, bool):
+        raise SceneError(path, "task.lookahead", f"expected true or false, got "
+                                                 f"{_short(lookahead)}")
     mode = t["mode"]
     if not isinstance(mode, str) or mode not in MODES:
         raise SceneError(path, "task.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
@@ -350,4 +354,4 @@ def _task(path: str, t, names: set[str], kinds: dict[str, str], kin_default: str
         if g.relation == "on" and kinds.get(g.target) == "table" and mode == "container":
             raise SceneError(path, f"task.goal[{i}]", f"'{g.text()}': putting on a table "
                              "needs Pick and Place: mode \"support\" or \"hybrid\"")
-    return Task(mode, grasps, placements, parsed, kin, symmetry, agenda)
+    return Task(mode, grasps, placements, parsed, kin, symmetry, agenda, lookahead)

@@ -95,6 +95,8 @@ class Task:
     #                             symmetry (utamp.geometry.symmetry; docs/scenes.md)
     agenda: str = "towers"      # the goal in stages: "towers" | "items" | "none"
     #                             (utamp.execution.agenda; docs/search.md)
+    lookahead: bool = True      # the search's lookahead states, the plan then shortened
+    #                             (utamp.search.lazy_search; docs/search.md)
 
 
 ARM_MODELS = arm_names()        # the files of utamp/scene/robots/, then "none"

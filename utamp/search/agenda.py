@@ -54,7 +54,8 @@ def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float 
         ops = list(res.plan)
         for k, v in res.stats.items():
             if isinstance(v, (int, float)) and k in ("expanded", "evaluated", "generated",
-                                                    "search_s", "setup_s", "jit_s"):
+                                                    "search_s", "setup_s", "jit_s",
+                                                    "lookaheads", "lookahead_ops"):
                 stats[k] = stats.get(k, 0) + v
             elif k != "evals_per_s":
                 stats.setdefault(k, v)

@@ -46,9 +46,13 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
         "utamp.search.lazy_search": {
             "search_kernel": ("KT, SC, i64[:,:], i64, b1, u64[:], u64[:,:], i32[:], i32[:], "
                               "i32[:,:], i32[:,:], i32[:,:], i32[:,:], i32[:,:,:], i32[:], "
-                              "i64[:], i64[:,:], i64, u64[:] -> i64",),
+                              "i64[:], i64[:,:], i64, u64[:], i32[:], i32[:], i64, i64 -> i64",),
             "_successor": ("u64[:], i64, u64[:], KT -> none",),
             "rehash": ("u64[:,:], i64, i32[:] -> none",),
+        },
+        "utamp.search.shorten": {
+            "eliminate": ("u64[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:] "
+                          "-> b1[:]",),
         },
         "utamp.search.fdr_kernels": {
             "translate_rows": ("i64[:,:], i64[:,:], i64[:,:], i64[:,:], i64[:], i64[:], i64[:], "
@@ -89,11 +93,11 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
 # inline (the heuristics' codes); the digest adds the family's signatures above
 SOURCES = {
     "search": ("search/heuristic.py", "search/lazy_search.py", "search/fdr_kernels.py",
-               "search/registry.py"),
+               "search/registry.py", "search/shorten.py"),
     "arm": ("arm/kernels.py",),
 }
 # fields of KernelTask and Scratch (the build checks these against the named tuples)
-TUPLE_FIELDS = {"KT": 16, "SC": 17}
+TUPLE_FIELDS = {"KT": 18, "SC": 19}
 FAMILY_OF = {mod: fam for fam, mods in EXPORTS.items() for mod in mods}
 ROOT = Path(__file__).resolve().parent.parent           # the utamp package folder
 DTYPES = {"i32": np.int32, "i64": np.int64, "u64": np.uint64, "f64": np.float64,

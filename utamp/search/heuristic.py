@@ -51,6 +51,8 @@ class KernelTask(NamedTuple):
     succ_op: np.ndarray       # ... and op of each rank
     hadd_ptr: np.ndarray      # add effects the relaxation uses (dominated ones dropped)
     hadd_idx: np.ndarray
+    addof_ptr: np.ndarray     # fact -> operators adding it (the lookahead's repairs)
+    addof_idx: np.ndarray
 
 
 class Scratch(NamedTuple):
@@ -73,6 +75,8 @@ class Scratch(NamedTuple):
     qnext: np.ndarray         # ... and next entry in its bucket
     bhead: np.ndarray         # bucket heads
     mode: np.ndarray          # [0]: 0 bucket queue, 1 heap (for the rest of the search)
+    la_list: np.ndarray       # lookahead: the relaxed plan's operators by cost, -1 used
+    la_need: np.ndarray       # per fact: goal + unused relaxed-plan operators needing it
 
 
 MAX_SUBSET_PRECONDITIONS = 5
@@ -217,9 +221,11 @@ def make_kernel_task(task: GroundTask) -> KernelTask:
     succ_op = np.empty(task.n_ops, dtype=np.int64)
     succ_op[rank] = np.arange(task.n_ops)
     hadd_ptr, hadd_idx = relaxation_adds(task)
+    addof_ptr, addof_idx = csr_transpose(task.add_ptr, task.add_idx, nf)
     arrays = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
               task.del_idx, preof_ptr, preof_idx, npre,
-              np.flatnonzero(npre == 0), task.goal, is_goal, rank, succ_op, hadd_ptr, hadd_idx)
+              np.flatnonzero(npre == 0), task.goal, is_goal, rank, succ_op, hadd_ptr, hadd_idx,
+              addof_ptr, addof_idx)
     return KernelTask(*(np.ascontiguousarray(a, dtype=np.int32) for a in arrays))
 
 
@@ -232,7 +238,8 @@ def make_scratch(task: GroundTask) -> tuple[Scratch, np.ndarray]:
                z(no, np.int32), z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
                z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
                z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32),
-               np.full(N_BUCKETS, -1, np.int32), z(2, np.int32))
+               np.full(N_BUCKETS, -1, np.int32), z(2, np.int32), z(no, np.int32),
+               z(nf, np.int32))
     return scratch, np.zeros((2, qcap), dtype=np.int64)
 
 

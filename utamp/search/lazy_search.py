@@ -31,19 +31,22 @@ import numpy as np
 
 from . import heuristic as H
 from .compiled import njit
+from .shorten import shorten
 from .task import GroundTask
 
 # kernel status codes
-RUNNING, SOLVED, EXHAUSTED, NEED_STATES, NEED_TABLE, NEED_ENTRIES, NEED_KEYS, BUDGET = range(8)
+(RUNNING, SOLVED, EXHAUSTED, NEED_STATES, NEED_TABLE, NEED_ENTRIES, NEED_KEYS, BUDGET,
+ NEED_MACROS) = range(9)
 # scalar slots
 (SC_STATUS, SC_NSTATES, SC_EXPANDED, SC_EVALUATED, SC_GENERATED, SC_DEAD, SC_BEST_H,
  SC_PRIO0, SC_PRIO1, SC_PENDING, SC_GOAL_STATE, SC_NEVENTS, SC_STARTED, SC_STAMP,
  SC_SIZE0, SC_SIZE1, SC_MIN0, SC_MIN1, SC_FREEBLK, SC_NFREEBLK, SC_BLKHW,
- SC_PENDING_H, SC_PENDING_NPREF) = range(23)
-N_SCALARS = 23
+ SC_PENDING_H, SC_PENDING_NPREF, SC_MACTOP, SC_LOOKAHEADS, SC_LA_OPS) = range(26)
+N_SCALARS = 26
 BLOCK = 64       # open-list entries per block
 GROWTH = 1.5     # the block pool and the state arrays grow by half
 BOOST = 1000
+LA_MODE = 1
 EMPTY = -1
 
 
@@ -134,6 +137,136 @@ def _successor(parent, op, out, T):
         out[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
 
 
+@njit(cache=True, inline="always")
+def _applicable(words, o, T):
+    pre_ptr, pre_idx = T.pre_ptr, T.pre_idx
+    for j in range(pre_ptr[o], pre_ptr[o + 1]):
+        f = pre_idx[j]
+        if not (words[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _apply(words, o, T):
+    del_ptr, del_idx = T.del_ptr, T.del_idx
+    add_ptr, add_idx = T.add_ptr, T.add_idx
+    for j in range(del_ptr[o], del_ptr[o + 1]):
+        f = del_idx[j]
+        words[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
+    for j in range(add_ptr[o], add_ptr[o + 1]):
+        f = add_idx[j]
+        words[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+
+
+@njit(cache=True, inline="always")
+def _harm(words, o, T, need):
+    """Facts ``o`` deletes that are true in ``words`` and still needed (``need``: the goal,
+    and preconditions of relaxed-plan operators not yet applied), ``o``'s own uses aside."""
+    harm = 0
+    for j in range(T.del_ptr[o], T.del_ptr[o + 1]):
+        f = T.del_idx[j]
+        if need[f] == 0 or not (words[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+            continue
+        own = 0
+        for k in range(T.pre_ptr[o], T.pre_ptr[o + 1]):
+            if T.pre_idx[k] == f:
+                own = 1
+                break
+        if need[f] > own:
+            harm += 1
+    return harm
+
+
+@njit(cache=True)
+def _lookahead(src, cand, nplan, T, S, mac, start, cap, mode):
+    """YAHSP's lookahead (Vidal, ICAPS 2004) from the state ``src`` whose evaluation left
+    its relaxed plan in ``S.plan_list[:nplan]``: the plan's operators, cheapest first
+    (h_add), applied while one is applicable, the one deleting the fewest facts still
+    needed first (``mode`` 1; 0: the cheapest); when none is, an applicable operator
+    adding a missing precondition of the first such plan operator, again the least
+    harmful, is applied instead (a repair). The state reached is left in ``cand``, the
+    operators applied in ``mac[start:]`` (at most ``cap``); returns their number."""
+    la, plan, opcost, need = S.la_list, S.plan_list, S.opcost, S.la_need
+    for i in range(nplan):         # insertion sort by cost, ties by the plan's order
+        o = plan[i]
+        j = i
+        while j > 0 and opcost[la[j - 1]] > opcost[o]:
+            la[j] = la[j - 1]
+            j -= 1
+        la[j] = o
+    pre_ptr, pre_idx = T.pre_ptr, T.pre_idx
+    addof_ptr, addof_idx = T.addof_ptr, T.addof_idx
+    for i in range(nplan):
+        o = la[i]
+        for j in range(pre_ptr[o], pre_ptr[o + 1]):
+            need[pre_idx[j]] += 1
+    for i in range(T.goal.shape[0]):
+        need[T.goal[i]] += 1
+    cand[:] = src
+    n = 0
+    left = nplan
+    while n < cap and left > 0:
+        done = -1
+        best = 1 << 30
+        pick = -1
+        for i in range(nplan):
+            o = la[i]
+            if o >= 0 and _applicable(cand, o, T):
+                if mode == 0:
+                    pick = i
+                    break
+                hm = _harm(cand, o, T, need)
+                if hm < best:
+                    best = hm
+                    pick = i
+                    if hm == 0:
+                        break
+        if pick >= 0:
+            done = la[pick]
+            la[pick] = -1
+            left -= 1
+            for j in range(pre_ptr[done], pre_ptr[done + 1]):
+                need[pre_idx[j]] -= 1
+        else:                       # repair: the first plan operator's first missing fact
+            for i in range(nplan):
+                o = la[i]
+                if o < 0:
+                    continue
+                for j in range(pre_ptr[o], pre_ptr[o + 1]):
+                    f = pre_idx[j]
+                    if (cand[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+                        continue
+                    for k in range(addof_ptr[f], addof_ptr[f + 1]):
+                        a = addof_idx[k]
+                        if _applicable(cand, a, T):
+                            if mode == 0:
+                                done = a
+                                break
+                            hm = _harm(cand, a, T, need)
+                            if hm < best:
+                                best = hm
+                                done = a
+                                if hm == 0:
+                                    break
+                    if done >= 0:
+                        break
+                if done >= 0:
+                    break
+            if done < 0:
+                break
+        _apply(cand, done, T)
+        mac[start + n] = done
+        n += 1
+    for i in range(nplan):          # need back to zero: the plan's facts and the goal
+        o = plan[i]
+        for j in range(pre_ptr[o], pre_ptr[o + 1]):
+            need[pre_idx[j]] = 0
+    for i in range(T.goal.shape[0]):
+        need[T.goal[i]] = 0
+    return n
+
+
 @njit(cache=True)
 def _record_event(sc, events, h):
     k = sc[SC_NEVENTS]
@@ -148,8 +281,15 @@ def _record_event(sc, events, h):
 @njit(cache=True)
 def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st_parent,
                   head_blk, head_pos, tail_blk, tail_pos, blk, blk_next, sc, events,
-                  budget, cand):
-    """Run the lazy search until done, out of room, or ``budget`` expansions; return status."""
+                  budget, cand, st_macro, mac, lookahead, la_mode):
+    """Run the lazy search until done, out of room, or ``budget`` expansions; return status.
+
+    ``lookahead`` > 0 (h_FF only): after a state is expanded, the state its relaxed plan
+    leads to (:func:`_lookahead`, at most ``lookahead`` times the plan's length in
+    operators) is registered with the expanded state as parent and its operators in
+    ``mac`` (``st_macro``: where they start, -1 for a one-operator step), evaluated, and
+    expanded next unless a dead end. Every other state is expanded as without it, so the
+    search stays complete and an exhausted space still proves there is no plan."""
     hcap = head_blk.shape[1]
     sc[SC_NEVENTS] = 0
     steps = 0
@@ -160,6 +300,7 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
         s, _ = _find_or_insert(states, 0, table, init_words)
         sc[SC_NSTATES] = 1
         st_parent[s] = -1
+        st_macro[s] = -1
         h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
         sc[SC_EVALUATED] += 1
         sc[SC_STARTED] = 1
@@ -193,6 +334,7 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
                 continue
             sc[SC_NSTATES] = n + 1
             st_parent[s] = parent
+            st_macro[s] = -1
             h, npref = H.evaluate(states[s], kind, use_preferred, T, S, heap)
             sc[SC_EVALUATED] += 1
             if h == H.DEAD_END:
@@ -261,6 +403,37 @@ def search_kernel(T, S, heap, kind, use_preferred, init_words, states, table, st
         sc[SC_EXPANDED] += 1
         sc[SC_PENDING] = EMPTY
         steps += 1
+        if lookahead <= 0 or kind != H.H_FF or h == 0:
+            continue
+        # ---- phase C: the lookahead state of s, expanded next (skipped when full)
+        n = sc[SC_NSTATES]
+        if n >= states.shape[0] or 4 * (n + 1) > 3 * table.shape[0]:
+            continue
+        cap = lookahead * h
+        top = sc[SC_MACTOP]
+        if top + cap + 1 > mac.shape[0]:
+            return NEED_MACROS
+        k = _lookahead(states[s], cand, h, T, S, mac, top + 1, cap, la_mode)
+        if k < 2:                  # one operator: a successor the search has anyway
+            continue
+        la, is_new = _find_or_insert(states, n, table, cand)
+        if not is_new:
+            continue
+        sc[SC_NSTATES] = n + 1
+        st_parent[la] = s
+        st_macro[la] = top
+        mac[top] = k
+        sc[SC_MACTOP] = top + k + 1
+        sc[SC_LOOKAHEADS] += 1
+        sc[SC_LA_OPS] += k
+        h, npref = H.evaluate(states[la], kind, use_preferred, T, S, heap)
+        sc[SC_EVALUATED] += 1
+        if h == H.DEAD_END:
+            sc[SC_DEAD] += 1
+            continue
+        sc[SC_PENDING] = la
+        sc[SC_PENDING_H] = h
+        sc[SC_PENDING_NPREF] = npref
 
 
 # --------------------------------------------------------------------------------------------
@@ -283,6 +456,8 @@ class _Arrays:
         self.states = np.zeros((cap, nw), dtype=np.uint64)
         self.table = np.full(2 * cap, EMPTY, dtype=np.int32)
         self.st_parent = np.zeros(cap, dtype=np.int32)
+        self.st_macro = np.zeros(cap, dtype=np.int32)
+        self.mac = np.zeros(1 << 12, dtype=np.int32)     # lookahead operators, grown
         hcap = n_ops + 2
         self.head_blk = np.full((2, hcap), EMPTY, dtype=np.int32)
         self.head_pos = np.zeros((2, hcap), dtype=np.int32)
@@ -302,16 +477,19 @@ class _Arrays:
 
     def registry_bytes(self) -> int:
         """Bytes of the state registry beyond the packed states themselves."""
-        return self.table.nbytes + self.st_parent.nbytes
+        return self.table.nbytes + self.st_parent.nbytes + self.st_macro.nbytes + self.mac.nbytes
 
     def growth_bytes(self, status: int) -> int:
         """Extra bytes the growth answering ``status`` allocates (checked before it does)."""
         if status == NEED_STATES:
-            return int((GROWTH - 1) * (self.states.nbytes + self.st_parent.nbytes)) + 1
+            return int((GROWTH - 1) * (self.states.nbytes + self.st_parent.nbytes
+                                       + self.st_macro.nbytes)) + 1
         if status == NEED_TABLE:
             return 2 * self.table.nbytes
         if status == NEED_ENTRIES:
             return int((GROWTH - 1) * (self.blk.nbytes + self.blk_next.nbytes)) + 1
+        if status == NEED_MACROS:
+            return self.mac.nbytes
         if status == NEED_KEYS:
             return self.open_bytes() - self.blk.nbytes - self.blk_next.nbytes
         return 0
@@ -321,6 +499,10 @@ class _Arrays:
         self.states = np.concatenate(
             [self.states, np.zeros((extra, self.states.shape[1]), dtype=self.states.dtype)])
         self.st_parent = np.concatenate([self.st_parent, np.zeros(extra, dtype=np.int32)])
+        self.st_macro = np.concatenate([self.st_macro, np.zeros(extra, dtype=np.int32)])
+
+    def grow_macros(self) -> None:
+        self.mac = np.concatenate([self.mac, np.zeros(self.mac.shape[0], dtype=np.int32)])
 
     def grow_table(self, n: int) -> None:
         self.table = np.full(2 * self.table.shape[0], EMPTY, dtype=np.int32)
@@ -352,13 +534,17 @@ def _stats(sc: np.ndarray, search_s: float, arrays: _Arrays, setup_s: float = 0.
                 evals_per_s=(sc[SC_EVALUATED] / search_s) if search_s > 0 else 0.0,
                 search_bytes=arrays.nbytes(), open_entries=int(sc[SC_SIZE0] + sc[SC_SIZE1]),
                 open_bytes=arrays.open_bytes(), registry_bytes=arrays.registry_bytes(),
-                state_bytes=arrays.states.nbytes)
+                state_bytes=arrays.states.nbytes, lookaheads=int(sc[SC_LOOKAHEADS]),
+                lookahead_ops=int(sc[SC_LA_OPS]))
 
 
 def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
               time_limit: float | None = None, memory_limit_mb: float | None = None,
-              progress: bool = False) -> SearchOutcome:
-    """Search ``task``; the time and memory limits end it cleanly with that status."""
+              progress: bool = False, lookahead: int = 0) -> SearchOutcome:
+    """Search ``task``; the time and memory limits end it cleanly with that status.
+
+    ``lookahead`` (0: off, Fast Downward's search exactly): YAHSP's lookahead states
+    (``search_kernel``), at most that many operators per relaxed-plan operator."""
     spec = H.REGISTRY.get(heuristic)
     if spec is None:
         raise ValueError(f"unknown heuristic {heuristic!r}; choose from {sorted(H.REGISTRY)}")
@@ -385,7 +571,8 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
         c0 = time.perf_counter()
         status = search_kernel(T, S, heap, kind, use_pref, init_words, A.states, A.table,
                                A.st_parent, A.head_blk, A.head_pos, A.tail_blk,
-                               A.tail_pos, A.blk, A.blk_next, sc, events, budget, A.cand)
+                               A.tail_pos, A.blk, A.blk_next, sc, events, budget, A.cand,
+                               A.st_macro, A.mac, lookahead, LA_MODE)
         now = time.perf_counter()
         if progress:
             for k in range(int(sc[SC_NEVENTS])):
@@ -403,6 +590,8 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
             A.grow_table(int(sc[SC_NSTATES]))
         elif status == NEED_ENTRIES:
             A.grow_entries()
+        elif status == NEED_MACROS:
+            A.grow_macros()
         elif status == NEED_KEYS:
             A.grow_keys(int(sc[SC_PENDING_H]))
             sc[SC_MIN0] = min(sc[SC_MIN0], A.head_blk.shape[1])
@@ -424,8 +613,16 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     while A.st_parent[path[-1]] >= 0:
         path.append(int(A.st_parent[path[-1]]))
     path.reverse()
-    plan = [_creating_op(task, T, A.states[a], A.states[b])
-            for a, b in zip(path[:-1], path[1:], strict=True)]
+    plan: list[int] = []
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        m = int(A.st_macro[b])
+        if m >= 0:         # a lookahead state: its operators were kept
+            plan += A.mac[m + 1:m + 1 + A.mac[m]].tolist()
+        else:
+            plan.append(_creating_op(task, T, A.states[a], A.states[b]))
+    if lookahead > 0 and plan:   # the lookahead's detours, removed
+        stats["plan_found"] = len(plan)
+        plan = shorten(task, plan)
     return SearchOutcome("solved", plan, stats)
 
 
@@ -469,7 +666,7 @@ def warm_up() -> float:
                       schema_names=("go",), objects=())
     from .jit_notice import watch
     with watch("search"):
-        lazy_gbfs(tiny)
+        lazy_gbfs(tiny, lookahead=1)     # the lookahead's kernels and the plan's shortening
     _WARM["done"] = True
     _WARM["seconds"] = time.perf_counter() - t0
     return _WARM["seconds"]

@@ -62,15 +62,23 @@ def ground_task(dom: Domain, prob: Problem, encoding: str = "fdr",
 def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heuristic: str = "ff",
           preferred: bool = True, time_limit: float | None = None,
           memory_limit_mb: float | None = None, progress: bool = False,
-          encoding: str = "fdr", agenda: list[list[str]] | None = None) -> SearchResult:
+          encoding: str = "fdr", agenda: list[list[str]] | None = None,
+          lookahead: int = 0, items: list[list[str]] | None = None) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
     finite-domain translation, built in-house) or ``"strips"`` (facts with complement
     facts). ``agenda``: goal atoms in stages (utamp.search.agenda), searched for stage by
     stage first; when a stage finds no plan, the whole goal is searched for at once, as
-    without it. Raises :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad
-    input; every other outcome, unsolvable included, is a status of the result.
+    without it. ``lookahead`` > 0 adds YAHSP's lookahead states to the search and
+    shortens the plan found (utamp.search.shorten); 0 (the default) is Fast Downward's
+    search exactly. ``items``: a finer agenda (one stage per goal object), tried when
+    the whole goal's search has not ended within ``ITEMS_AFTER_S``; when it finds no plan
+    either, the whole goal's search runs again for the time left. Raises
+    :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
+    outcome, unsolvable included, is a status of the result. With ``lookahead``, a plan
+    found within ``AGENDA_COMPARE_S`` is compared with the search's without it, given
+    twice the time, and the shorter kept.
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -83,17 +91,21 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         return SearchResult("timeout", [], dict(parse_s=t1 - t0, reason=str(exc),
                                                 total_s=time.perf_counter() - t0))
     t2 = time.perf_counter()
-    res = None
-    if agenda and len(agenda) > 1 and not task.relaxed_unsolvable:
-        res = _solve_agenda(task, agenda, heuristic, preferred, memory_limit_mb,
-                            None if time_limit is None else time_limit - (t2 - t0))
-        if res is not None and res.stats["total_s"] <= AGENDA_COMPARE_S:
-            res = _shorter(res, task, heuristic, preferred, memory_limit_mb, time_limit, t0)
-    if res is None:
-        res = solve_task(task, heuristic=heuristic, preferred=preferred,
-                         time_limit=None if time_limit is None else
-                         time_limit - (time.perf_counter() - t0),
-                         memory_limit_mb=memory_limit_mb, progress=progress)
+    deadline = None if time_limit is None else t0 + time_limit
+    how = _How(heuristic, preferred, memory_limit_mb, progress)
+    res = _search(task, how, agenda, items if lookahead else None, lookahead, deadline)
+    if lookahead and res.solved and _spent(res) <= AGENDA_COMPARE_S:
+        # found quickly: the search without lookahead, given twice the time, may find a
+        # shorter plan (on small towers it does: 4 steps where the lookahead's made 8)
+        budget = max(0.05, 2 * _spent(res))
+        end = time.perf_counter() + budget
+        plain = _search(task, how, agenda, None, 0,
+                        end if deadline is None else min(end, deadline))
+        if plain.solved and len(plain.steps) < len(res.steps):
+            plain.stats["lookahead_longer"] = len(res.steps)
+            res = plain
+        else:
+            res.stats["lookahead_compared"] = len(plain.steps) if plain.solved else None
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
@@ -105,24 +117,78 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     return res
 
 
+@dataclass(frozen=True)
+class _How:
+    """The search's settings that every search of one ``solve`` shares."""
+
+    heuristic: str
+    preferred: bool
+    memory_limit_mb: float | None
+    progress: bool
+
+
+def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
+            items: list[list[str]] | None, lookahead: int,
+            deadline: float | None) -> SearchResult:
+    """One planning of ``task``: the agenda's stages (compared with the whole goal's
+    search when found quickly), else the whole goal at once, or, with ``items``, the whole
+    goal for ``ITEMS_AFTER_S`` and then ``items``' stages; a staged search that finds no
+    plan gives way to the whole goal's search for the time left."""
+    def left() -> float | None:
+        return None if deadline is None else deadline - time.perf_counter()
+
+    def whole(limit: float | None) -> SearchResult:
+        return solve_task(task, heuristic=how.heuristic, preferred=how.preferred,
+                          time_limit=limit, memory_limit_mb=how.memory_limit_mb,
+                          progress=how.progress, lookahead=lookahead)
+
+    def staged(stages: list[list[str]]) -> SearchResult | None:
+        return _solve_agenda(task, stages, how.heuristic, how.preferred,
+                             how.memory_limit_mb, left(), lookahead)
+
+    res = None
+    if agenda and len(agenda) > 1 and not task.relaxed_unsolvable:
+        t0 = time.perf_counter()
+        res = staged(agenda)
+        if res is not None and _spent(res) <= AGENDA_COMPARE_S:
+            res = _shorter(res, task, how, lookahead, left())
+            res.stats["total_s"] = time.perf_counter() - t0
+    if res is None and items and len(items) > 1 and not task.relaxed_unsolvable:
+        first = left()
+        res = whole(ITEMS_AFTER_S if first is None else min(first, ITEMS_AFTER_S))
+        if res.status == "timeout" and (first is None or first > ITEMS_AFTER_S):
+            res = staged(items) or whole(left())
+            res.stats["items_after_s"] = ITEMS_AFTER_S
+    return res if res is not None else whole(left())
+
+
 # a staged plan found within this many seconds is compared with the whole goal's search,
 # given twice that time, and the shorter plan kept: staging halves tower plans, but on
 # Towers of Hanoi it made them 6-40% longer (docs/search.md)
 AGENDA_COMPARE_S = 0.5
+# the whole goal's search (with lookahead) gets this long before the finer agenda of
+# ``items`` is tried: on sort-clutter:12 the whole goal took 7 s of search, one stage per
+# object 0.6 s (docs/search.md, "Lookahead")
+ITEMS_AFTER_S = 0.5
 
 
-def _shorter(staged: SearchResult, task: GroundTask, heuristic: str, preferred: bool,
-             memory_limit_mb: float | None, time_limit: float | None,
-             t0: float) -> SearchResult:
+def _spent(res: SearchResult) -> float:
+    """Seconds a search took, numba's first load (``jit_s``) aside."""
+    return res.stats.get("total_s", 0.0) - res.stats.get("jit_s", 0.0)
+
+
+def _shorter(staged: SearchResult, task: GroundTask, how: _How, lookahead: int,
+             left: float | None) -> SearchResult:
     """The staged plan, or the whole goal's plan when that search finds a shorter one in
-    twice the staged search's time (within the time limit)."""
-    budget = max(0.05, 2 * staged.stats["total_s"])
-    if time_limit is not None:
-        budget = min(budget, time_limit - (time.perf_counter() - t0))
+    twice the staged search's time (and within ``left`` seconds)."""
+    budget = max(0.05, 2 * _spent(staged))
+    if left is not None:
+        budget = min(budget, left)
     if budget <= 0:
         return staged
-    whole = solve_task(task, heuristic=heuristic, preferred=preferred, time_limit=budget,
-                       memory_limit_mb=memory_limit_mb)
+    whole = solve_task(task, heuristic=how.heuristic, preferred=how.preferred,
+                       time_limit=budget, memory_limit_mb=how.memory_limit_mb,
+                       lookahead=lookahead)
     if whole.solved and len(whole.steps) < len(staged.steps):
         whole.stats["agenda_longer"] = len(staged.steps)     # the staged plan's length
         return whole
@@ -132,7 +198,7 @@ def _shorter(staged: SearchResult, task: GroundTask, heuristic: str, preferred: 
 
 def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
                   preferred: bool, memory_limit_mb: float | None,
-                  time_limit: float | None) -> SearchResult | None:
+                  time_limit: float | None, lookahead: int = 0) -> SearchResult | None:
     """The plan of the staged searches (utamp.search.agenda), or None."""
     from .agenda import staged
     from .lazy_search import lazy_gbfs, warm_up
@@ -140,10 +206,14 @@ def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
     jit = warm_up()
     got = staged(task, agenda, lambda sub, left: lazy_gbfs(
         sub, heuristic=heuristic, preferred=preferred, time_limit=left,
-        memory_limit_mb=memory_limit_mb), time_limit)
+        memory_limit_mb=memory_limit_mb, lookahead=lookahead), time_limit)
     if got is None:
         return None
     plan, stats = got
+    if lookahead > 0:            # the stages' plans shortened as one
+        from .shorten import shorten
+        stats["plan_found"] = len(plan)
+        plan = shorten(task, plan)
     stats.update(_task_stats(task), jit_s=stats.get("jit_s", 0.0) + jit,
                  total_s=time.perf_counter() - t0)
     return SearchResult("solved", [Step(*task.op_step(o)) for o in plan], stats, task)
@@ -157,8 +227,9 @@ def _task_stats(task: GroundTask) -> dict:
 
 def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = True,
                time_limit: float | None = None, memory_limit_mb: float | None = None,
-               progress: bool = False) -> SearchResult:
-    """Search an already grounded task (from :func:`ground` or :func:`read_sas`)."""
+               progress: bool = False, lookahead: int = 0) -> SearchResult:
+    """Search an already grounded task (from :func:`ground` or :func:`read_sas`);
+    ``lookahead`` as in :func:`solve`."""
     t0 = time.perf_counter()
     stats = _task_stats(task)
     if task.relaxed_unsolvable:
@@ -169,7 +240,7 @@ def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = Tru
     stats["jit_s"] = warm_up()  # numba load/compile, once a process; not search time
     remaining = None if time_limit is None else max(0.0, time_limit)
     out = lazy_gbfs(task, heuristic=heuristic, preferred=preferred, time_limit=remaining,
-                    memory_limit_mb=memory_limit_mb, progress=progress)
+                    memory_limit_mb=memory_limit_mb, progress=progress, lookahead=lookahead)
     stats.update(out.stats)
     if out.status == "unsolvable":
         stats["reason"] = "the search exhausted the reachable state space"

@@ -1,0 +1,118 @@
+"""The search's lookahead states and the plan's shortening (utamp.search.lazy_search,
+utamp.search.shorten): plans valid (VAL and the lifted validator), solvability as
+breadth-first search says (an exhausted space still proves there is no plan), the
+shortened plan a valid subsequence no step of which greedy elimination removes again,
+and on a scene family the lookahead's plan executes."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from hypothesis import HealthCheck, given, settings
+
+from utamp.search import solve
+from utamp.search.ground import ground_actions, strips_task
+from utamp.search.lazy_search import lazy_gbfs
+from utamp.search.pddl import parse_domain, parse_problem
+from utamp.search.shorten import shorten
+
+from .conftest import assert_plan_valid, sized
+from .strategies import bfs, strips_tasks
+
+SETTINGS = settings(max_examples=sized(150), deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+
+
+def _task(t):
+    dom = parse_domain(t.domain)
+    return strips_task(ground_actions(dom, parse_problem(t.problem, dom)))
+
+
+def _replay(g, plan) -> bool:
+    """Does ``plan`` (operator ids) run from the initial state to the goal?"""
+    state = set(g.init.tolist())
+    for o in plan:
+        if not set(g.pre_idx[g.pre_ptr[o]:g.pre_ptr[o + 1]].tolist()) <= state:
+            return False
+        state -= set(g.del_idx[g.del_ptr[o]:g.del_ptr[o + 1]].tolist())
+        state |= set(g.add_idx[g.add_ptr[o]:g.add_ptr[o + 1]].tolist())
+    return set(g.goal.tolist()) <= state
+
+
+@SETTINGS
+@given(task=strips_tasks())
+def test_lookahead_plans_valid_and_unsolvable_agrees_with_bfs(task):
+    solvable, _ = bfs(task)
+    for la in (1, 2):
+        res = solve(task.domain, task.problem, encoding="strips", lookahead=la)
+        assert res.status == ("solved" if solvable else "unsolvable")
+        if res.solved:
+            with tempfile.TemporaryDirectory() as tmp:
+                assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
+
+
+@SETTINGS
+@given(task=strips_tasks())
+def test_shortened_plan_is_a_valid_subsequence_that_cannot_shrink_again(task):
+    g = _task(task)
+    if g.relaxed_unsolvable:
+        return
+    out = lazy_gbfs(g, lookahead=2)
+    if out.status != "solved":
+        return
+    found = out.stats.get("plan_found", len(out.plan))
+    assert len(out.plan) <= found
+    assert _replay(g, out.plan)
+    assert shorten(g, out.plan) == out.plan       # a fixpoint: no step removable
+
+
+def test_elimination_removes_a_detour():
+    """A pick-and-put-back detour in a hand-made plan is removed, the rest kept."""
+    domain = """(define (domain d) (:requirements :strips)
+      (:predicates (home) (held) (free) (done))
+      (:action take :parameters () :precondition (and (free) (home))
+         :effect (and (held) (not (free)) (not (home))))
+      (:action back :parameters () :precondition (held)
+         :effect (and (free) (home) (not (held))))
+      (:action finish :parameters () :precondition (free) :effect (done)))"""
+    problem = """(define (problem p) (:domain d)
+      (:init (free) (home)) (:goal (done)))"""
+    dom = parse_domain(domain)
+    g = strips_task(ground_actions(dom, parse_problem(problem, dom)))
+    names = [g.op_step(o)[0] for o in range(g.n_ops)]
+    take, back, finish = (names.index(n) for n in ("take", "back", "finish"))
+    assert shorten(g, [take, back, finish]) == [finish]
+    assert shorten(g, [finish]) == [finish]
+    assert shorten(g, []) == []
+
+
+def test_lookahead_plans_a_kitchen_the_plain_search_cannot_in_a_minute(tmp_path):
+    """kitchen:8 (32 objects): the plain search of the whole goal ran out of 60 s here;
+    with the lookahead it plans in tens of expansions, and the simulator executes it."""
+    from utamp.execution import solve_scene
+    from utamp.run import execute
+    from utamp.scene import open_scene
+    scene = open_scene("kitchen:8")
+    sol = solve_scene(scene, time_limit=60)
+    assert sol.solved and sol.stats["lookaheads"] > 0
+    assert sol.stats["expanded"] < 1000
+    assert_plan_valid(tmp_path, sol.task.domain, sol.task.problem, sol.plan)
+    r = execute(scene, sol, time_limit=60)
+    assert r.ok and r.goal_reached, r.failure
+
+
+def test_lookahead_off_in_the_scene_is_the_plain_search():
+    """``[task] lookahead = false``: no lookahead states; a value not a boolean is refused
+    naming the key."""
+    import pytest
+
+    from utamp.execution import solve_scene
+    from utamp.scene import load_scene
+    from utamp.scene.benchmarks import benchmark_scene
+    from utamp.scene.load import SceneError
+    text = benchmark_scene("kitchen:2").replace("[task]\n", "[task]\nlookahead = false\n", 1)
+    sol = solve_scene(load_scene(text), time_limit=60)
+    assert sol.solved and sol.stats["lookaheads"] == 0
+    with pytest.raises(SceneError, match="task.lookahead"):
+        load_scene(text.replace("lookahead = false", 'lookahead = "yes"'))

@@ -1,0 +1,91 @@
+"""Plans made shorter after the search: greedy action elimination.
+
+A search with lookahead (``lazy_search``, YAHSP's lookahead states) reaches the goal in far
+fewer evaluations but walks detours: an object picked up and put back, a box moved twice.
+Greedy action elimination (Fink & Yang, 1992; as used by Nakhost & Müller, "Action
+elimination and plan neighborhood graph search", ICAPS 2009) removes them: for each step
+in turn, drop it and every later step that is then no longer applicable; keep the
+shorter plan if it still reaches the goal. The result is a valid plan of the same task,
+never longer, in which no single step can be removed this way.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .compiled import njit
+from .task import GroundTask
+
+
+def shorten(task: GroundTask, plan: list[int]) -> list[int]:
+    """``plan`` (operator ids of ``task``, valid from its initial state) without the steps
+    greedy action elimination removes."""
+    if not plan:
+        return plan
+    from .heuristic import pack_state
+    keep = eliminate(pack_state(task.init, task.n_facts), np.asarray(plan, dtype=np.int32),
+                     *(np.ascontiguousarray(a, dtype=np.int32) for a in (
+                         task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx,
+                         task.del_ptr, task.del_idx, task.goal)))
+    return [o for o, k in zip(plan, keep.tolist(), strict=True) if k]
+
+
+@njit(cache=True)
+def eliminate(init_words, plan, pre_ptr, pre_idx, add_ptr, add_idx, del_ptr, del_idx, goal):
+    """Which steps of ``plan`` (operator ids, valid from the packed state ``init_words``)
+    to keep: greedy action elimination, until no step can be removed."""
+    n = plan.shape[0]
+    keep = np.ones(n, np.bool_)
+    state = init_words.copy()        # the state before step i (kept steps applied)
+    trial = np.empty_like(init_words)
+    drop = np.zeros(n, np.bool_)
+    changed = True
+    while changed:
+        changed = False
+        state[:] = init_words
+        for i in range(n):
+            if not keep[i]:
+                continue
+            trial[:] = state
+            for j in range(n):
+                drop[j] = False
+            drop[i] = True
+            for j in range(i + 1, n):
+                if not keep[j]:
+                    continue
+                o = plan[j]
+                ok = True
+                for k in range(pre_ptr[o], pre_ptr[o + 1]):
+                    f = pre_idx[k]
+                    if not (trial[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+                        ok = False
+                        break
+                if not ok:
+                    drop[j] = True
+                    continue
+                for k in range(del_ptr[o], del_ptr[o + 1]):
+                    f = del_idx[k]
+                    trial[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
+                for k in range(add_ptr[o], add_ptr[o + 1]):
+                    f = add_idx[k]
+                    trial[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+            reached = True
+            for k in range(goal.shape[0]):
+                f = goal[k]
+                if not (trial[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+                    reached = False
+                    break
+            if reached:
+                for j in range(n):
+                    if drop[j]:
+                        keep[j] = False
+                changed = True
+                continue      # step i is gone: the state before the next step is this one
+            o = plan[i]
+            for k in range(del_ptr[o], del_ptr[o + 1]):
+                f = del_idx[k]
+                state[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
+            for k in range(add_ptr[o], add_ptr[o + 1]):
+                f = add_idx[k]
+                state[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+    return keep
