@@ -34,11 +34,13 @@ sys.path.insert(0, str(ROOT))
 
 from utamp.bench import contenders as C  # noqa: E402
 from utamp.execution.problem import utamp_task  # noqa: E402
+from utamp.execution.solve import search_options  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
 
 FIT_FLOOR_S = 0.5
+KEYS = ("scene", "fdr", "strips", "fd", "lama")    # the planners, as the page orders them
 FAMILIES = {"tables": [5, 10, 20, 30, 50, 70, 100],
             "non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
             "kitchen": [1, 2, 4, 6, 8, 12, 16],
@@ -65,7 +67,7 @@ def tables(n: int):
     raise RuntimeError(f"no table of {n} boxes with a goal that can hold")
 
 
-def point(spec: str, limit: float, repeats: int, run_fd: bool, run_utamp: dict) -> dict:
+def point(spec: str, limit: float, repeats: int, run_fd: dict, run_utamp: dict) -> dict:
     if spec.startswith("tables:"):
         scene, seed = tables(int(spec.split(":")[1]))
         spec = f"{spec}:{seed}"
@@ -91,11 +93,24 @@ def point(spec: str, limit: float, repeats: int, run_fd: bool, run_utamp: dict) 
                         "ground": res.stats.get("ground_actions"),
                         "expanded": res.stats.get("expanded"), "length": len(res.plan),
                         "valid": res.solved and C.val_check(str(d), str(p), res.plan)}
-        if run_fd:
-            f = C.run_fd(str(d), str(p), limit)
-            row["fd"] = {"status": f["status"], "s": f["wall_s"],
-                         "ground": f.get("ground_actions"), "expanded": f.get("expanded"),
-                         "length": len(f["plan"])}
+        if run_utamp.get("scene"):
+            times = []
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                res = solve(d, p, time_limit=limit, **search_options(scene, task.goal_atoms))
+                times.append(time.perf_counter() - t0)
+            row["scene"] = {"status": res.status, "s": statistics.median(times),
+                            "ground": res.stats.get("ground_actions"),
+                            "expanded": res.stats.get("expanded"), "length": len(res.plan),
+                            "valid": res.solved and C.val_check(str(d), str(p), res.plan)}
+        for key, alias in (("fd", None), ("lama", "lama-first")):
+            if not run_fd.get(key):
+                continue
+            f = C.run_fd(str(d), str(p), limit, alias=alias)
+            row[key] = {"status": f["status"], "s": f["wall_s"],
+                        "ground": f.get("ground_actions"), "expanded": f.get("expanded"),
+                        "length": len(f["plan"]),
+                        "valid": bool(f["plan"]) and C.val_check(str(d), str(p), f["plan"])}
     print(f"  {spec} ({row['objects']} objects): "
           + ", ".join(f"{k} {v['status']} {v['s']:.2f}s" for k, v in row.items()
                       if isinstance(v, dict)), file=sys.stderr, flush=True)
@@ -128,9 +143,11 @@ def plot(data: dict, path: Path) -> None:
     import matplotlib.pyplot as plt
     fams = list(data["families"])
     fig, axes = plt.subplots(1, len(fams), figsize=(4.2 * len(fams), 4), squeeze=False)
-    style = {"fdr": ("utamp (finite-domain)", "tab:blue", "o-"),
-             "strips": ("utamp (STRIPS, scene default)", "tab:cyan", "s--"),
-             "fd": ("Fast Downward (whole process)", "tab:red", "^-")}
+    style = {"scene": ("utamp as scenes search (lookahead)", "tab:green", "D-"),
+             "fdr": ("utamp (finite-domain, FD's search)", "tab:blue", "o-"),
+             "strips": ("utamp (STRIPS, FD's search)", "tab:cyan", "s--"),
+             "fd": ("Fast Downward (whole process)", "tab:red", "^-"),
+             "lama": ("FD lama-first (whole process)", "tab:orange", "v:")}
     for ax, fam in zip(axes[0], fams, strict=True):
         rows = data["families"][fam]
         for key, (label, colour, mark) in style.items():
@@ -165,16 +182,18 @@ def report(data: dict) -> str:
          "placements, as planned up to the boxes' symmetry (`tests/scene_gen."
          "random_default_scene` grown with N, the first seed whose goal can hold; "
          "docs/scenes.md); the other families are utamp.scene.benchmarks'. "
-         "*utamp fdr* / *utamp strips*: parse, ground and "
-         "search of the exported PDDL in utamp's process, finite-domain and STRIPS encodings; "
-         "*FD*: Fast Downward's whole process on the same PDDL (lazy GBFS, h_FF, preferred "
-         "operators). Plans checked by VAL.", "", "![time against objects, log-log]"
-         "(benchmarks-scaling.png)", "",
-         "| family | exponent utamp fdr | exponent utamp strips | exponent FD |",
-         "|---|---|---|---|"]
+         "*utamp scene*: parse, ground and search of the exported PDDL in utamp's process "
+         "as `solve_scene` searches it (STRIPS, lookahead states, the plan shortened, the "
+         "scene's goal agenda; `utamp.execution.solve.search_options`, docs/search.md, "
+         "\"Lookahead\"); *utamp fdr* / *utamp strips*: the same with Fast Downward's "
+         "search, finite-domain and STRIPS encodings; *FD*: Fast Downward's whole process "
+         "on the same PDDL (lazy GBFS, h_FF, preferred operators); *lama*: FD's "
+         "`--alias lama-first`. Plans checked by VAL.", "",
+         "![time against objects, log-log](benchmarks-scaling.png)", "",
+         "| family | exponent utamp scene | exponent utamp fdr | exponent utamp strips | "
+         "exponent FD | exponent lama |", "|---|---|---|---|---|---|"]
     for fam, rows in data["families"].items():
-        L.append(f"| {fam} | " + " | ".join(_exponent_cell(rows, k)
-                                            for k in ("fdr", "strips", "fd")) + " |")
+        L.append(f"| {fam} | " + " | ".join(_exponent_cell(rows, k) for k in KEYS) + " |")
     L += ["", "The exponent is the slope of log time against log objects (least squares over "
           f"the sizes that took at least {FIT_FLOOR_S:g} s, above FD's start-up of about 0.25 s"
           "): time grows about as objects^slope. Hanoi's objects grow by one a disc while its "
@@ -185,9 +204,10 @@ def report(data: dict) -> str:
           "expanded exactly the same states (the last-but-one column): the difference in "
           "time is per state and in grounding and translation, not in the search.", ""]
     for fam, rows in data["families"].items():
-        L += [f"## {fam}", "", "| size | objects | utamp fdr s | utamp strips s | FD s | ground "
-              "actions utamp / FD | expanded fdr / strips / FD | plan steps fdr / strips / FD |",
-              "|---|---|---|---|---|---|---|---|"]
+        L += [f"## {fam}", "", "| size | objects | utamp scene s | utamp fdr s | utamp "
+              "strips s | FD s | lama s | ground actions utamp / FD | expanded scene / fdr / "
+              "strips / FD | plan steps scene / fdr / strips / FD / lama |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             def cell(k, f, r=r):
                 v = r.get(k)
@@ -197,12 +217,13 @@ def report(data: dict) -> str:
                     return v["status"]
                 return f.format(v=v)
             name = r["spec"] + (" (free parts)" if r.get("free_parts") else "")
-            L.append(f"| {name} | {r['objects']} | {cell('fdr', '{v[s]:.3f}')} | "
-                     f"{cell('strips', '{v[s]:.3f}')} | {cell('fd', '{v[s]:.3f}')} | "
-                     f"{cell('fdr', '{v[ground]:,}')} / {cell('fd', '{v[ground]}')} | "
-                     f"{cell('fdr', '{v[expanded]:,}')} / {cell('strips', '{v[expanded]:,}')}"
-                     f" / {cell('fd', '{v[expanded]}')} | {cell('fdr', '{v[length]}')} / "
-                     f"{cell('strips', '{v[length]}')} / {cell('fd', '{v[length]}')} |")
+            secs = " | ".join(cell(k, "{v[s]:.3f}") for k in KEYS)
+            expanded = " / ".join(cell(k, "{v[expanded]}") for k in ("scene", "fdr", "strips",
+                                                                    "fd"))
+            steps = " / ".join(cell(k, "{v[length]}") for k in KEYS)
+            L.append(f"| {name} | {r['objects']} | {secs} | "
+                     f"{cell('fdr', '{v[ground]}')} / {cell('fd', '{v[ground]}')} | "
+                     f"{expanded} | {steps} |")
         if fam == "tables":
             L += ["", "One random table a size, so the curve is not smooth: what a size costs "
                   "depends on its goal and its places. A table marked *free parts* "
@@ -239,18 +260,17 @@ def main() -> None:
     for fam in args.families:
         data["dates"][fam] = time.strftime("%Y-%m-%d")
         rows = []
-        go = {"fdr": True, "strips": True}
-        fd_on = True
+        go = {"fdr": True, "strips": True, "scene": True}
+        fd_on = {"fd": True, "lama": True}
         for size in FAMILIES[fam]:
             row = point(f"{fam}:{size}", args.limit, args.repeats, fd_on, go)
             rows.append(row)
-            for k in go:
-                if k in row and (row[k]["status"] != "solved" or row[k]["s"] > args.limit):
-                    go[k] = False
-            if "fd" in row and (row["fd"]["status"] != "solved" or
-                                row["fd"]["s"] > args.limit):
-                fd_on = False
-            if not (fd_on or any(go.values())):
+            for on in (go, fd_on):          # a planner stops at its first miss
+                for k in on:
+                    if k in row and (row[k]["status"] != "solved" or
+                                     row[k]["s"] > args.limit):
+                        on[k] = False
+            if not (any(fd_on.values()) or any(go.values())):
                 break
         data["families"][fam] = rows
     out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")

@@ -161,9 +161,10 @@ def test_a_search_that_ends_without_a_plan_says_which_limit_and_how_far():
     sol = solve_scene(load_scene(ON_TABLE.replace("free_tabletop_parts = true\n", "")))
     assert sol.status == "unsolvable" and sol.stats["expanded"] > 0
     assert sol.stats["reason"].startswith("every state reachable from the start was searched")
-    from utamp.scene import open_scene
-    sol = solve_scene(open_scene("sort-clutter:16"), time_limit=5.0)   # grounds in ~1 s,
-    assert sol.status == "timeout" and "expanded" in sol.stats         # plans in ~45 s
+    from utamp.scene.benchmarks import benchmark_scene
+    text = benchmark_scene("sort-clutter:16").replace("[task]\n", "[task]\nlookahead = false\n")
+    sol = solve_scene(load_scene(text), time_limit=5.0)    # grounds in ~1 s, plans in ~45 s
+    assert sol.status == "timeout" and "expanded" in sol.stats   # without the lookahead
     assert sol.stats["reason"].startswith("the time limit (5 s) ended the search after ")
     assert "still lacked about" in sol.stats["reason"]
 

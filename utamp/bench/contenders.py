@@ -144,6 +144,10 @@ def run_utamp_warm_strips(domain: str, problem: str, time_limit: float) -> dict:
     return RUNNER.run(domain, problem, time_limit, "strips")
 
 
+def run_utamp_warm_lookahead(domain: str, problem: str, time_limit: float) -> dict:
+    return RUNNER.run(domain, problem, time_limit, "lookahead")
+
+
 def utamp_command() -> list[str]:
     """The console script installed beside this Python (as FD runs with this Python); not
     a shim found on PATH, which pyenv makes a bash script costing 0.08 s a call."""
@@ -179,14 +183,18 @@ def _grab(pattern: str, text: str, cast=float):
     return cast(m.group(1)) if m else None
 
 
-def run_fd(domain: str, problem: str, time_limit: float) -> dict:
+def run_fd(domain: str, problem: str, time_limit: float, alias: str | None = None) -> dict:
+    """Fast Downward's whole process: ``FD_SEARCH``, or the configuration ``alias`` names
+    (``lama-first``)."""
     driver = fd_driver()
     if driver is None:
         return dict(status="not installed", wall_s=None, plan=[])
     with tempfile.TemporaryDirectory() as tmp:
         plan_file = Path(tmp) / "sas_plan"
-        cmd = [sys.executable, driver, "--plan-file", str(plan_file),
-               os.path.abspath(domain), os.path.abspath(problem), "--search", FD_SEARCH]
+        how = ["--search", FD_SEARCH] if alias is None else []
+        cmd = [sys.executable, driver, *(["--alias", alias] if alias else []),
+               "--plan-file", str(plan_file), os.path.abspath(domain),
+               os.path.abspath(problem), *how]
         t0 = time.perf_counter()
         try:
             out = run_group(cmd, time_limit, cwd=tmp)
@@ -204,6 +212,10 @@ def run_fd(domain: str, problem: str, time_limit: float) -> dict:
                 ground_actions=_grab(r"Translator operators: (\d+)", log, int),
                 translate_s=_grab(r"Done! \[[\d.]+s CPU, ([\d.]+)s wall-clock\]", log),
                 search_s=_grab(r"Search time: ([\d.]+)s", log))
+
+
+def run_lama_first(domain: str, problem: str, time_limit: float) -> dict:
+    return run_fd(domain, problem, time_limit, alias="lama-first")
 
 
 def run_pyperplan(domain: str, problem: str, time_limit: float) -> dict:
@@ -289,8 +301,14 @@ CONTENDERS: dict[str, Contender] = {c.name: c for c in [
     Contender("utamp-strips", "utamp.search.solve in a warm process on the STRIPS "
               "encoding", run_utamp_warm_strips, lambda: None, lambda: package_version("utamp"),
               RUNNER.ensure),
+    Contender("utamp-lookahead", "utamp.search.solve in a warm process as scenes search: "
+              "STRIPS, lookahead states, the plan shortened", run_utamp_warm_lookahead,
+              lambda: None, lambda: package_version("utamp"), RUNNER.ensure),
     Contender("fd", f"fast-downward.py DOMAIN PROBLEM --search \"{FD_SEARCH}\"", run_fd,
               lambda: None if fd_driver() else "pip install up-fast-downward",
+              lambda: package_version("up-fast-downward")),
+    Contender("fd-lama-first", "fast-downward.py --alias lama-first DOMAIN PROBLEM",
+              run_lama_first, lambda: None if fd_driver() else "pip install up-fast-downward",
               lambda: package_version("up-fast-downward")),
     Contender("pyperplan", "pyperplan -s gbf -H hff", run_pyperplan,
               lambda: None if shutil.which("pyperplan") else "pip install pyperplan",

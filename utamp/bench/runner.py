@@ -31,6 +31,7 @@ def warm_in_process() -> None:
     from utamp.search import solve
     solve(classic.domain_text("gripper"), classic.gripper(3))
     solve(classic.domain_text("gripper"), classic.gripper(3), encoding="strips")
+    solve(classic.domain_text("gripper"), classic.gripper(3), encoding="strips", lookahead=2)
     _WARM["done"] = True
 
 
@@ -39,9 +40,13 @@ def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
     from utamp.errors import PlanningError, UnsupportedFeature
     from utamp.search import solve
     warm_in_process()
+    kw: dict = {"encoding": encoding}
+    if encoding == "lookahead":       # the scene pipeline's search on the PDDL alone
+        from utamp.execution.solve import SCENE_ENCODING, SCENE_LOOKAHEAD
+        kw = {"encoding": SCENE_ENCODING, "lookahead": SCENE_LOOKAHEAD}
     t0 = time.perf_counter()
     try:
-        res = solve(Path(domain), Path(problem), time_limit=time_limit, encoding=encoding)
+        res = solve(Path(domain), Path(problem), time_limit=time_limit, **kw)
     except PlanningError as exc:    # as the CLI's exit 34 / 31: the run's result
         status = "unsupported" if isinstance(exc, UnsupportedFeature) else "bad input"
         return dict(status=status, wall_s=time.perf_counter() - t0, plan=[],

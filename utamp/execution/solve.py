@@ -33,6 +33,19 @@ SCENE_ENCODING = "strips"
 SCENE_LOOKAHEAD = 2
 
 
+def search_options(scene: Scene, goal_atoms: tuple[str, ...],
+                   encoding: str = SCENE_ENCODING) -> dict:
+    """How a scene's task is searched (:func:`utamp.search.solve`'s keywords): the
+    encoding, the goal agenda of ``[task] agenda``, and with ``[task] lookahead`` (the
+    default) the lookahead states and, under the default agenda, one stage per object
+    when the whole goal takes long."""
+    on = scene.task.lookahead
+    return dict(encoding=encoding, agenda=goal_stages(goal_atoms, scene.task.agenda),
+                lookahead=SCENE_LOOKAHEAD if on else 0,
+                items=goal_stages(goal_atoms, "items") if (
+                    on and scene.task.agenda == "towers") else None)
+
+
 def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int = 50,
                 progress: bool = False, goal_atoms: tuple[str, ...] | None = None,
                 hand: Pose | None = None, retreat: Pose | None = None,
@@ -71,11 +84,7 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     try:
         res = solve(task.domain, task.problem,
                     time_limit=None if time_limit is None else time_limit - (t1 - t0),
-                    progress=progress, encoding=encoding,
-                    agenda=goal_stages(task.goal_atoms, scene.task.agenda),
-                    lookahead=SCENE_LOOKAHEAD if scene.task.lookahead else 0,
-                    items=goal_stages(task.goal_atoms, "items") if (
-                        scene.task.lookahead and scene.task.agenda == "towers") else None)
+                    progress=progress, **search_options(scene, task.goal_atoms, encoding))
     except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None

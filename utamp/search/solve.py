@@ -78,7 +78,7 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
     outcome, unsolvable included, is a status of the result. With ``lookahead``, a plan
     found within ``AGENDA_COMPARE_S`` is compared with the search's without it, given
-    twice the time, and the shorter kept.
+    ``PLAIN_S`` or twice the time, which is kept unless longer.
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -95,13 +95,13 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     how = _How(heuristic, preferred, memory_limit_mb, progress)
     res = _search(task, how, agenda, items if lookahead else None, lookahead, deadline)
     if lookahead and res.solved and _spent(res) <= AGENDA_COMPARE_S:
-        # found quickly: the search without lookahead, given twice the time, may find a
-        # shorter plan (on small towers it does: 4 steps where the lookahead's made 8)
-        budget = max(0.05, 2 * _spent(res))
-        end = time.perf_counter() + budget
+        # found quickly: the search without lookahead, given PLAIN_S or twice the time,
+        # may find a plan as short (on small towers: 4 steps where the lookahead's made 8),
+        # and is kept then
+        end = time.perf_counter() + max(PLAIN_S, 2 * _spent(res))
         plain = _search(task, how, agenda, None, 0,
                         end if deadline is None else min(end, deadline))
-        if plain.solved and len(plain.steps) < len(res.steps):
+        if plain.solved and len(plain.steps) <= len(res.steps):
             plain.stats["lookahead_longer"] = len(res.steps)
             res = plain
         else:
@@ -170,6 +170,11 @@ AGENDA_COMPARE_S = 0.5
 # ``items`` is tried: on sort-clutter:12 the whole goal took 7 s of search, one stage per
 # object 0.6 s (docs/search.md, "Lookahead")
 ITEMS_AFTER_S = 0.5
+# the search without lookahead gets at least this long to find a plan as short as the
+# lookahead's (found within AGENDA_COMPARE_S): the paper's dinner-for-two-panda takes 0.3 s
+# to the plan it always had, where the lookahead's, as long, put a glass where the Panda's
+# wrist met the turnips beside it (a replan at execution)
+PLAIN_S = 0.5
 
 
 def _spent(res: SearchResult) -> float:
