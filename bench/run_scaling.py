@@ -43,7 +43,7 @@ FIT_FLOOR_S = 0.5
 KEYS = ("scene", "fdr", "strips", "fd", "lama")    # the planners, as the page orders them
 FAMILIES = {"tables": [5, 10, 20, 30, 50, 70, 100],
             "non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
-            "kitchen": [1, 2, 4, 6, 8, 12, 16],
+            "kitchen": [1, 2, 4, 6, 8, 12, 16, 20, 25],
             "sort-clutter": [1, 2, 4, 8, 12, 16, 24],
             "hanoi": [3, 4, 5, 6, 7, 8, 9, 10]}
 
@@ -202,7 +202,10 @@ def report(data: dict) -> str:
           "fitted to larger sizes comes out steeper, so compare the curves in the plot, not "
           "the slopes alone. Where FD and utamp's finite-domain search both solved, they "
           "expanded exactly the same states (the last-but-one column): the difference in "
-          "time is per state and in grounding and translation, not in the search.", ""]
+          "time is per state and in grounding and translation, not in the search. *utamp "
+          "scene* buys its time with longer plans where the plain search cannot finish "
+          "within 0.5 s (the last column: on kitchen 1.2-1.6x FD's steps); where it can, its "
+          "plan is the plain search's or shorter (docs/search.md, \"Lookahead\").", ""]
     for fam, rows in data["families"].items():
         L += [f"## {fam}", "", "| size | objects | utamp scene s | utamp fdr s | utamp "
               "strips s | FD s | lama s | ground actions utamp / FD | expanded scene / fdr / "

@@ -6,6 +6,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 from utamp.cli import main
 from utamp.examples.classic import blocksworld, domain_text
 
@@ -40,6 +42,22 @@ def test_json_output(tmp_path, capsys):
     assert_plan_valid(tmp_path, d, p, obj["plan"])
     for key in ("expanded", "evaluated", "ground_actions", "search_s", "parse_s", "ground_s"):
         assert key in obj["stats"]
+
+
+def test_lookahead_option_plans_and_refuses_bad_values(tmp_path, capsys):
+    """``--lookahead K``: a valid plan with lookahead states on a 12-block task; a value
+    not a whole number from 0 to 100 is a usage error (exit 2) naming the option."""
+    d, p = _files(tmp_path, n=12)
+    assert main(["plan", str(d), str(p), "--json", "--quiet", "--lookahead", "2"]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert obj["status"] == "solved" and obj["stats"]["lookaheads"] > 0
+    assert obj["stats"]["plan_found"] >= obj["plan_length"]
+    assert_plan_valid(tmp_path, d, p, obj["plan"])
+    for bad in ("x", "-1", "101", "1.5"):
+        with pytest.raises(SystemExit) as exc:       # argparse's usage error
+            main(["plan", str(d), str(p), "--lookahead", bad])
+        assert exc.value.code == 2
+        assert "argument --lookahead" in capsys.readouterr().err
 
 
 def test_quiet_prints_no_progress(tmp_path, capsys):

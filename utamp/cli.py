@@ -125,6 +125,17 @@ def _seconds(text: str) -> float:
     return _positive(text, "seconds")
 
 
+def _lookahead(text: str) -> int:
+    """Lookahead operators per relaxed-plan operator: a whole number from 0 to 100."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if not 0 <= n <= 100:
+        raise argparse.ArgumentTypeError(f"expected 0 to 100, got {n}")
+    return n
+
+
 def _seed(text: str) -> int:
     """A seed: a whole number from 0 to 2^31 - 1 (argparse type)."""
     try:
@@ -228,14 +239,14 @@ def cmd_plan(args) -> int:
         read_s = time.perf_counter() - t0
         res = solve_task(task, heuristic=args.heuristic, preferred=not args.no_preferred,
                          time_limit=_time_left(args), memory_limit_mb=_search_memory(args),
-                         progress=not args.quiet)
+                         progress=not args.quiet, lookahead=args.lookahead)
         res.stats["parse_s"] = read_s
     else:
         domain, problem, label = _inputs(args)
         res = solve(domain, problem, heuristic=args.heuristic,
                     preferred=not args.no_preferred, time_limit=_time_left(args),
                     memory_limit_mb=_search_memory(args), progress=not args.quiet,
-                    encoding=args.encoding)
+                    encoding=args.encoding, lookahead=args.lookahead)
     wall = time.perf_counter() - t0
     res.stats.update(import_s=import_s, kernels=_kernels_mode())
     if _OWN_PROCESS["yes"]:     # Python's start and the CLI's own imports (10 ms resolution)
@@ -383,6 +394,9 @@ def cmd_solve(args) -> int:
                             if s.get("symmetry") else ""))
         if s.get("agenda_stages"):
             lines.append(f"goal agenda: {s['agenda_stages']} stages, bottom up")
+        if s.get("lookaheads"):
+            lines.append(f"lookahead: {s['lookaheads']} lookahead states; the plan "
+                         f"shortened from {s.get('plan_found', len(sol.plan))} steps")
         if s.get("method") == "agnostic":
             lines.append(f"agnostic: {s['rounds']} rounds of plan, refine and learn, "
                          f"{s['candidates']} candidate actions checked in the simulator, "
@@ -617,6 +631,10 @@ def build_parser(verb: str | None = None) -> argparse.ArgumentParser:
                    help="task the search runs on: finite-domain variables as Fast Downward's "
                         "translator builds them (default), or STRIPS with complement facts")
     p.add_argument("--no-preferred", action="store_true", help="do not use preferred operators")
+    p.add_argument("--lookahead", type=_lookahead, default=0, metavar="K",
+                   help="YAHSP's lookahead states, at most K operators per relaxed-plan "
+                        "operator, and the plan shortened (h_FF only; default 0: Fast "
+                        "Downward's search exactly; scenes use 2)")
     _limit_options(p)
     p.add_argument("--quiet", action="store_true", help="no progress or summary on stderr")
     p.add_argument("--json", action="store_true", help="print status, plan and statistics "
