@@ -133,33 +133,38 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
     """One planning of ``task``: the agenda's stages (compared with the whole goal's
     search when found quickly), else the whole goal at once, or, with ``items``, the whole
     goal for ``ITEMS_AFTER_S`` and then ``items``' stages; a staged search that finds no
-    plan gives way to the whole goal's search for the time left."""
+    plan gives way to the whole goal's search for the time left, then without the
+    lookahead, and ``items`` is not tried."""
     def left() -> float | None:
         return None if deadline is None else deadline - time.perf_counter()
 
-    def whole(limit: float | None) -> SearchResult:
+    def whole(limit: float | None, ahead: int = lookahead) -> SearchResult:
         return solve_task(task, heuristic=how.heuristic, preferred=how.preferred,
                           time_limit=limit, memory_limit_mb=how.memory_limit_mb,
-                          progress=how.progress, lookahead=lookahead)
+                          progress=how.progress, lookahead=ahead)
 
     def staged(stages: list[list[str]]) -> SearchResult | None:
         return _solve_agenda(task, stages, how.heuristic, how.preferred,
                              how.memory_limit_mb, left(), lookahead)
 
     res = None
+    failed = False          # a stage found no plan: a dead end, or items that cannot all hold
     if agenda and len(agenda) > 1 and not task.relaxed_unsolvable:
         t0 = time.perf_counter()
         res = staged(agenda)
+        failed = res is None
         if res is not None and _spent(res) <= AGENDA_COMPARE_S:
             res = _shorter(res, task, how, lookahead, left())
             res.stats["total_s"] = time.perf_counter() - t0
-    if res is None and items and len(items) > 1 and not task.relaxed_unsolvable:
+    if res is None and items and len(items) > 1 and not (failed or task.relaxed_unsolvable):
         first = left()
         res = whole(ITEMS_AFTER_S if first is None else min(first, ITEMS_AFTER_S))
         if res.status == "timeout" and (first is None or first > ITEMS_AFTER_S):
-            res = staged(items) or whole(left())
+            res = staged(items) or whole(left(), 0)
             res.stats["items_after_s"] = ITEMS_AFTER_S
-    return res if res is not None else whole(left())
+    # after a failed stage, the whole goal without the lookahead: most often its proof is an
+    # exhausted space, where lookahead states only cost (a random table: 18 s, 8 s without)
+    return res if res is not None else whole(left(), 0 if failed else lookahead)
 
 
 # a staged plan found within this many seconds is compared with the whole goal's search,
