@@ -1,7 +1,7 @@
 """How time grows with the number of objects: the benchmark families, utamp beside FD.
 
-    python3 bench/run_scaling.py [--limit 60] [--repeats 1]
-        -> docs/benchmarks-scaling.md, .json and .png (log-log)
+    python3 bench/run_scaling.py [--limit 60] [--repeats 1] [--families F ...]
+        [--only PLANNER ...] -> docs/benchmarks-scaling.md, .json and .png (log-log)
 
 Each family is a generator of utamp.scene.benchmarks grown by its size: non-monotonic (the
 paper's Task 1 with k green blocks and 2k blockers), kitchen (dinner for k: k glasses, k
@@ -244,6 +244,9 @@ def main() -> None:
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--families", nargs="*", default=list(FAMILIES))
+    ap.add_argument("--only", nargs="*", choices=KEYS, default=None,
+                    help="measure these planners again on the sizes of the earlier run, "
+                         "keeping the others' figures")
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the page and the plot from the .json of an earlier run")
     args = ap.parse_args()
@@ -260,6 +263,21 @@ def main() -> None:
         dates = old.get("dates", {f: old["when"] for f in old["families"]})
         data = {**old, "dates": dates}
     data.setdefault("dates", {})
+    if args.only:
+        old = json.loads(out.with_suffix(".json").read_text())
+        data = {**old, "dates": old.get("dates", {})}
+        for fam in args.families:
+            for row in data["families"][fam]:
+                size = ":".join(row["spec"].split(":")[:2])     # a table's seed is found again
+                new = point(size, args.limit, args.repeats,
+                            {k: k in args.only for k in ("fd", "lama")},
+                            {k: k in args.only for k in ("fdr", "strips", "scene")})
+                row.update({k: new[k] for k in args.only if k in new})
+            data["dates"][fam] = time.strftime("%Y-%m-%d") + " (" + ", ".join(args.only) + ")"
+        out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
+        plot(data, out.with_suffix(".png"))
+        out.write_text(report(data))
+        return
     for fam in args.families:
         data["dates"][fam] = time.strftime("%Y-%m-%d")
         rows = []

@@ -76,9 +76,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     the whole goal's search has not ended within ``ITEMS_AFTER_S``; when it finds no plan
     either, the whole goal's search runs again for the time left. Raises
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
-    outcome, unsolvable included, is a status of the result. With ``lookahead``, a plan
-    found within ``AGENDA_COMPARE_S`` is compared with the search's without it, given
-    ``PLAIN_S`` or twice the time, which is kept unless longer.
+    outcome, unsolvable included, is a status of the result. With ``lookahead``, the search
+    without it runs first, for ``PLAIN_S``, and the lookahead's only when that has not
+    ended.
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -93,19 +93,17 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     t2 = time.perf_counter()
     deadline = None if time_limit is None else t0 + time_limit
     how = _How(heuristic, preferred, memory_limit_mb, progress)
-    res = _search(task, how, agenda, items if lookahead else None, lookahead, deadline)
-    if lookahead and res.solved and _spent(res) <= AGENDA_COMPARE_S:
-        # found quickly: the search without lookahead, given PLAIN_S or twice the time,
-        # may find a plan as short (on small towers: 4 steps where the lookahead's made 8),
-        # and is kept then
-        end = time.perf_counter() + max(PLAIN_S, 2 * _spent(res))
-        plain = _search(task, how, agenda, None, 0,
-                        end if deadline is None else min(end, deadline))
-        if plain.solved and len(plain.steps) <= len(res.steps):
-            plain.stats["lookahead_longer"] = len(res.steps)
-            res = plain
-        else:
-            res.stats["lookahead_compared"] = len(plain.steps) if plain.solved else None
+    if not lookahead:
+        res = _search(task, how, agenda, None, 0, deadline)
+    else:
+        # the plain search first, for PLAIN_S: on small and medium tasks its plans are the
+        # shorter (a tower of two: 4 steps, the lookahead's 8; the paper's tasks: 34 and 47
+        # against 54 and 61); then the lookahead, for the time left
+        end = time.perf_counter() + PLAIN_S
+        res = _search(task, how, agenda, None, 0, end if deadline is None else min(end, deadline))
+        if res.status == "timeout" and (deadline is None or time.perf_counter() < deadline):
+            res = _search(task, how, agenda, items, lookahead, deadline)
+            res.stats["lookahead_after_s"] = PLAIN_S
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
@@ -175,10 +173,9 @@ AGENDA_COMPARE_S = 0.5
 # ``items`` is tried: on sort-clutter:12 the whole goal took 7 s of search, one stage per
 # object 0.6 s (docs/search.md, "Lookahead")
 ITEMS_AFTER_S = 0.5
-# the search without lookahead gets at least this long to find a plan as short as the
-# lookahead's (found within AGENDA_COMPARE_S): the paper's dinner-for-two-panda takes 0.3 s
-# to the plan it always had, where the lookahead's, as long, put a glass where the Panda's
-# wrist met the turnips beside it (a replan at execution)
+# with ``lookahead``, the plain search runs this long first and the lookahead only when it
+# has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
+# lookahead's, as long, put a glass where the Panda's wrist met the turnips beside it
 PLAIN_S = 0.5
 
 
