@@ -203,9 +203,11 @@ def report(data: dict) -> str:
           "the slopes alone. Where FD and utamp's finite-domain search both solved, they "
           "expanded exactly the same states (the last-but-one column): the difference in "
           "time is per state and in grounding and translation, not in the search. *utamp "
-          "scene* buys its time with longer plans where the plain search cannot finish "
-          "within 0.5 s (the last column: on kitchen 1.2-1.6x FD's steps); where it can, its "
-          "plan is the plain search's or shorter (docs/search.md, \"Lookahead\").", ""]
+          "scene* runs the plain STRIPS search for 0.5 s, then the lookahead: where the "
+          "plain search ends in that time the plan is its plan; beyond, the lookahead buys "
+          "its time with longer plans (the last column: on kitchen 1.2-1.6x FD's steps), "
+          "and on Towers of Hanoi, whose plans have no detours to skip, it is slower than "
+          "the plain search (docs/search.md, \"Lookahead\").", ""]
     for fam, rows in data["families"].items():
         L += [f"## {fam}", "", "| size | objects | utamp scene s | utamp fdr s | utamp "
               "strips s | FD s | lama s | ground actions utamp / FD | expanded scene / fdr / "
@@ -273,7 +275,8 @@ def main() -> None:
                             {k: k in args.only for k in ("fd", "lama")},
                             {k: k in args.only for k in ("fdr", "strips", "scene")})
                 row.update({k: new[k] for k in args.only if k in new})
-            data["dates"][fam] = time.strftime("%Y-%m-%d") + " (" + ", ".join(args.only) + ")"
+            data["dates"][fam] = (data["dates"].get(fam, "") + ", " + time.strftime("%Y-%m-%d")
+                                  + " `--only " + " ".join(args.only) + "`").lstrip(", ")
         out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
         plot(data, out.with_suffix(".png"))
         out.write_text(report(data))
