@@ -301,8 +301,9 @@ CONTENDERS: dict[str, Contender] = {c.name: c for c in [
     Contender("utamp-strips", "utamp.search.solve in a warm process on the STRIPS "
               "encoding", run_utamp_warm_strips, lambda: None, lambda: package_version("utamp"),
               RUNNER.ensure),
-    Contender("utamp-lookahead", "utamp.search.solve in a warm process as scenes search: "
-              "STRIPS, lookahead states, the plan shortened", run_utamp_warm_lookahead,
+    Contender("utamp-lookahead", "utamp.search.solve in a warm process with the lookahead "
+              "scenes fall back to: STRIPS, lookahead states, the plan shortened",
+              run_utamp_warm_lookahead,
               lambda: None, lambda: package_version("utamp"), RUNNER.ensure),
     Contender("fd", f"fast-downward.py DOMAIN PROBLEM --search \"{FD_SEARCH}\"", run_fd,
               lambda: None if fd_driver() else "pip install up-fast-downward",

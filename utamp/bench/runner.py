@@ -41,7 +41,7 @@ def run_utamp_inprocess(domain: str, problem: str, time_limit: float,
     from utamp.search import solve
     warm_in_process()
     kw: dict = {"encoding": encoding}
-    if encoding == "lookahead":       # the scene pipeline's search on the PDDL alone
+    if encoding == "lookahead":       # the lookahead search scenes fall back to
         from utamp.execution.solve import SCENE_ENCODING, SCENE_LOOKAHEAD
         kw = {"encoding": SCENE_ENCODING, "lookahead": SCENE_LOOKAHEAD}
     t0 = time.perf_counter()

@@ -10,6 +10,7 @@ from ..errors import PDDLError
 from ..geometry import Pose, perceive
 from ..scene.model import Scene
 from ..search import solve
+from ..search.solve import PLAIN_S
 from .agenda import goal_stages
 from .explain import conflicting_items, goal_conflict, unreachable_goal
 from .problem import utamp_task
@@ -37,11 +38,11 @@ def search_options(scene: Scene, goal_atoms: tuple[str, ...],
                    encoding: str = SCENE_ENCODING) -> dict:
     """How a scene's task is searched (:func:`utamp.search.solve`'s keywords): the
     encoding, the goal agenda of ``[task] agenda``, and with ``[task] lookahead`` (the
-    default) the lookahead states and, under the default agenda, one stage per object
-    when the whole goal takes long."""
+    default) the plain search for ``PLAIN_S``, then the lookahead states and, under the
+    default agenda, one stage per object when the whole goal takes long."""
     on = scene.task.lookahead
     return dict(encoding=encoding, agenda=goal_stages(goal_atoms, scene.task.agenda),
-                lookahead=SCENE_LOOKAHEAD if on else 0,
+                lookahead=SCENE_LOOKAHEAD if on else 0, plain_first=PLAIN_S if on else 0.0,
                 items=goal_stages(goal_atoms, "items") if (
                     on and scene.task.agenda == "towers") else None)
 

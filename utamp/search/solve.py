@@ -63,7 +63,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
           preferred: bool = True, time_limit: float | None = None,
           memory_limit_mb: float | None = None, progress: bool = False,
           encoding: str = "fdr", agenda: list[list[str]] | None = None,
-          lookahead: int = 0, items: list[list[str]] | None = None) -> SearchResult:
+          lookahead: int = 0, items: list[list[str]] | None = None,
+          plain_first: float = 0.0) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
@@ -76,9 +77,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     the whole goal's search has not ended within ``ITEMS_AFTER_S``; when it finds no plan
     either, the whole goal's search runs again for the time left. Raises
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
-    outcome, unsolvable included, is a status of the result. With ``lookahead``, the search
-    without it runs first, for ``PLAIN_S``, and the lookahead's only when that has not
-    ended.
+    outcome, unsolvable included, is a status of the result. With ``lookahead`` and
+    ``plain_first`` seconds, the search without the lookahead runs first for that long, and
+    the lookahead's only when it has not ended (scenes: ``PLAIN_S``).
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -95,15 +96,17 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     how = _How(heuristic, preferred, memory_limit_mb, progress)
     if not lookahead:
         res = _search(task, how, agenda, None, 0, deadline)
+    elif plain_first <= 0:
+        res = _search(task, how, agenda, items, lookahead, deadline)
     else:
-        # the plain search first, for PLAIN_S: on small and medium tasks its plans are the
-        # shorter (a tower of two: 4 steps, the lookahead's 8; the paper's tasks: 34 and 47
-        # against 54 and 61); then the lookahead, for the time left
-        end = time.perf_counter() + PLAIN_S
+        # the plain search first: on small and medium tasks its plans are the shorter (a
+        # tower of two: 4 steps, the lookahead's 8; the paper's tasks: 34 and 47 against
+        # 54 and 61); then the lookahead, for the time left
+        end = time.perf_counter() + plain_first
         res = _search(task, how, agenda, None, 0, end if deadline is None else min(end, deadline))
         if res.status == "timeout" and (deadline is None or time.perf_counter() < deadline):
             res = _search(task, how, agenda, items, lookahead, deadline)
-            res.stats["lookahead_after_s"] = PLAIN_S
+            res.stats["lookahead_after_s"] = plain_first
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
@@ -173,8 +176,8 @@ AGENDA_COMPARE_S = 0.5
 # ``items`` is tried: on sort-clutter:12 the whole goal took 7 s of search, one stage per
 # object 0.6 s (docs/search.md, "Lookahead")
 ITEMS_AFTER_S = 0.5
-# with ``lookahead``, the plain search runs this long first and the lookahead only when it
-# has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
+# scenes' ``plain_first``: the plain search runs this long first and the lookahead only
+# when it has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
 # lookahead's, as long, put a glass where the Panda's wrist met the turnips beside it
 PLAIN_S = 0.5
 
