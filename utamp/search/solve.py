@@ -164,7 +164,8 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
             res = staged(items) or whole(left(), 0)
             res.stats["items_after_s"] = ITEMS_AFTER_S
     # after a failed stage, the whole goal without the lookahead: most often its proof is an
-    # exhausted space, where lookahead states only cost (a random table: 18 s, 8 s without)
+    # exhausted space, where lookahead states only cost (random_default_scene(40)'s proof:
+    # 18.5 s with them and the stages per object, 11.7 s without, bench/run_defaults.py)
     return res if res is not None else whole(left(), 0 if failed else lookahead)
 
 
