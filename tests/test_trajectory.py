@@ -11,20 +11,15 @@ from scipy.interpolate import CubicHermiteSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from utamp.execution import spline_trajectory
+from utamp.execution.trajectory import keyframes
 from utamp.geometry import Pose
 
 
 def reference(waypoints: list[Pose], samples: int):
-    """The trajectory as scipy builds it (the implementation before it was written out)."""
-    pts: list[Pose] = []
-    for w in waypoints:
-        if not pts or not w.isclose(pts[-1], atol=1e-9):
-            pts.append(w)
-    if len(pts) == 1:
-        pts.append(pts[0])
+    """The trajectory as scipy builds it (the implementation before it was written out),
+    through the same key frames."""
+    pts, key_t = keyframes(waypoints)
     P = np.stack([w.position for w in pts])
-    seg = np.maximum(np.linalg.norm(np.diff(P, axis=0), axis=1), 1e-6)
-    key_t = np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
     t = np.linspace(0.0, 1.0, samples)
     pos = CubicHermiteSpline(key_t, P, np.zeros_like(P))(t)
     rots = Slerp(key_t, Rotation.from_matrix(np.stack([w.rotation for w in pts])))

@@ -29,16 +29,8 @@ def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
     a motion, a second on a 400-step plan."""
     if samples < 3:
         raise ValueError(f"samples must be at least 3, got {samples}")
-    pts: list[Pose] = []
-    for w in waypoints:
-        if not pts or not w.isclose(pts[-1], atol=1e-9):
-            pts.append(w)
-    if len(pts) == 1:
-        pts.append(pts[0])
+    pts, key_t = keyframes(waypoints)
     P = np.stack([w.position for w in pts])
-    seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
-    seg = np.maximum(seg, 1e-6)  # pure rotations still take time
-    key_t = np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
     t = np.linspace(0.0, 1.0, samples)
     i = np.clip(np.searchsorted(key_t, t, side="right") - 1, 0, len(pts) - 2)
     s = (t - key_t[i]) / (key_t[i + 1] - key_t[i])
@@ -48,6 +40,20 @@ def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
     pos = P[i] + ease[:, None] * (P[i + 1] - P[i])
     q = np.stack([_quaternion(w.rotation) for w in pts])
     return Trajectory(t, pos, _matrices(_slerp(q[i], q[i + 1], s)))
+
+
+def keyframes(waypoints: list[Pose]) -> tuple[list[Pose], np.ndarray]:
+    """The waypoints with consecutive equal ones merged (at least two), and their times in
+    [0, 1] by chord length (a pure rotation still takes time)."""
+    pts: list[Pose] = []
+    for w in waypoints:
+        if not pts or not w.isclose(pts[-1], atol=1e-9):
+            pts.append(w)
+    if len(pts) == 1:
+        pts.append(pts[0])
+    P = np.stack([w.position for w in pts])
+    seg = np.maximum(np.linalg.norm(np.diff(P, axis=0), axis=1), 1e-6)
+    return pts, np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
 
 
 def _quaternion(R: np.ndarray) -> np.ndarray:

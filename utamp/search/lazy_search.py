@@ -31,7 +31,7 @@ import numpy as np
 
 from . import heuristic as H
 from .compiled import njit
-from .shorten import shorten
+from .shorten import all_set, apply_op, shorten
 from .task import GroundTask
 
 # kernel status codes
@@ -127,36 +127,17 @@ def _pop(L, sc, head_blk, head_pos, tail_blk, tail_pos, blk, blk_next):
 def _successor(parent, op, out, T):
     """``out`` = the packed state ``op`` makes of the packed state ``parent``."""
     out[:] = parent
-    del_ptr, del_idx = T.del_ptr, T.del_idx
-    add_ptr, add_idx = T.add_ptr, T.add_idx
-    for j in range(del_ptr[op], del_ptr[op + 1]):
-        f = del_idx[j]
-        out[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
-    for j in range(add_ptr[op], add_ptr[op + 1]):
-        f = add_idx[j]
-        out[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+    _apply(out, op, T)
 
 
 @njit(cache=True, inline="always")
 def _applicable(words, o, T):
-    pre_ptr, pre_idx = T.pre_ptr, T.pre_idx
-    for j in range(pre_ptr[o], pre_ptr[o + 1]):
-        f = pre_idx[j]
-        if not (words[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
-            return False
-    return True
+    return all_set(words, T.pre_idx, T.pre_ptr[o], T.pre_ptr[o + 1])
 
 
 @njit(cache=True, inline="always")
 def _apply(words, o, T):
-    del_ptr, del_idx = T.del_ptr, T.del_idx
-    add_ptr, add_idx = T.add_ptr, T.add_idx
-    for j in range(del_ptr[o], del_ptr[o + 1]):
-        f = del_idx[j]
-        words[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
-    for j in range(add_ptr[o], add_ptr[o + 1]):
-        f = add_idx[j]
-        words[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+    apply_op(words, o, T.add_ptr, T.add_idx, T.del_ptr, T.del_idx)
 
 
 @njit(cache=True, inline="always")

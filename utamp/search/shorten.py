@@ -30,6 +30,27 @@ def shorten(task: GroundTask, plan: list[int]) -> list[int]:
     return [o for o, k in zip(plan, keep.tolist(), strict=True) if k]
 
 
+@njit(cache=True, inline="always")
+def all_set(words, idx, lo, hi):
+    """Are the facts ``idx[lo:hi]`` all set in the packed state ``words``?"""
+    for k in range(lo, hi):
+        f = idx[k]
+        if not (words[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def apply_op(words, o, add_ptr, add_idx, del_ptr, del_idx):
+    """Operator ``o``'s deletes, then its adds, on the packed state ``words``."""
+    for k in range(del_ptr[o], del_ptr[o + 1]):
+        f = del_idx[k]
+        words[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
+    for k in range(add_ptr[o], add_ptr[o + 1]):
+        f = add_idx[k]
+        words[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+
+
 @njit(cache=True)
 def eliminate(init_words, plan, pre_ptr, pre_idx, add_ptr, add_idx, del_ptr, del_idx, goal):
     """Which steps of ``plan`` (operator ids, valid from the packed state ``init_words``)
@@ -47,45 +68,19 @@ def eliminate(init_words, plan, pre_ptr, pre_idx, add_ptr, add_idx, del_ptr, del
             if not keep[i]:
                 continue
             trial[:] = state
-            for j in range(n):
-                drop[j] = False
+            drop[:] = False
             drop[i] = True
             for j in range(i + 1, n):
                 if not keep[j]:
                     continue
                 o = plan[j]
-                ok = True
-                for k in range(pre_ptr[o], pre_ptr[o + 1]):
-                    f = pre_idx[k]
-                    if not (trial[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
-                        ok = False
-                        break
-                if not ok:
+                if all_set(trial, pre_idx, pre_ptr[o], pre_ptr[o + 1]):
+                    apply_op(trial, o, add_ptr, add_idx, del_ptr, del_idx)
+                else:
                     drop[j] = True
-                    continue
-                for k in range(del_ptr[o], del_ptr[o + 1]):
-                    f = del_idx[k]
-                    trial[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
-                for k in range(add_ptr[o], add_ptr[o + 1]):
-                    f = add_idx[k]
-                    trial[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
-            reached = True
-            for k in range(goal.shape[0]):
-                f = goal[k]
-                if not (trial[f >> 6] >> np.uint64(f & 63)) & np.uint64(1):
-                    reached = False
-                    break
-            if reached:
-                for j in range(n):
-                    if drop[j]:
-                        keep[j] = False
+            if all_set(trial, goal, 0, goal.shape[0]):
+                keep[drop] = False
                 changed = True
                 continue      # step i is gone: the state before the next step is this one
-            o = plan[i]
-            for k in range(del_ptr[o], del_ptr[o + 1]):
-                f = del_idx[k]
-                state[f >> 6] &= ~(np.uint64(1) << np.uint64(f & 63))
-            for k in range(add_ptr[o], add_ptr[o + 1]):
-                f = add_idx[k]
-                state[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
+            apply_op(state, plan[i], add_ptr, add_idx, del_ptr, del_idx)
     return keep
