@@ -502,3 +502,37 @@ def test_a_pick_that_puts_the_hand_into_a_box_beside_it_is_left_out():
            if str(V.arm_pick("c", spot, "under", "on", *g[:2])) in facts}
     assert task.arm.beside_blocked > 0
     assert top == {"front", "back"}, top            # fingers front and back only
+
+
+def test_a_place_that_puts_the_hand_into_a_box_beside_the_target_is_left_out():
+    """d (6 cm) with a 14 cm box 2 cm beside it: putting c on d from the top with the
+    fingers across towards the tall box brings the Panda's hand into it; the pass leaves
+    those places out (d has other places that are clear), and the plan executes with no
+    arm replan. With the tall box far away, the same places are the arm's."""
+    from utamp.domains import vocabulary as V
+    from utamp.execution.problem import utamp_task
+    from utamp.run import execute
+
+    from .scene_gen import table_scene
+
+    def scene(y: float):
+        return load_scene(table_scene("beside-place", ["c on d", "hand empty"], {
+            "c": ([0.04, 0.04, 0.04], [0.45, -0.25, 0.02]),
+            "d": ([0.06, 0.06, 0.06], [0.5, 0.0, 0.03]),
+            "tall": ([0.04, 0.04, 0.14], [0.5, y, 0.07])}))
+
+    def top_places(task) -> set[str]:
+        """The first fingers of c's places on d with the palm on c's top."""
+        return {f[6] for f in task.arm.facts
+                if tuple(f[:6]) == tuple(V.arm_place("c", "d", "under", "on", "on", "")[:6])}
+
+    near = scene(0.07)
+    task = utamp_task(near)
+    assert task.arm.place_beside_blocked > 0
+    assert top_places(task) == {"front", "back"}, top_places(task)
+    sol = solve_scene(near)
+    assert sol.solved
+    report = execute(near, sol)
+    assert report.ok and not report.arm_replans, str(report.failure)
+    far = utamp_task(scene(0.3))
+    assert {"left", "right"} <= top_places(far), top_places(far)

@@ -294,13 +294,13 @@ class PoseChecker:
         for name in self._beside.bodies:
             self._beside.enable(name, False)
 
-    def hits_beside(self, hand: Pose, q: np.ndarray, skip: str) -> str:
+    def hits_beside(self, hand: Pose, q: np.ndarray, skip: set[str]) -> str:
         """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
-        of :meth:`beside` but ``skip`` (the one it grasps), or ""."""
+        of :meth:`beside` but those of ``skip`` (the one it holds, the support), or ""."""
         arm, obs = self.arm, self._beside
         assert arm is not None and obs is not None
         for name in obs.bodies:
-            obs.enable(name, name != skip)
+            obs.enable(name, name not in skip)
         if self.scene.robot.rail is not None:
             arm.move_base(self.base_for(hand))
         arm.set_q(q, 2 * arm.finger_travel)

@@ -287,4 +287,82 @@ def conflicting_items(scene: Scene, task, searched_s: float, budget_s: float = 1
     return keep or None
 
 
-__all__ = ["conflicting_items", "goal_conflict", "unreachable_goal"]
+# ------------------------------------------------------- goals proved on fewer objects
+
+def support_closure(start: set[str], objects: set[str], fits: set[tuple[str, str]],
+                    under: dict[str, str]) -> set[str]:
+    """``start`` and every object one of them could ever rest on (``can-support``, or
+    under it at the start), and so on: the objects a goal over ``start`` cannot do
+    without. Every other object can only stand in the way: on a place, on top of one of
+    these (making it not clear), in the hand's room."""
+    keep = set(start)
+    grow = True
+    while grow:
+        grow = False
+        for x in sorted(objects - keep):
+            if any((x, k) in fits or under.get(k) == x for k in keep):
+                keep.add(x)
+                grow = True
+    return keep
+
+
+def projected_conflict(scene: Scene, task, budget_s: float = 1.0) -> str:
+    """A goal item proved to have no plan on the objects it cannot do without
+    (:func:`support_closure`), the other objects left out, or "".
+
+    Leaving an object out that none of those could rest on only removes what could be in
+    the way: its place stays (the tabletop parts are kept by name), so every plan of the
+    whole scene, its steps moving the left-out objects dropped, is a plan of the smaller
+    one. No plan there (its few states searched through) is no plan here; a table of ten
+    boxes where three large ones must swap places with no room to do so
+    (tests/scene_gen.random_default_scene(40)) is proved so in a few hundred states
+    instead of 76,520. Support mode only; each smaller task gets a share of ``budget_s``."""
+    import dataclasses
+    import time
+
+    from ..search import solve
+    from .problem import utamp_task
+    if scene.task.mode != "support" or task.percept is None:
+        return ""
+    t0 = time.perf_counter()
+    facts = task.percept.facts
+    objects = {i.name for i in scene.items if i.kind == "object"}
+    fits = V.fits_on(facts)
+    under = {o: s[0] for o, s in V.resting(facts, objects).items() if s[0] in objects}
+    items = [g for g in scene.task.goal if g.relation in ("on", "in", "start")]
+
+    def needs(g: Goal) -> set[str]:
+        return {x for x in (g.subject, g.target) if x in objects}
+
+    tried: set[frozenset[str]] = set()
+    parts = tuple(b for b in scene.boxes if scene.table_of(b.name) is not None)
+    for keep in sorted((support_closure(needs(g), objects, fits, under) for g in items),
+                       key=len):
+        if len(keep) >= len(objects) or frozenset(keep) in tried:
+            continue
+        tried.add(frozenset(keep))
+        left = budget_s - (time.perf_counter() - t0)
+        if left <= 0.05:
+            break
+        goal = tuple(g for g in items if needs(g) <= keep)
+        small = dataclasses.replace(
+            scene, items=tuple(i for i in scene.items if i.kind != "object" or i.name in keep),
+            pinned_parts=parts, yaw_kept=scene.base_yaw,
+            task=dataclasses.replace(scene.task, goal=goal))
+        sub = utamp_task(small)
+        res = solve(sub.domain, sub.problem, encoding="strips", time_limit=min(left, 0.5))
+        if res.status != "unsolvable":
+            continue
+        names = sorted(keep)
+        boxes = ", ".join(names[:-1]) + f" and {names[-1]}" if len(names) > 1 else names[0]
+        what = (f"'{goal[0].text()}' has no plan even alone" if len(goal) == 1 else
+                " and ".join(f"'{g.text()}'" for g in goal) + " cannot hold together")
+        n = res.stats.get("expanded", 0)
+        return (f"{what}: not with {boxes} alone (the boxes it needs and those they could "
+                f"rest on; every state of theirs searched, {n:,} expanded), and the other "
+                "boxes could only be in the way")
+    return ""
+
+
+__all__ = ["conflicting_items", "goal_conflict", "projected_conflict", "support_closure",
+           "unreachable_goal"]

@@ -52,6 +52,8 @@ class ArmFacts:
     # and the objects that keep such picks, having no other
     beside_blocked: int = 0
     beside_kept: list[str] = field(default_factory=list)
+    # places left out for a link in a box standing beside the target at the start
+    place_beside_blocked: int = 0
 
 
 def mirrored(grasps) -> list[tuple[str, str, str]]:
@@ -150,17 +152,12 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 steps.append(("place", o1, here, (o2, a, b), key))
                 if key in memo or key in todo:
                     continue
-                if b == V.IN:
-                    target = in_space_pose(b2.pose, b2.size, b1.size)
-                else:
-                    target = object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
+                target = _placed(b1, b2, a, b)
                 per: dict = {}
                 for g in grasps:
                     if b != V.IN and a in g:
                         continue
-                    hand = hand_pose_grasping(target, g, b1.size)
-                    pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
-                           pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
+                    hand, pre = _place_poses(target, b1, b2, a, b, g)
                     twin = per.get(mirror(g), (None, None))
                     place = ask("place", hand, pre, g, b1.size, twin[0])
                     again = place
@@ -205,6 +202,12 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     checker.beside([boxes[o] for o in objects])
     placed: set[tuple[str, str]] = set()
     placed_why: dict[tuple[str, str], str] = {}
+    # (object, its table or support) -> the places left out: (support, their facts)
+    blocked_places: dict[tuple[str, str], list] = {}
+    free_places: set[tuple[str, str]] = set()
+    above: dict[str, set[str]] = {}                    # support -> what rests on it now
+    for o, (s, _, _) in start.items():
+        above.setdefault(s, set()).add(o)
     for step in steps:
         if step[0] == "pick":
             _, o1, (o2, a, b), picks = step
@@ -221,7 +224,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                                                           ("grasp", hand))):
                     ans = checker.answer(pose)
                     if ans is not None and ans.ok:
-                        hit = checker.hits_beside(pose, ans.q, o1)
+                        hit = checker.hits_beside(pose, ans.q, {o1})
                         if hit:
                             hit = f"{label} {hit}"
                             break
@@ -238,6 +241,8 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             continue
         _, o1, here, (o2, a, b), key = step
         judged = memo[key]
+        target = None
+        group = (o1, scene.table_of(o2) or o2)
         for g, (why, again) in judged.items():
             # the hand keeps the finger order it picked with, and the task's state does
             # not tell the two apart (the same parts touch the hand): a place is the arm's
@@ -247,9 +252,40 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 placed_why.setdefault((o1, o2), why)
                 continue
             placed.add((o1, o2))
-            out.facts.append(V.arm_place(o1, o2, a, b, *g[:2]))
+            made = [V.arm_place(o1, o2, a, b, *g[:2])]
             if here != (o2, a, b) and not again:
-                out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+                made.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+            # against the boxes standing beside the target at the start (the support and
+            # what stands on it aside: it is clear by then), in both finger orders
+            if target is None:
+                target = _placed(boxes[o1], boxes[o2], a, b)
+                skip = {o1, o2} | above.get(o2, set())
+            hit = ""
+            for h in (g, mirror(g)):
+                for label, pose in zip(("place", "pre-place"), _place_poses(
+                        target, boxes[o1], boxes[o2], a, b, h), strict=True):
+                    ans = checker.answer(pose)
+                    if ans is not None and ans.ok and (hit := checker.hits_beside(
+                            pose, ans.q, skip)):
+                        hit = f"{label} {hit}"
+                        break
+                if hit:
+                    break
+            if hit:
+                out.place_beside_blocked += 1
+                blocked_places.setdefault(group, []).append((o2, made))
+                placed_why.setdefault((o1, o2), hit)
+                continue
+            free_places.add(group)
+            out.facts.extend(made)
+    # a place is left out for a box beside it only where the object has another place on
+    # that table (or support) that is clear: else it keeps them (the box may be gone by
+    # then; the loop's denial decides)
+    for group, kept in blocked_places.items():
+        if group not in free_places:
+            for o2, made in kept:
+                out.facts.extend(made)
+                placed.add((group[0], o2))
     checker.beside_off()
     out.unplaceable = {k: v for k, v in placed_why.items() if k not in placed}
     out.facts = list(dict.fromkeys(out.facts))
@@ -257,6 +293,22 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     out.asked = checker.asked - asked0
     out.computed = checker.computed - computed0
     return out
+
+
+def _placed(b1, b2, a: str, b: str) -> Pose:
+    """Where a place of ``b1`` onto (or into) ``b2``, its part ``a`` on ``b2``'s ``b``,
+    puts it."""
+    if b == V.IN:
+        return in_space_pose(b2.pose, b2.size, b1.size)
+    return object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
+
+
+def _place_poses(target: Pose, b1, b2, a: str, b: str, g) -> tuple[Pose, Pose]:
+    """The hand's pose and pre-pose of a place of ``b1`` at ``target`` with grasp ``g``."""
+    hand = hand_pose_grasping(target, g, b1.size)
+    pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
+           pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
+    return hand, pre
 
 
 def _cm(m: float) -> str:

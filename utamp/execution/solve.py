@@ -3,6 +3,8 @@ out (perception, the PDDL task, the search, then ``solution.plan_solution``)."""
 
 from __future__ import annotations
 
+import dataclasses
+import sys
 import time
 
 from ..domains import vocabulary as V
@@ -12,7 +14,7 @@ from ..scene.model import Scene
 from ..search import solve
 from ..search.solve import PLAIN_S
 from .agenda import goal_stages
-from .explain import conflicting_items, goal_conflict, unreachable_goal
+from .explain import conflicting_items, goal_conflict, projected_conflict, unreachable_goal
 from .problem import utamp_task
 from .solution import Solution, plan_solution
 
@@ -32,6 +34,8 @@ SCENE_ENCODING = "strips"
 # operators a lookahead may apply per relaxed-plan operator (its repairs included), when
 # the scene's [task] lookahead is on (the default): docs/search.md, "Lookahead"
 SCENE_LOOKAHEAD = 2
+# at most this long for the proof on fewer objects (explain.projected_conflict)
+PROOF_S = 1.0
 
 
 def search_options(scene: Scene, goal_atoms: tuple[str, ...],
@@ -62,8 +66,79 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     planner's (:func:`utamp.search.solve`); see ``SCENE_ENCODING`` for the default.
     ``time_limit`` counts from the call: perception and the search share it.
 
+    A scene with free tabletop parts is planned in two rounds of places (as PDDLStream's
+    incremental algorithm grounds a growing set of values: Garrett et al., ICAPS 2020):
+    first with only the free parts nearest the objects (``FIRST_PLACES``, or one per
+    object), which a plan mostly needs a few of; only when that finds no plan (in half the
+    limit), with all of them, so that "no plan" still means none with every place. The
+    arm's pass and the grounding grow with the places (docs/search.md, "Places in rounds").
+
     This is the "utamp" method of the run layer's registry (:mod:`utamp.run.methods`),
     where the other methods (the agnostic baseline) are chosen."""
+    t0 = time.perf_counter()
+    first = _first_places(scene)
+    if first is None:
+        return _solve_once(scene, time_limit=time_limit, samples=samples,
+                           progress=progress, goal_atoms=goal_atoms, hand=hand,
+                           retreat=retreat, known=known, encoding=encoding, held=held,
+                           denied=denied)
+    kept, total = _places(first), _places(scene)
+    # the first round may take half the limit; without a limit, its search is the smaller
+    out = _solve_once(first, time_limit=None if time_limit is None else time_limit / 2,
+                      samples=samples, progress=progress, goal_atoms=goal_atoms, hand=hand,
+                      retreat=retreat, known=known, encoding=encoding, held=held,
+                      denied=denied)
+    if out.stats.get("refused") == "goal":
+        return out                # the goal cannot hold, whatever the places
+    if out.solved:
+        # the plan's parts are the full scene's, by name and pose: the user's scene it is
+        out.scene = scene
+        out.stats["table_places"] = f"{kept} of {total}"
+        return out
+    spent = time.perf_counter() - t0
+    if progress:
+        print(f"utamp: no plan with {kept} of the {total} tabletop places (those nearest "
+              f"the objects; {out.status} in {spent:.2f} s): planning with all of them",
+              file=sys.stderr, flush=True)
+    if time_limit is not None and time_limit - spent <= 0:
+        return out
+    again = _solve_once(scene, time_limit=None if time_limit is None else time_limit - spent,
+                        samples=samples, progress=progress, goal_atoms=goal_atoms,
+                        hand=hand, retreat=retreat, known=known, encoding=encoding,
+                        held=held, denied=denied)
+    again.stats.update(table_places=f"{total} of {total}", first_round_s=spent)
+    return again
+
+
+# free tabletop parts kept (per table) in the first round: at least FIRST_PLACES, or
+# PLACES_PER_OBJECT for each object. On the random tables of bench/run_defaults.py the
+# plans with every place used at most one free part
+FIRST_PLACES = 4
+PLACES_PER_OBJECT = 1
+
+
+def _first_places(scene: Scene) -> Scene | None:
+    """The first round of places of a scene with free tabletop parts: the same scene with
+    only the free parts nearest its objects (``FIRST_PLACES``, or one per object, per
+    table). None when there is no first round (no free parts, or no fewer of them)."""
+    if not scene.free_tabletop_parts or scene.free_parts_kept is not None:
+        return None
+    n = sum(i.kind == "object" for i in scene.items)
+    first = dataclasses.replace(scene, free_parts_kept=max(FIRST_PLACES,
+                                                           PLACES_PER_OBJECT * n))
+    return first if len(first.boxes) < len(scene.boxes) else None
+
+
+def _places(scene: Scene) -> int:
+    """The scene's tabletop parts (those where objects stand and the free ones)."""
+    return sum(scene.table_of(b.name) is not None for b in scene.boxes)
+
+
+def _solve_once(scene: Scene, *, time_limit: float | None, samples: int, progress: bool,
+                goal_atoms: tuple[str, ...] | None, hand: Pose | None,
+                retreat: Pose | None, known: tuple[str, ...], encoding: str,
+                held: tuple[str, tuple[str, str, str]] | None, denied: tuple) -> Solution:
+    """:func:`solve_scene` on the scene's places as they are."""
     t0 = time.perf_counter()
     fresh = goal_atoms is None and held is None
     percept = perceive(scene) if fresh else None
@@ -75,7 +150,7 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if refused:
         out = plan_solution(scene, task, None, status="unsolvable")
         out.stats.update(reason=refused, perceive_s=t1 - t0, plan_length=0,
-                         **_arm_stats(task))
+                         refused="goal" if conflict else "arm", **_arm_stats(task))
         return out
     if time_limit is not None and t1 - t0 >= time_limit:   # the limit covers perception
         out = plan_solution(scene, task, None, status="timeout")
@@ -83,9 +158,13 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
                          perceive_s=t1 - t0, plan_length=0)
         return out
     try:
-        res = solve(task.domain, task.problem,
-                    time_limit=None if time_limit is None else time_limit - (t1 - t0),
-                    progress=progress, **search_options(scene, task.goal_atoms, encoding))
+        left = None if time_limit is None else time_limit - (t1 - t0)
+        # when the plain search has not ended: the goal's items on fewer objects, which
+        # proves most impossible tables in milliseconds where their spaces take seconds
+        proof = (None if not fresh else lambda: projected_conflict(
+            scene, task, PROOF_S if left is None else min(PROOF_S, left / 4)))
+        res = solve(task.domain, task.problem, time_limit=left, progress=progress,
+                    proof=proof, **search_options(scene, task.goal_atoms, encoding))
     except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None
@@ -94,10 +173,19 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
         why = unreachable_goal(scene, task)       # relaxed-unreachable: say which, and why
         if why:
             res.stats["reason"] = why
-    elif res.status in ("unsolvable", "timeout") and "expanded" in res.stats:
-        together = (conflicting_items(scene, task, res.stats.get("search_s", 0.0))
-                    if res.status == "unsolvable" and goal_atoms is None else None)
-        res.stats["reason"] = _search_ended(res, time_limit, together)
+    elif res.status in ("unsolvable", "timeout") and "expanded" in res.stats and \
+            not res.stats.get("proved"):
+        # the space was searched through: which items, said on fewer objects if they
+        # show it (milliseconds), else by leaving items out (searches of the whole space)
+        why = (projected_conflict(scene, task, PROOF_S)
+               if res.status == "unsolvable" and goal_atoms is None else "")
+        if why:
+            res.stats["reason"] = ("every state reachable from the start was searched "
+                                   f"({res.stats['expanded']:,} expanded): {why}")
+        else:
+            together = (conflicting_items(scene, task, res.stats.get("search_s", 0.0))
+                        if res.status == "unsolvable" and goal_atoms is None else None)
+            res.stats["reason"] = _search_ended(res, time_limit, together)
     if res.status == "unsolvable" and not scene.free_tabletop_parts and any(
             map(V.is_on_table, task.goal_atoms)):
         res.stats["reason"] = (res.stats.get("reason", "no plan") + "; a goal puts an "

@@ -86,8 +86,13 @@ def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
 
 def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str = "table",
                    margin: float = 0.0, free_room: bool = True, tol: float = 1e-6,
-                   fixed: tuple[Box, ...] | list[Box] = ()) -> list[Box]:
+                   fixed: tuple[Box, ...] | list[Box] = (), keep_free: int | None = None,
+                   near: np.ndarray | None = None) -> list[Box]:
     """Support boxes for ``table`` (axis-aligned; yaw of the table not supported).
+
+    ``keep_free``: of the free-room parts, only this many, those whose centres lie nearest
+    ``near`` (x, y; default the table's centre), named as in the full set (a first round
+    of places: utamp.execution.solve).
 
     ``fixed`` parts are kept as they are, with their names (a goal that names ``table3``
     must still mean the same place after the scene changed): an object standing with its
@@ -129,6 +134,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
         parts.append(Box(next(names), o.size.copy(),
                          Pose(center, o.pose.rotation), "support"))
     if free_room:
+        n_fixed = len(parts)
         taken += [_footprint(p) for p in parts]
         nx = int(np.floor((tx1 - tx0 + margin) / (ps[0] + margin) + 1e-9))
         ny = int(np.floor((ty1 - ty0 + margin) / (ps[1] + margin) + 1e-9))
@@ -143,4 +149,11 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
                         Pose(np.array([cx, cy, top - ps[2] / 2.0]), np.eye(3)), "support")
                 parts.append(b)
                 taken.append(fp)
+        n_free = len(parts) - n_fixed
+        if keep_free is not None and n_free > keep_free:
+            at = table.pose.position[:2] if near is None else np.asarray(near)[:2]
+            free = parts[n_fixed:]
+            d = [float(np.hypot(*(b.pose.position[:2] - at))) for b in free]
+            kept = set(sorted(range(len(free)), key=lambda k: (d[k], k))[:max(0, keep_free)])
+            parts = parts[:n_fixed] + [b for k, b in enumerate(free) if k in kept]
     return parts

@@ -130,11 +130,19 @@ class Scene:
     # tabletop parts kept by name when the scene changes (those the goal mentions)
     pinned_parts: tuple[Box, ...] = ()
     robot: Robot = field(default_factory=Robot)
+    # of the free tabletop parts, only this many per table, those nearest the objects'
+    # centroid (None: all): the first round of places (utamp.execution.solve)
+    free_parts_kept: int | None = None
+    # the base's yaw as another scene had it (a scene made from it with fewer objects:
+    # utamp.execution.explain.projected_conflict), None: from this scene's objects
+    yaw_kept: float | None = None
 
     @cached_property
     def base_yaw(self) -> float:
         """Which way the robot's base faces (radians about z): towards the centre of the
         objects (of every box if there are none); on a rail, straight across it."""
+        if self.yaw_kept is not None:
+            return self.yaw_kept
         pts = [i.pose.position for i in self.items if i.kind == "object"] or \
             [i.pose.position for i in self.items]
         if not pts:
@@ -193,11 +201,14 @@ class Scene:
                      and p.name.startswith(prefix)]
             leaning.update(_leaning(on_table, objects, supports + fixed))
             if objects or fixed:
+                near = (np.mean([o.pose.position for o in objects], axis=0) if objects
+                        else None)
                 out.extend(tabletop_parts(t.box(), [o for o in on_table
                                                     if o.name not in leaning],
                                           prefix=prefix,
                                           free_room=self.free_tabletop_parts, fixed=fixed,
                                           margin=self.tabletop_margin,
+                                          keep_free=self.free_parts_kept, near=near,
                                           part_size=np.max([o.size for o in objects], axis=0)
                                           if objects else fixed[0].size))
         return out, leaning

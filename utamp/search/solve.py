@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -64,7 +65,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
           memory_limit_mb: float | None = None, progress: bool = False,
           encoding: str = "fdr", agenda: list[list[str]] | None = None,
           lookahead: int = 0, items: list[list[str]] | None = None,
-          plain_first: float = 0.0) -> SearchResult:
+          plain_first: float = 0.0, proof: Callable[[], str] | None = None
+          ) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
@@ -79,7 +81,10 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
     outcome, unsolvable included, is a status of the result. With ``lookahead`` and
     ``plain_first`` seconds, the search without the lookahead runs first for that long, and
-    the lookahead's only when it has not ended (scenes: ``PLAIN_S``).
+    the lookahead's only when it has not ended (scenes: ``PLAIN_S``); ``proof``, the
+    caller's own way to show there is no plan, is asked then, before the lookahead's
+    search: its answer, if not "", is the reason of an "unsolvable" result (scenes: the
+    goal on fewer objects, utamp.execution.explain.projected_conflict).
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -105,8 +110,16 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         end = time.perf_counter() + plain_first
         res = _search(task, how, agenda, None, 0, end if deadline is None else min(end, deadline))
         if res.status == "timeout" and (deadline is None or time.perf_counter() < deadline):
-            res = _search(task, how, agenda, items, lookahead, deadline)
-            res.stats["lookahead_after_s"] = plain_first
+            tp = time.perf_counter()
+            why = proof() if proof is not None else ""
+            if why:
+                res = SearchResult("unsolvable", [], {**res.stats, "reason": why,
+                                                      "proved": "proof",
+                                                      "proof_s": time.perf_counter() - tp},
+                                   task)
+            else:
+                res = _search(task, how, agenda, items, lookahead, deadline)
+                res.stats["lookahead_after_s"] = plain_first
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
