@@ -34,13 +34,13 @@ sys.path.insert(0, str(ROOT))
 
 from utamp.bench import contenders as C  # noqa: E402
 from utamp.execution.problem import utamp_task  # noqa: E402
-from utamp.execution.solve import search_options  # noqa: E402
+from utamp.execution.solve import search_options, solve_scene  # noqa: E402
 from utamp.scene import open_scene  # noqa: E402
 from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
 
 FIT_FLOOR_S = 0.5
-KEYS = ("scene", "fdr", "strips", "fd", "lama")    # the planners, as the page orders them
+KEYS = ("pipeline", "scene", "fdr", "strips", "fd", "lama")   # as the page orders them
 FAMILIES = {"tables": [5, 10, 20, 30, 50, 70, 100],
             "non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
             "kitchen": [1, 2, 4, 6, 8, 12, 16, 20, 25],
@@ -103,6 +103,20 @@ def point(spec: str, limit: float, repeats: int, run_fd: dict, run_utamp: dict) 
                             "ground": res.stats.get("ground_actions"),
                             "expanded": res.stats.get("expanded"), "length": len(res.plan),
                             "valid": res.solved and C.val_check(str(d), str(p), res.plan)}
+        if run_utamp.get("pipeline"):
+            # the whole of solve_scene: perception, the places in rounds, the search and
+            # the trajectories; its plan checked on the whole scene's PDDL
+            times = []
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                sol = solve_scene(scene, time_limit=limit)
+                times.append(time.perf_counter() - t0)
+            row["pipeline"] = {"status": sol.status, "s": statistics.median(times),
+                               "ground": sol.stats.get("ground_actions"),
+                               "expanded": sol.stats.get("expanded"),
+                               "length": len(sol.plan),
+                               "places": sol.stats.get("table_places"),
+                               "valid": sol.solved and C.val_check(str(d), str(p), sol.plan)}
         for key, alias in (("fd", None), ("lama", "lama-first")):
             if not run_fd.get(key):
                 continue
@@ -143,7 +157,8 @@ def plot(data: dict, path: Path) -> None:
     import matplotlib.pyplot as plt
     fams = list(data["families"])
     fig, axes = plt.subplots(1, len(fams), figsize=(4.2 * len(fams), 4), squeeze=False)
-    style = {"scene": ("utamp as scenes search (lookahead)", "tab:green", "D-"),
+    style = {"pipeline": ("utamp solve_scene (places in rounds)", "tab:purple", "P-"),
+             "scene": ("utamp as scenes search (lookahead)", "tab:green", "D-"),
              "fdr": ("utamp (finite-domain, FD's search)", "tab:blue", "o-"),
              "strips": ("utamp (STRIPS, FD's search)", "tab:cyan", "s--"),
              "fd": ("Fast Downward (whole process)", "tab:red", "^-"),
@@ -182,6 +197,9 @@ def report(data: dict) -> str:
          "placements, as planned up to the boxes' symmetry (`tests/scene_gen."
          "random_default_scene` grown with N, the first seed whose goal can hold; "
          "docs/scenes.md); the other families are utamp.scene.benchmarks'. "
+         "*solve_scene*: the whole scene pipeline (perception, the places in rounds, "
+         "the search, the trajectories; docs/search.md, \"Places in rounds\"), its plan "
+         "checked by VAL on the whole exported PDDL; "
          "*utamp scene*: parse, ground and search of the exported PDDL in utamp's process "
          "as `solve_scene` searches it (STRIPS, lookahead states, the plan shortened, the "
          "scene's goal agenda; `utamp.execution.solve.search_options`, docs/search.md, "
@@ -190,8 +208,8 @@ def report(data: dict) -> str:
          "on the same PDDL (lazy GBFS, h_FF, preferred operators); *lama*: FD's "
          "`--alias lama-first`. Plans checked by VAL.", "",
          "![time against objects, log-log](benchmarks-scaling.png)", "",
-         "| family | exponent utamp scene | exponent utamp fdr | exponent utamp strips | "
-         "exponent FD | exponent lama |", "|---|---|---|---|---|---|"]
+         "| family | exponent solve_scene | exponent utamp scene | exponent utamp fdr | "
+         "exponent utamp strips | exponent FD | exponent lama |", "|---|---|---|---|---|---|---|"]
     for fam, rows in data["families"].items():
         L.append(f"| {fam} | " + " | ".join(_exponent_cell(rows, k) for k in KEYS) + " |")
     L += ["", "The exponent is the slope of log time against log objects (least squares over "
@@ -209,10 +227,10 @@ def report(data: dict) -> str:
           "and on Towers of Hanoi, whose plans have no detours to skip, it is slower than "
           "the plain search (docs/search.md, \"Lookahead\").", ""]
     for fam, rows in data["families"].items():
-        L += [f"## {fam}", "", "| size | objects | utamp scene s | utamp fdr s | utamp "
-              "strips s | FD s | lama s | ground actions utamp / FD | expanded scene / fdr / "
-              "strips / FD | plan steps scene / fdr / strips / FD / lama |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+        L += [f"## {fam}", "", "| size | objects | solve_scene s | utamp scene s | utamp fdr "
+              "s | utamp strips s | FD s | lama s | ground actions utamp / FD | expanded "
+              "scene / fdr / strips / FD | plan steps solve_scene / scene / fdr / strips / FD "
+              "/ lama |", "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             def cell(k, f, r=r):
                 v = r.get(k)
@@ -273,7 +291,8 @@ def main() -> None:
                 size = ":".join(row["spec"].split(":")[:2])     # a table's seed is found again
                 new = point(size, args.limit, args.repeats,
                             {k: k in args.only for k in ("fd", "lama")},
-                            {k: k in args.only for k in ("fdr", "strips", "scene")})
+                            {k: k in args.only for k in ("fdr", "strips", "scene",
+                                                         "pipeline")})
                 row.update({k: new[k] for k in args.only if k in new})
             data["dates"][fam] = (data["dates"].get(fam, "") + ", " + time.strftime("%Y-%m-%d")
                                   + " `--only " + " ".join(args.only) + "`").lstrip(", ")
@@ -284,7 +303,7 @@ def main() -> None:
     for fam in args.families:
         data["dates"][fam] = time.strftime("%Y-%m-%d")
         rows = []
-        go = {"fdr": True, "strips": True, "scene": True}
+        go = {"fdr": True, "strips": True, "scene": True, "pipeline": True}
         fd_on = {"fd": True, "lama": True}
         for size in FAMILIES[fam]:
             row = point(f"{fam}:{size}", args.limit, args.repeats, fd_on, go)

@@ -90,6 +90,23 @@ class Obstacles:
                                                     physicsClientId=self.arm.client)
             self.enabled[name] = on
 
+    def entered(self, tolerance: float) -> dict[str, Contact]:
+        """Per box a checked link enters beyond ``tolerance``, the deepest such contact,
+        at the configuration pybullet's copy of the arm is in (the arm into itself not
+        counted)."""
+        pb, c = self.arm.pb, self.arm.client
+        pb.performCollisionDetection(physicsClientId=c)
+        out: dict[str, Contact] = {}
+        robot = self.arm.robot
+        for cp in pb.getContactPoints(bodyA=robot, physicsClientId=c):
+            link, depth = cp[3], -cp[8]
+            if depth <= tolerance or cp[2] == robot or link not in self.checked:
+                continue
+            name = self.names.get(cp[2])
+            if name is not None and (name not in out or depth > out[name].depth):
+                out[name] = Contact(self.link_names[link], name, depth)
+        return out
+
     def deepest(self, tolerance: float) -> Contact | None:
         """The deepest penetration beyond ``tolerance`` of a checked link into a box, at
         the configuration pybullet's copy of the arm is in."""

@@ -38,7 +38,7 @@ RESTARTS = 16
 STALL = 10
 
 
-def _key(hand: Pose) -> bytes:
+def pose_key(hand: Pose) -> bytes:
     """The pose to 10 micrometres and 1e-6 of a rotation entry (one rounding, as bytes:
     the pass asks some 20,000 times on a 10-object table)."""
     v = np.concatenate((hand.position, hand.rotation.ravel()))
@@ -90,6 +90,7 @@ class PoseChecker:
         self.obstacles = None
         self._beside = None                          # the movable boxes (beside)
         self._beside_sig: tuple | None = None
+        self._beside_memo: dict = {}                 # (pose, boxes on) -> hits_beside
         # per hand rotation, the last configuration found: a seed for the next pose of
         # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
         self.near: dict[bytes, np.ndarray] = {}
@@ -123,7 +124,7 @@ class PoseChecker:
         """Can the arm hold the hand at ``hand``? ``label`` names the pose in the reason;
         ``seed``: a configuration near the answer (a pose next to it), tried first."""
         self.asked += 1
-        k = _key(hand)
+        k = pose_key(hand)
         got = self.answers.get(k)
         if got is None:
             self.computed += 1
@@ -137,7 +138,7 @@ class PoseChecker:
         asked (``None``, and not kept) when every ask of it needs a pose that was not
         reached or is in a body."""
         self.asked += len(asks)
-        keys = [_key(a.hand) for a in asks]
+        keys = [pose_key(a.hand) for a in asks]
         got: list[PoseAnswer | None] = [self.answers.get(k) for k in keys]
         slot: dict[bytes, int] = {}            # a pose new to the checker: its row
         rows: list[int] = []                   # the first ask of each row
@@ -291,23 +292,55 @@ class PoseChecker:
         assert self.arm is not None
         self._beside = Obstacles(self.arm, [(b, b.kind) for b in boxes])
         self._beside_sig = sig
+        self._beside_memo = {}
         for name in self._beside.bodies:
             self._beside.enable(name, False)
 
     def hits_beside(self, hand: Pose, q: np.ndarray, skip: set[str]) -> str:
         """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
-        of :meth:`beside` but those of ``skip`` (the one it holds, the support), or ""."""
+        of :meth:`beside` but those of ``skip`` (the one it holds), or "". Answers are
+        kept until the boxes change."""
         arm, obs = self.arm, self._beside
         assert arm is not None and obs is not None
+        on = frozenset(n for n in obs.bodies if n not in skip)
+        key = (pose_key(hand), on)
+        got = self._beside_memo.get(key)
+        if got is not None:
+            return got
         for name in obs.bodies:
-            obs.enable(name, name not in skip)
+            obs.enable(name, name in on)
         if self.scene.robot.rail is not None:
             arm.move_base(self.base_for(hand))
         arm.set_q(q, 2 * arm.finger_travel)
         hit = obs.deepest(TOLERANCE)
         if hit is None or hit.other not in obs.bodies:
-            return ""                 # (the arm into itself: the static check's)
-        return f"puts the arm's {hit.link} {fmt_length(hit.depth)} into {hit.other}"
+            got = ""                  # (the arm into itself: the static check's)
+        else:
+            got = f"puts the arm's {hit.link} {fmt_length(hit.depth)} into {hit.other}"
+        self._beside_memo[key] = got
+        return got
+
+    def beside_entered(self, hand: Pose, q: np.ndarray, skip: frozenset[str],
+                       key: bytes | None = None) -> dict[str, tuple[float, str]]:
+        """Each box of :meth:`beside` but those of ``skip`` that the arm at ``q`` (holding
+        the hand at ``hand``; ``key``: its :func:`pose_key`, if known) enters: its depth
+        and the reason. One query serves every object the hand could hold there (each
+        then leaves out its own box); answers are kept until the boxes change."""
+        arm, obs = self.arm, self._beside
+        assert arm is not None and obs is not None
+        key = (pose_key(hand) if key is None else key, skip, "all")
+        got = self._beside_memo.get(key)
+        if got is not None:
+            return got
+        for name in obs.bodies:
+            obs.enable(name, name not in skip)
+        if self.scene.robot.rail is not None:
+            arm.move_base(self.base_for(hand))
+        arm.set_q(q, 2 * arm.finger_travel)
+        got = {n: (h.depth, f"puts the arm's {h.link} {fmt_length(h.depth)} into {n}")
+               for n, h in obs.entered(TOLERANCE).items()}
+        self._beside_memo[key] = got
+        return got
 
     def beside_off(self) -> None:
         """The boxes of :meth:`beside` out of the arm's world again."""
@@ -317,7 +350,7 @@ class PoseChecker:
 
     def answer(self, hand: Pose) -> PoseAnswer | None:
         """What the checker knows of ``hand`` (None: never asked)."""
-        return self.answers.get(_key(hand))
+        return self.answers.get(pose_key(hand))
 
     def opens(self) -> float:
         """How wide the gripper opens, metres."""

@@ -76,7 +76,7 @@ _AXIS = {p: axis(p) for p in V.SIDES}
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
     ``grasps`` (mirrors included by the caller) and ``placements``."""
-    from ..arm.reach import Ask, PoseChecker, box_key
+    from ..arm.reach import Ask, PoseChecker, box_key, pose_key
     t0 = time.perf_counter()
     boxes = {b.name: b for b in scene.boxes}
     static = [i.box() for i in scene.items if i.kind in ("table", "support")]
@@ -191,7 +191,12 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             res = {}
             for g, (place, again) in h.items():
                 why = verdict(place)
-                res[g] = (why, "" if why else verdict(again))
+                # a place made: its pose and pre-pose with the arm's answers, for the
+                # check against the boxes beside it
+                made = None if why else tuple(
+                    (asks[i].hand, answers[i].q, pose_key(asks[i].hand))
+                    for i in (place[1], place[0]))
+                res[g] = (why, "" if why else verdict(again), made)
             memo[key] = res
 
     # a pick where the object stands on a support, against the boxes standing beside it
@@ -202,6 +207,11 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     checker.beside([boxes[o] for o in objects])
     placed: set[tuple[str, str]] = set()
     placed_why: dict[tuple[str, str], str] = {}
+    # per support: the boxes near enough to be met placing onto it, those left out of
+    # the check (it, what stands on it), its table or itself
+    near_of: dict[str, tuple[set[str], frozenset[str], str]] = {}
+    reach_r = max((0.5 * float(np.linalg.norm(boxes[o].size)) for o in objects),
+                  default=0.0)
     # (object, its table or support) -> the places left out: (support, their facts)
     blocked_places: dict[tuple[str, str], list] = {}
     free_places: set[tuple[str, str]] = set()
@@ -241,9 +251,14 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             continue
         _, o1, here, (o2, a, b), key = step
         judged = memo[key]
-        target = None
-        group = (o1, scene.table_of(o2) or o2)
-        for g, (why, again) in judged.items():
+        if o2 not in near_of:
+            near_of[o2] = (_near(boxes[o2], reach_r, [boxes[x] for x in objects if x != o2]),
+                           frozenset({o2} | above.get(o2, set())),
+                           scene.table_of(o2) or o2)
+        near, skip, where = near_of[o2]
+        near = near - skip - {o1}
+        group = (o1, where)
+        for g, (why, again, poses) in judged.items():
             # the hand keeps the finger order it picked with, and the task's state does
             # not tell the two apart (the same parts touch the hand): a place is the arm's
             # only if it can make it in both orders
@@ -256,18 +271,17 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             if here != (o2, a, b) and not again:
                 made.append(V.arm_pick(o1, o2, a, b, *g[:2]))
             # against the boxes standing beside the target at the start (the support and
-            # what stands on it aside: it is clear by then), in both finger orders
-            if target is None:
-                target = _placed(boxes[o1], boxes[o2], a, b)
-                skip = {o1, o2} | above.get(o2, set())
+            # what stands on it aside: it is clear by then; the object itself is not
+            # there), in both finger orders
             hit = ""
-            for h in (g, mirror(g)):
-                for label, pose in zip(("place", "pre-place"), _place_poses(
-                        target, boxes[o1], boxes[o2], a, b, h), strict=True):
-                    ans = checker.answer(pose)
-                    if ans is not None and ans.ok and (hit := checker.hits_beside(
-                            pose, ans.q, skip)):
-                        hit = f"{label} {hit}"
+            for h in ((g, mirror(g)) if near else ()):
+                made_h = poses if h == g else judged.get(h, ("", "", None))[2]
+                for label, (pose, q, k) in zip(("place", "pre-place"), made_h or (),
+                                               strict=True):
+                    entered = [v for n, v in checker.beside_entered(pose, q, skip, k).items()
+                               if n != o1]
+                    if entered:
+                        hit = f"{label} {max(entered)[1]}"
                         break
                 if hit:
                     break
@@ -309,6 +323,23 @@ def _place_poses(target: Pose, b1, b2, a: str, b: str, g) -> tuple[Pose, Pose]:
     pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
            pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
     return hand, pre
+
+
+# a box standing farther than this (metres, from the placed box's footprint to its own,
+# across the table) is not asked of a place beside it: the Panda's hand is some 20 cm
+# across the fingers, and with the wrist it reaches some 20 cm back from a side grasp
+BESIDE_R = 0.25
+
+
+def _near(support, r1: float, others) -> set[str]:
+    """The boxes among ``others`` standing within ``BESIDE_R`` of a box of radius ``r1``
+    put onto or into ``support`` (above its centre; footprints bounded by circles)."""
+    out = set()
+    for o in others:
+        d = float(np.hypot(*(o.pose.position[:2] - support.pose.position[:2])))
+        if d - r1 - 0.5 * float(np.linalg.norm(o.size)) < BESIDE_R:
+            out.add(o.name)
+    return out
 
 
 def _cm(m: float) -> str:
