@@ -158,3 +158,15 @@ def test_a_smaller_scene_keeps_the_parts_and_the_base_yaw():
     got = _parts(small)
     for b in parts:
         assert np.allclose(got[b.name], b.pose.position)
+
+
+def test_utamp_solve_says_on_how_many_places_it_planned(tmp_path, capsys):
+    from utamp.cli import main
+    path = tmp_path / "scene.toml"
+    path.write_text(random_default_scene(22, robot=FREE))
+    assert main(["solve", str(path)]) == 0
+    err = capsys.readouterr().err
+    line = next(x for x in err.splitlines() if x.startswith("places: "))
+    kept, total = line.removeprefix("places: ").split(" tabletop")[0].split(
+        " of the tables' ")
+    assert int(kept) < int(total) and "nearest the objects" in line

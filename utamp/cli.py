@@ -392,6 +392,11 @@ def cmd_solve(args) -> int:
                          + (f" (up to the boxes' symmetry: {', '.join(s['symmetry'])}; "
                             "[task] symmetry = false plans every grasp and placement)"
                             if s.get("symmetry") else ""))
+        if s.get("table_places"):
+            kept, total = s["table_places"].split(" of ")
+            lines.append(f"places: {kept} of the tables' {total} tabletop parts" + (
+                " (those nearest the objects; all of them only when that finds no plan)"
+                if kept != total else " (a first round on fewer found no plan)"))
         if s.get("agenda_stages"):
             lines.append(f"goal agenda: {s['agenda_stages']} stages, bottom up")
         if s.get("lookaheads"):
