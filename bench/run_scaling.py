@@ -253,7 +253,10 @@ def report(data: dict) -> str:
                   "(`free_tabletop_parts = true`) covers its free room with places, each a "
                   "place for every box: its actions grow with boxes x places, and grounding "
                   "them is most of the time; on the others a box's places are the spots "
-                  "where boxes stood."]
+                  "where boxes stood. *solve_scene* plans a free-parts table first on the "
+                  "free parts nearest its objects (its places column in the .json, "
+                  "`table_places`), so its time is not that of the whole exported PDDL the "
+                  "other columns plan; its plan is still checked on that PDDL."]
         L.append("")
     return "\n".join(L) + "\n"
 
