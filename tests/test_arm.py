@@ -536,3 +536,44 @@ def test_a_place_that_puts_the_hand_into_a_box_beside_the_target_is_left_out():
     assert report.ok and not report.arm_replans, str(report.failure)
     far = utamp_task(scene(0.3))
     assert {"left", "right"} <= top_places(far), top_places(far)
+
+
+@settings(max_examples=sized(6), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 10**6))
+def test_the_batched_pass_finds_what_pose_by_pose_ik_finds(seed):
+    """The batched pass (one kernel call, seeded by pre-poses, mirrors and neighbours)
+    against the same poses asked one by one from no seed: of the poses both ask (a pose
+    whose pre-pose was not reached is not asked in the batch), the two say yes to the
+    same ones, up to 5% (IK from other starts may reach a pose the other missed; on 16
+    random tables they agreed on every pose)."""
+    from utamp.arm.reach import Ask, PoseChecker, forget_answers
+    from utamp.geometry import hand_pose_grasping, pre_grasp_pose
+    from utamp.geometry.grasps import legal_grasps
+
+    from .scene_gen import random_stack_scene
+    forget_answers()
+    scene = load_scene(random_stack_scene(seed, 3, 5))
+    static = [i.box() for i in scene.items if i.kind in ("table", "support")]
+    asks: list[Ask] = []
+    for b in scene.boxes:
+        if b.kind == "object":
+            for g in legal_grasps():
+                asks.append(Ask(pre_grasp_pose(b.pose, g, b.size), "pre-grasp"))
+                asks.append(Ask(hand_pose_grasping(b.pose, g, b.size), "grasp",
+                                ((len(asks) - 1, False),), len(asks) - 1))
+    got = PoseChecker.shared(scene, static).check_many(asks)
+    forget_answers()
+    one = PoseChecker.shared(scene, static)
+    asked = [i for i, a in enumerate(asks)
+             if a.need < 0 or (got[a.need] is not None and got[a.need].ok)]
+    batched = {i for i in asked if got[i] is not None and got[i].ok}
+    single = set()
+    for i in asked:
+        one.answers.clear()
+        one.near.clear()
+        if one.check(asks[i].hand).ok:
+            single.add(i)
+    assert batched or single, "no pose of the table reached"
+    assert len(batched ^ single) <= 0.05 * max(len(batched | single), 1), (
+        sorted(batched - single), sorted(single - batched))
