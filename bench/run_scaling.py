@@ -8,8 +8,9 @@ paper's Task 1 with k green blocks and 2k blockers), kitchen (dinner for k: k gl
 cabbages, 2k radishes), sort-clutter (4N sticks, random colours and yaws) and Towers of
 Hanoi. For every size: utamp's planning (parse, ground, search of the exported PDDL, in
 this warm process) with the finite-domain encoding and with the STRIPS encoding the scene
-pipeline uses, and Fast Downward's whole process on the same PDDL; ground actions and
-expansions; a family grows until FD or both utamp encodings pass ``--limit`` seconds. The
+pipeline uses, the scene search (lookahead) and the whole ``solve_scene``; Fast Downward's
+whole process (lazy GBFS h_FF, and lama-first) and LAPKT's BFWS on the same PDDL; ground
+actions and expansions; a planner stops at its first miss, a family when all have. The
 exponent is the slope of log time against log objects, least squares over the sizes where
 the time was at least 0.5 s (above FD's start-up of about 0.25 s, which would flatten its
 slope, and above utamp's millisecond noise).
@@ -40,7 +41,7 @@ from utamp.search import solve  # noqa: E402
 from utamp.search.lazy_search import warm_up  # noqa: E402
 
 FIT_FLOOR_S = 0.5
-KEYS = ("pipeline", "scene", "fdr", "strips", "fd", "lama")   # as the page orders them
+KEYS = ("pipeline", "scene", "fdr", "strips", "fd", "lama", "bfws")   # as the page orders
 FAMILIES = {"tables": [5, 10, 20, 30, 50, 70, 100],
             "non-monotonic": [1, 2, 4, 8, 12, 16, 24, 32],
             "kitchen": [1, 2, 4, 6, 8, 12, 16, 20, 25],
@@ -117,10 +118,11 @@ def point(spec: str, limit: float, repeats: int, run_fd: dict, run_utamp: dict) 
                                "length": len(sol.plan),
                                "places": sol.stats.get("table_places"),
                                "valid": sol.solved and C.val_check(str(d), str(p), sol.plan)}
-        for key, alias in (("fd", None), ("lama", "lama-first")):
+        for key, alias in (("fd", None), ("lama", "lama-first"), ("bfws", None)):
             if not run_fd.get(key):
                 continue
-            f = C.run_fd(str(d), str(p), limit, alias=alias)
+            f = (C.run_lapkt(str(d), str(p), limit) if key == "bfws" else
+                 C.run_fd(str(d), str(p), limit, alias=alias))
             row[key] = {"status": f["status"], "s": f["wall_s"],
                         "ground": f.get("ground_actions"), "expanded": f.get("expanded"),
                         "length": len(f["plan"]),
@@ -162,7 +164,8 @@ def plot(data: dict, path: Path) -> None:
              "fdr": ("utamp (finite-domain, FD's search)", "tab:blue", "o-"),
              "strips": ("utamp (STRIPS, FD's search)", "tab:cyan", "s--"),
              "fd": ("Fast Downward (whole process)", "tab:red", "^-"),
-             "lama": ("FD lama-first (whole process)", "tab:orange", "v:")}
+             "lama": ("FD lama-first (whole process)", "tab:orange", "v:"),
+             "bfws": ("LAPKT BFWS (whole process)", "tab:brown", "x-.")}
     for ax, fam in zip(axes[0], fams, strict=True):
         rows = data["families"][fam]
         for key, (label, colour, mark) in style.items():
@@ -206,10 +209,13 @@ def report(data: dict) -> str:
          "\"Lookahead\"); *utamp fdr* / *utamp strips*: the same with Fast Downward's "
          "search, finite-domain and STRIPS encodings; *FD*: Fast Downward's whole process "
          "on the same PDDL (lazy GBFS, h_FF, preferred operators); *lama*: FD's "
-         "`--alias lama-first`. Plans checked by VAL.", "",
+         "`--alias lama-first`; *BFWS*: LAPKT's best-first width search, its default "
+         "variant (`lapkt_cmd.py BFWS --grounder Tarski`; Lipovetzky & Geffner, AAAI "
+         "2017). Plans checked by VAL.", "",
          "![time against objects, log-log](benchmarks-scaling.png)", "",
          "| family | exponent solve_scene | exponent utamp scene | exponent utamp fdr | "
-         "exponent utamp strips | exponent FD | exponent lama |", "|---|---|---|---|---|---|---|"]
+         "exponent utamp strips | exponent FD | exponent lama | exponent BFWS |",
+         "|---|---|---|---|---|---|---|---|"]
     for fam, rows in data["families"].items():
         L.append(f"| {fam} | " + " | ".join(_exponent_cell(rows, k) for k in KEYS) + " |")
     L += ["", "The exponent is the slope of log time against log objects (least squares over "
@@ -228,9 +234,9 @@ def report(data: dict) -> str:
           "the plain search (docs/search.md, \"Lookahead\").", ""]
     for fam, rows in data["families"].items():
         L += [f"## {fam}", "", "| size | objects | solve_scene s | utamp scene s | utamp fdr "
-              "s | utamp strips s | FD s | lama s | ground actions utamp / FD | expanded "
-              "scene / fdr / strips / FD | plan steps solve_scene / scene / fdr / strips / FD "
-              "/ lama |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+              "s | utamp strips s | FD s | lama s | BFWS s | ground actions utamp / FD | "
+              "expanded scene / fdr / strips / FD | plan steps solve_scene / scene / fdr / "
+              "strips / FD / lama / BFWS |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             def cell(k, f, r=r):
                 v = r.get(k)
@@ -290,13 +296,20 @@ def main() -> None:
         old = json.loads(out.with_suffix(".json").read_text())
         data = {**old, "dates": old.get("dates", {})}
         for fam in args.families:
+            on = dict.fromkeys(KEYS, True)
             for row in data["families"][fam]:
                 size = ":".join(row["spec"].split(":")[:2])     # a table's seed is found again
                 new = point(size, args.limit, args.repeats,
-                            {k: k in args.only for k in ("fd", "lama")},
-                            {k: k in args.only for k in ("fdr", "strips", "scene",
-                                                         "pipeline")})
+                            {k: k in args.only and on[k] for k in ("fd", "lama", "bfws")},
+                            {k: k in args.only and on[k] for k in ("fdr", "strips",
+                                                                    "scene", "pipeline")})
                 row.update({k: new[k] for k in args.only if k in new})
+                for k in args.only:          # a planner stops at its first miss
+                    if k in new and (new[k]["status"] != "solved" or
+                                     new[k]["s"] > args.limit):
+                        on[k] = False
+                if not any(on.values()):
+                    break
             data["dates"][fam] = (data["dates"].get(fam, "") + ", " + time.strftime("%Y-%m-%d")
                                   + " `--only " + " ".join(args.only) + "`").lstrip(", ")
         out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
@@ -307,7 +320,7 @@ def main() -> None:
         data["dates"][fam] = time.strftime("%Y-%m-%d")
         rows = []
         go = {"fdr": True, "strips": True, "scene": True, "pipeline": True}
-        fd_on = {"fd": True, "lama": True}
+        fd_on = {"fd": True, "lama": True, "bfws": True}
         for size in FAMILIES[fam]:
             row = point(f"{fam}:{size}", args.limit, args.repeats, fd_on, go)
             rows.append(row)

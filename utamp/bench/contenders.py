@@ -1,5 +1,5 @@
 """How each planner is run and measured: utamp in-process and CLI, Fast Downward, pyperplan,
-pymimir. The registry :data:`CONTENDERS` is what ``utamp bench run --planners`` picks from.
+LAPKT, pymimir. The registry :data:`CONTENDERS` is what ``utamp bench run --planners`` picks from.
 
 Every run returns a dict with ``status``, ``wall_s``, ``cpu_s``, ``plan`` (IPC lines) and
 whatever the planner reports (expansions, evaluations, ground actions, phase times). Other
@@ -242,6 +242,46 @@ def run_pyperplan(domain: str, problem: str, time_limit: float) -> dict:
                 expanded=_grab(r"(\d+) Nodes expanded", log, int))
 
 
+LAPKT_CONFIG = "lapkt_cmd.py BFWS --grounder Tarski (DUAL-BFWS, LAPKT's default)"
+
+
+def lapkt_exe() -> str | None:
+    """LAPKT's command (``pip install lapkt clingo``): beside this Python, or on PATH."""
+    here = Path(sys.executable).parent / "lapkt_cmd.py"
+    return str(here) if here.exists() else shutil.which("lapkt_cmd.py")
+
+
+def run_lapkt(domain: str, problem: str, time_limit: float) -> dict:
+    """LAPKT's best-first width search (Lipovetzky & Geffner, AAAI 2017), its default
+    variant, with the Tarski grounder (clingo), as one process."""
+    exe = lapkt_exe()
+    if exe is None:
+        return dict(status="not installed", wall_s=None, plan=[])
+    with tempfile.TemporaryDirectory() as tmp:
+        plan_file = Path(tmp) / "plan.ipc"
+        cmd = [exe, "BFWS", "-d", os.path.abspath(domain), "-p",
+               os.path.abspath(problem), "--grounder", "Tarski", "--plan_file", str(plan_file)]
+        t0 = time.perf_counter()
+        try:
+            out = run_group(cmd, time_limit, cwd=tmp)
+        except subprocess.TimeoutExpired:
+            return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
+        wall = time.perf_counter() - t0
+        log = out.stdout + out.stderr
+        plan = _read_plan(plan_file)
+    if plan or "Plan found with cost: 0" in log:
+        status = "solved"
+    elif "ReachabilityLPUnsolvable" in log or "Plan found with cost: NOTFOUND" in log:
+        # (Tarski's grounder: relaxed-unreachable; BFWS's complete second phase ran out)
+        status = "unsolvable"
+    else:
+        status = f"error {out.returncode}"
+    return dict(status=status, wall_s=wall, plan=plan,
+                expanded=_grab(r"Nodes expanded during search: (\d+)", log, int),
+                ground_actions=_grab(r"#Actions: (\d+)", log, int),
+                search_s=_grab(r"search completed in ([\d.]+) secs", log))
+
+
 MIMIR_CONFIG = "gbfs_lazy(FFHeuristic), default options"
 
 
@@ -314,6 +354,9 @@ CONTENDERS: dict[str, Contender] = {c.name: c for c in [
     Contender("pyperplan", "pyperplan -s gbf -H hff", run_pyperplan,
               lambda: None if shutil.which("pyperplan") else "pip install pyperplan",
               lambda: package_version("pyperplan")),
+    Contender("lapkt-bfws", LAPKT_CONFIG, run_lapkt,
+              lambda: None if lapkt_exe() else "pip install lapkt clingo",
+              lambda: package_version("lapkt")),
     Contender("mimir", f"pymimir {MIMIR_CONFIG}", run_mimir,
               lambda: None if importlib.util.find_spec("pymimir") else "pip install pymimir",
               lambda: package_version("pymimir")),
