@@ -185,3 +185,81 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
                      f'{size[i][2]}]\nposition = [{pos[i][0]:.4f}, {pos[i][1]:.4f}, '
                      f'{z[i]!r}]\nrpy = [0, 0, {yaw[i]}]\n')
     return "\n".join(lines)
+
+
+def random_shelf_scene(seed: int, n_min: int = 3, n_max: int = 8,
+                       robot: str | None = 'model = "none"') -> str:
+    """One hybrid scene (TOML text) with containers, grasps and placements at their
+    defaults: a shelf of ``k`` cells (2 to 4; spaces of 10 x 10 x 10 cm standing on the
+    table at x = 0.62 m, y every 20 cm about 0), each between two ``room``-tagged spaces
+    and with one in front (towards the base), and ``n`` boxes (3 to 8; a cube with
+    probability 0.6, edge in [4, 6] cm, else sides in [4, 6] cm and height in [3, 8] cm),
+    each cell holding one with probability 0.5 and the others on the table at slots of a
+    2 x 6 grid (x 0.28 and 0.4 m, y every 12 cm from -0.3 m) moved by up to 1 cm, turned by
+    up to 0.3 rad. Goals: each box on
+    the table into an empty cell with probability 0.5 (at least one goal item overall);
+    each box in a cell onto the table (probability 0.4), onto a box on the table that fits
+    (0.3), or left; then the hand empty. ``robot`` as in :func:`random_default_scene`."""
+    rng = random.Random(seed)
+    k = rng.randint(2, 4)
+    n = rng.randint(max(n_min, 1), n_max)
+    size = []
+    for _ in range(n):
+        if rng.random() < 0.6:
+            e = round(rng.uniform(0.04, 0.06), 4)
+            size.append((e, e, e))
+        else:
+            size.append((round(rng.uniform(0.04, 0.06), 4), round(rng.uniform(0.04, 0.06), 4),
+                         round(rng.uniform(0.03, 0.08), 4)))
+    cells = [(0.62, (2 * j + 1 - k) * 0.1) for j in range(k)]
+    rooms = [(0.62, (2 * j - k) * 0.1) for j in range(k + 1)] + \
+        [(0.52, (i - k) * 0.1) for i in range(2 * k + 1)]
+    held = {}                                  # cell -> box
+    order = rng.sample(range(n), n)
+    for c in range(k):
+        if rng.random() < 0.5 and len(held) < n - 1:
+            held[c] = order[len(held)]
+    on_table = [i for i in range(n) if i not in held.values()]
+    slots = rng.sample([(x, y) for x in (0.28, 0.4) for y in (-0.3, -0.18, -0.06, 0.06,
+                                                               0.18, 0.3)], len(on_table))
+    pos = {i: (x + rng.uniform(-0.01, 0.01), y + rng.uniform(-0.01, 0.01))
+           for i, (x, y) in zip(on_table, slots, strict=True)}
+    goal = []
+    free = [c for c in range(k) if c not in held]
+    for i in on_table:
+        if free and rng.random() < 0.5:
+            goal.append(f"b{i} in s{free.pop(rng.randrange(len(free)))}")
+    for i in held.values():
+        r = rng.random()
+        fit = [j for j in on_table if size[i][0] <= size[j][0] and size[i][1] <= size[j][1]
+               and not any(g.startswith(f"b{j} ") for g in goal)]
+        if r < 0.4:
+            goal.append(f"b{i} on table")
+        elif r < 0.7 and fit:
+            goal.append(f"b{i} on b{rng.choice(fit)}")
+    if not goal:
+        goal.append(f"b{on_table[0]} in s{free[0]}" if free else f"b{held[0]} on table")
+    lines = [f'[scene]\nname = "shelf-{seed}"\nrobot_base = [0.0, 0.0, 0.0]\n'
+             f'free_tabletop_parts = {"true" if rng.random() < 0.5 else "false"}\n']
+    if robot is not None:
+        lines.append(f"[robot]\n{robot}\n")
+    lines.append('[task]\nmode = "hybrid"\ngoal = [' + ", ".join(f'"{g}"' for g in goal)
+                 + ', "hand empty"]\n')
+    lines.append('[[table]]\nname = "table"\nsize = [0.6, 0.8, 0.05]\n'
+                 'position = [0.5, 0.0, -0.025]\n')
+    for c, (x, y) in enumerate(cells):
+        lines.append(f'[[space]]\nname = "s{c}"\nsize = [0.1, 0.1, 0.1]\n'
+                     f'position = [{x}, {y:.2f}, 0.05]\n')
+    for r, (x, y) in enumerate(rooms):
+        lines.append(f'[[space]]\nname = "room{r}"\nsize = [0.1, 0.1, 0.1]\n'
+                     f'position = [{x}, {y:.2f}, 0.05]\ntags = ["room"]\n')
+    for i in range(n):
+        if i in held.values():
+            c = next(c for c, j in held.items() if j == i)
+            x, y, yaw = cells[c][0], cells[c][1], 0.0
+        else:
+            (x, y), yaw = pos[i], round(rng.uniform(-0.3, 0.3), 3)
+        lines.append(f'[[object]]\nname = "b{i}"\nsize = [{size[i][0]}, {size[i][1]}, '
+                     f'{size[i][2]}]\nposition = [{x:.4f}, {y:.4f}, {size[i][2] / 2!r}]\n'
+                     f'rpy = [0, 0, {yaw}]\n')
+    return "\n".join(lines)

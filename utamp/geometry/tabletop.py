@@ -87,10 +87,12 @@ def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
 def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str = "table",
                    margin: float = 0.0, free_room: bool = True, tol: float = 1e-6,
                    fixed: tuple[Box, ...] | list[Box] = (), keep_free: int | None = None,
-                   near: np.ndarray | None = None) -> list[Box]:
+                   near: np.ndarray | None = None, avoid: tuple[Box, ...] | list[Box] = ()
+                   ) -> list[Box]:
     """Support boxes for ``table`` (axis-aligned; yaw of the table not supported).
 
-    ``keep_free``: of the free-room parts, only this many, those whose centres lie nearest
+    ``avoid``: boxes the free-room parts keep clear of, as of objects (the container
+    spaces standing on the table: a box put down under a space would be perceived in it). ``keep_free``: of the free-room parts, only this many, those whose centres lie nearest
     ``near`` (x, y; default the table's centre), named as in the full set (a first round
     of places: utamp.execution.solve).
 
@@ -136,6 +138,10 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
     if free_room:
         n_fixed = len(parts)
         taken += [_footprint(p) for p in parts]
+        taken += [_footprint(b) for b in avoid
+                  if b.pose.apply(np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1)
+                                            for sz in (-1, 1)]) * b.size / 2.0)[:, 2].min()
+                  < top + float(np.max(ps)) - tol]
         nx = int(np.floor((tx1 - tx0 + margin) / (ps[0] + margin) + 1e-9))
         ny = int(np.floor((ty1 - ty0 + margin) / (ps[1] + margin) + 1e-9))
         for i in range(nx):

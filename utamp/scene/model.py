@@ -194,14 +194,17 @@ class Scene:
         supports = [i.box() for i in self.items if i.kind == "support"]
         on_table = [o for o in objects if not any(_stands_on(o, s) for s in supports)]
         tables = self.of_kind("table")
+        # a free part must take any object, those in container spaces too (one may be put
+        # on the table)
+        every = [i.box() for i in self.items if i.kind == "object"]
         leaning: dict[str, str] = {}
         for t in tables:
             prefix = self.part_prefix(t.name)
             fixed = [p for p in self.pinned_parts if p.name[len(prefix):].isdigit()
                      and p.name.startswith(prefix)]
             leaning.update(_leaning(on_table, objects, supports + fixed))
-            if objects or fixed:
-                near = (np.mean([o.pose.position for o in objects], axis=0) if objects
+            if objects or fixed or (self.free_tabletop_parts and every):
+                near = (np.mean([o.pose.position for o in every], axis=0) if every
                         else None)
                 out.extend(tabletop_parts(t.box(), [o for o in on_table
                                                     if o.name not in leaning],
@@ -209,6 +212,7 @@ class Scene:
                                           free_room=self.free_tabletop_parts, fixed=fixed,
                                           margin=self.tabletop_margin,
                                           keep_free=self.free_parts_kept, near=near,
-                                          part_size=np.max([o.size for o in objects], axis=0)
-                                          if objects else fixed[0].size))
+                                          avoid=spaces,
+                                          part_size=np.max([o.size for o in every], axis=0)
+                                          if every else fixed[0].size))
         return out, leaning

@@ -297,8 +297,12 @@ class Checks:
         bottom = float(box_corners(pose.position, pose.rotation, np.asarray(size))[:, 2].min())
         if abs(bottom - top) > TOLERANCE:
             return f"{name}'s bottom is {bottom - top:+.3f} m off {support}'s top face"
+        # over the support's upward face: the centre in the support's frame, along the
+        # two axes that lie level (a support on its side has its own z level)
         local = sup_pose.inverse().apply(pose.position)
-        if np.any(np.abs(local[:2]) > sup_size[:2] / 2 + 1e-9):
+        up = int(np.argmax(np.abs(sup_pose.rotation.T @ np.array([0.0, 0.0, 1.0]))))
+        level = [j for j in range(3) if j != up]
+        if np.any(np.abs(local[level]) > np.asarray(sup_size)[level] / 2 + 1e-9):
             return f"{name}'s centre of mass is not over {support}"
         return None
 
