@@ -92,7 +92,8 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
     """Support boxes for ``table`` (axis-aligned; yaw of the table not supported).
 
     ``avoid``: boxes the free-room parts keep clear of, as of objects (the container
-    spaces standing on the table: a box put down under a space would be perceived in it). ``keep_free``: of the free-room parts, only this many, those whose centres lie nearest
+    spaces standing on the table: a box put down under a space would be perceived in it).
+    ``keep_free``: of the free-room parts, only this many, those whose centres lie nearest
     ``near`` (x, y; default the table's centre), named as in the full set (a first round
     of places: utamp.execution.solve).
 
