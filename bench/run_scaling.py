@@ -296,7 +296,7 @@ def main() -> None:
         old = json.loads(out.with_suffix(".json").read_text())
         data = {**old, "dates": old.get("dates", {})}
         for fam in args.families:
-            on = dict.fromkeys(KEYS, True)
+            on = dict.fromkeys(args.only, True)
             for row in data["families"][fam]:
                 size = ":".join(row["spec"].split(":")[:2])     # a table's seed is found again
                 new = point(size, args.limit, args.repeats,
