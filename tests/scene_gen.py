@@ -28,6 +28,20 @@ def spread(rng: random.Random, n: int, xs: tuple[float, float], ys: tuple[float,
     return pos
 
 
+def box_sizes(rng: random.Random, n: int) -> list[tuple[float, float, float]]:
+    """``n`` box sizes: a cube (probability 0.6, edge uniform in [4, 6] cm) or a box
+    (footprint sides each uniform in [4, 6] cm, height in [3, 8] cm), to 0.1 mm."""
+    size = []
+    for _ in range(n):
+        if rng.random() < 0.6:
+            e = round(rng.uniform(0.04, 0.06), 4)
+            size.append((e, e, e))
+        else:
+            size.append((round(rng.uniform(0.04, 0.06), 4), round(rng.uniform(0.04, 0.06), 4),
+                         round(rng.uniform(0.03, 0.08), 4)))
+    return size
+
+
 def table_scene(name: str, goal: list[str], boxes: dict[str, tuple[list[float], list[float]]],
                 scene: str = "", robot: str = "", task: str = "") -> str:
     """A support-mode scene on the 60 x 80 cm table in front of a base at the origin:
@@ -133,14 +147,7 @@ def random_default_scene(seed: int, n_min: int = 3, n_max: int = 10,
     xs, ys = ((0.35, 0.35 + side), (-side / 2, side / 2)) if side else ((0.35, 0.65),
                                                                          (-0.3, 0.3))
     pos = spread(rng, n, xs, ys, 0.12)
-    size = []
-    for _ in range(n):
-        if rng.random() < 0.6:
-            e = round(rng.uniform(0.04, 0.06), 4)
-            size.append((e, e, e))
-        else:
-            size.append((round(rng.uniform(0.04, 0.06), 4), round(rng.uniform(0.04, 0.06), 4),
-                         round(rng.uniform(0.03, 0.08), 4)))
+    size = box_sizes(rng, n)
     yaw = [round(rng.uniform(-0.5, 0.5), 3) for _ in range(n)]
     z = [s[2] / 2 for s in size]
     top = None
@@ -203,14 +210,7 @@ def random_shelf_scene(seed: int, n_min: int = 3, n_max: int = 8,
     rng = random.Random(seed)
     k = rng.randint(2, 4)
     n = rng.randint(max(n_min, 1), n_max)
-    size = []
-    for _ in range(n):
-        if rng.random() < 0.6:
-            e = round(rng.uniform(0.04, 0.06), 4)
-            size.append((e, e, e))
-        else:
-            size.append((round(rng.uniform(0.04, 0.06), 4), round(rng.uniform(0.04, 0.06), 4),
-                         round(rng.uniform(0.03, 0.08), 4)))
+    size = box_sizes(rng, n)
     cells = [(0.62, (2 * j + 1 - k) * 0.1) for j in range(k)]
     rooms = [(0.62, (2 * j - k) * 0.1) for j in range(k + 1)] + \
         [(0.52, (i - k) * 0.1) for i in range(2 * k + 1)]

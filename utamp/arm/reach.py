@@ -90,7 +90,7 @@ class PoseChecker:
         self.obstacles = None
         self._beside = None                          # the movable boxes (beside)
         self._beside_sig: tuple | None = None
-        self._beside_memo: dict = {}                 # (pose, boxes on) -> hits_beside
+        self._beside_memo: dict = {}                 # (pose, skipped) -> beside_entered
         # per hand rotation, the last configuration found: a seed for the next pose of
         # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
         self.near: dict[bytes, np.ndarray] = {}
@@ -298,27 +298,10 @@ class PoseChecker:
 
     def hits_beside(self, hand: Pose, q: np.ndarray, skip: set[str]) -> str:
         """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
-        of :meth:`beside` but those of ``skip`` (the one it holds), or "". Answers are
-        kept until the boxes change."""
-        arm, obs = self.arm, self._beside
-        assert arm is not None and obs is not None
-        on = frozenset(n for n in obs.bodies if n not in skip)
-        key = (pose_key(hand), on)
-        got = self._beside_memo.get(key)
-        if got is not None:
-            return got
-        for name in obs.bodies:
-            obs.enable(name, name in on)
-        if self.scene.robot.rail is not None:
-            arm.move_base(self.base_for(hand))
-        arm.set_q(q, 2 * arm.finger_travel)
-        hit = obs.deepest(TOLERANCE)
-        if hit is None or hit.other not in obs.bodies:
-            got = ""                  # (the arm into itself: the static check's)
-        else:
-            got = f"puts the arm's {hit.link} {fmt_length(hit.depth)} into {hit.other}"
-        self._beside_memo[key] = got
-        return got
+        of :meth:`beside` but those of ``skip`` (the one it holds), or "": the deepest box
+        :meth:`beside_entered` finds."""
+        entered = self.beside_entered(hand, q, frozenset(skip))
+        return max(entered.values())[1] if entered else ""
 
     def beside_entered(self, hand: Pose, q: np.ndarray, skip: frozenset[str],
                        key: bytes | None = None) -> dict[str, tuple[float, str]]:
@@ -328,7 +311,7 @@ class PoseChecker:
         then leaves out its own box); answers are kept until the boxes change."""
         arm, obs = self.arm, self._beside
         assert arm is not None and obs is not None
-        key = (pose_key(hand) if key is None else key, skip, "all")
+        key = (pose_key(hand) if key is None else key, skip)
         got = self._beside_memo.get(key)
         if got is not None:
             return got

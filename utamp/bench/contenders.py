@@ -80,6 +80,21 @@ def val_check(domain: str, problem: str, plan: list[str]) -> bool:
         os.unlink(name)
 
 
+def _run_planner(command: Callable[[Path], list[str]], time_limit: float, plan_name: str
+                 ) -> tuple[subprocess.CompletedProcess, float, str, list[str]] | dict:
+    """A planner's process in a temporary folder of its own, ``command(plan_file)`` its
+    command line: (the process, wall seconds, its output, the plan it wrote), or the row
+    of a time-out."""
+    with tempfile.TemporaryDirectory() as tmp:
+        plan_file = Path(tmp) / plan_name
+        t0 = time.perf_counter()
+        try:
+            out = run_group(command(plan_file), time_limit, cwd=tmp)
+        except subprocess.TimeoutExpired:
+            return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
+        return out, time.perf_counter() - t0, out.stdout + out.stderr, _read_plan(plan_file)
+
+
 def _read_plan(path: Path) -> list[str]:
     if not path.exists():
         return []
@@ -189,20 +204,14 @@ def run_fd(domain: str, problem: str, time_limit: float, alias: str | None = Non
     driver = fd_driver()
     if driver is None:
         return dict(status="not installed", wall_s=None, plan=[])
-    with tempfile.TemporaryDirectory() as tmp:
-        plan_file = Path(tmp) / "sas_plan"
-        how = ["--search", FD_SEARCH] if alias is None else []
-        cmd = [sys.executable, driver, *(["--alias", alias] if alias else []),
-               "--plan-file", str(plan_file), os.path.abspath(domain),
-               os.path.abspath(problem), *how]
-        t0 = time.perf_counter()
-        try:
-            out = run_group(cmd, time_limit, cwd=tmp)
-        except subprocess.TimeoutExpired:
-            return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
-        wall = time.perf_counter() - t0
-        log = out.stdout + out.stderr
-        plan = _read_plan(plan_file)
+    how = ["--search", FD_SEARCH] if alias is None else []
+    got = _run_planner(lambda plan_file: [
+        sys.executable, driver, *(["--alias", alias] if alias else []), "--plan-file",
+        str(plan_file), os.path.abspath(domain), os.path.abspath(problem), *how],
+        time_limit, "sas_plan")
+    if isinstance(got, dict):
+        return got
+    out, wall, log, plan = got
     status = "solved" if plan or "Solution found" in log else (
         "unsolvable" if out.returncode in (11, 12) else f"error {out.returncode}")
     return dict(status=status, wall_s=wall, plan=plan,
@@ -257,18 +266,12 @@ def run_lapkt(domain: str, problem: str, time_limit: float) -> dict:
     exe = lapkt_exe()
     if exe is None:
         return dict(status="not installed", wall_s=None, plan=[])
-    with tempfile.TemporaryDirectory() as tmp:
-        plan_file = Path(tmp) / "plan.ipc"
-        cmd = [exe, "BFWS", "-d", os.path.abspath(domain), "-p",
-               os.path.abspath(problem), "--grounder", "Tarski", "--plan_file", str(plan_file)]
-        t0 = time.perf_counter()
-        try:
-            out = run_group(cmd, time_limit, cwd=tmp)
-        except subprocess.TimeoutExpired:
-            return dict(status="timeout", wall_s=time.perf_counter() - t0, plan=[])
-        wall = time.perf_counter() - t0
-        log = out.stdout + out.stderr
-        plan = _read_plan(plan_file)
+    got = _run_planner(lambda plan_file: [
+        exe, "BFWS", "-d", os.path.abspath(domain), "-p", os.path.abspath(problem),
+        "--grounder", "Tarski", "--plan_file", str(plan_file)], time_limit, "plan.ipc")
+    if isinstance(got, dict):
+        return got
+    out, wall, log, plan = got
     if plan or "Plan found with cost: 0" in log:
         status = "solved"
     elif "ReachabilityLPUnsolvable" in log or "Plan found with cost: NOTFOUND" in log:

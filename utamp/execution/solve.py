@@ -76,18 +76,15 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     This is the "utamp" method of the run layer's registry (:mod:`utamp.run.methods`),
     where the other methods (the agnostic baseline) are chosen."""
     t0 = time.perf_counter()
+    how = dict(samples=samples, progress=progress, goal_atoms=goal_atoms, hand=hand,
+               retreat=retreat, known=known, encoding=encoding, held=held, denied=denied)
     first = _first_places(scene)
     if first is None:
-        return _solve_once(scene, time_limit=time_limit, samples=samples,
-                           progress=progress, goal_atoms=goal_atoms, hand=hand,
-                           retreat=retreat, known=known, encoding=encoding, held=held,
-                           denied=denied)
+        return _solve_once(scene, time_limit=time_limit, **how)
     kept, total = _places(first), _places(scene)
     # the first round may take half the limit; without a limit, its search is the smaller
     out = _solve_once(first, time_limit=None if time_limit is None else time_limit / 2,
-                      samples=samples, progress=progress, goal_atoms=goal_atoms, hand=hand,
-                      retreat=retreat, known=known, encoding=encoding, held=held,
-                      denied=denied)
+                      **how)
     if out.stats.get("refused") == "goal":
         return out                # the goal cannot hold, whatever the places
     if out.solved:
@@ -103,9 +100,7 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     if time_limit is not None and time_limit - spent <= 0:
         return out
     again = _solve_once(scene, time_limit=None if time_limit is None else time_limit - spent,
-                        samples=samples, progress=progress, goal_atoms=goal_atoms,
-                        hand=hand, retreat=retreat, known=known, encoding=encoding,
-                        held=held, denied=denied)
+                        **how)
     again.stats.update(table_places=f"{total} of {total}", first_round_s=spent)
     return again
 
@@ -177,14 +172,14 @@ def _solve_once(scene: Scene, *, time_limit: float | None, samples: int, progres
             not res.stats.get("proved"):
         # the space was searched through: which items, said on fewer objects if they
         # show it (milliseconds), else by leaving items out (searches of the whole space)
-        why = (projected_conflict(scene, task, PROOF_S)
-               if res.status == "unsolvable" and goal_atoms is None else "")
+        exhausted = res.status == "unsolvable" and goal_atoms is None
+        why = projected_conflict(scene, task, PROOF_S) if exhausted else ""
         if why:
             res.stats["reason"] = ("every state reachable from the start was searched "
                                    f"({res.stats['expanded']:,} expanded): {why}")
         else:
             together = (conflicting_items(scene, task, res.stats.get("search_s", 0.0))
-                        if res.status == "unsolvable" and goal_atoms is None else None)
+                        if exhausted else None)
             res.stats["reason"] = _search_ended(res, time_limit, together)
     if res.status == "unsolvable" and not scene.free_tabletop_parts and any(
             map(V.is_on_table, task.goal_atoms)):

@@ -24,19 +24,24 @@ from .parts import check_size
 from .perception import Box
 from .pose import Pose
 
+_CORNERS = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+
+
+def _corners(box: Box) -> np.ndarray:
+    """The box's eight corners in the world frame."""
+    return box.pose.apply(_CORNERS * box.size / 2.0)
+
 
 def _footprint(box: Box) -> np.ndarray:
     """Axis-aligned 2D bounds (xmin, ymin, xmax, ymax) of the box's footprint."""
-    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    pts = box.pose.apply(corners * box.size / 2.0)
+    pts = _corners(box)
     return np.array([pts[:, 0].min(), pts[:, 1].min(), pts[:, 0].max(), pts[:, 1].max()])
 
 
 def footprint_polygon(box: Box) -> np.ndarray:
     """The box's footprint on the table plane: the convex hull of its corners' (x, y),
     counter-clockwise (a rectangle for the poses perception accepts)."""
-    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    pts = sorted(map(tuple, np.round(box.pose.apply(corners * box.size / 2.0)[:, :2], 12)))
+    pts = sorted(map(tuple, np.round(_corners(box)[:, :2], 12)))
     hull: list[tuple[float, float]] = []
     for seq in (pts, pts[::-1]):                       # monotone chain: lower, then upper
         start = len(hull)
@@ -108,8 +113,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
     tx1, ty1 = table.pose.position[:2] + table.size[:2] / 2.0
     standing = []
     for o in objects:
-        lo = o.pose.apply(np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1)
-                                    for sz in (-1, 1)]) * o.size / 2.0)[:, 2].min()
+        lo = _corners(o)[:, 2].min()
         fp = _footprint(o)
         inside = fp[0] >= tx0 - tol and fp[1] >= ty0 - tol and fp[2] <= tx1 + tol and \
             fp[3] <= ty1 + tol
@@ -140,9 +144,7 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
         n_fixed = len(parts)
         taken += [_footprint(p) for p in parts]
         taken += [_footprint(b) for b in avoid
-                  if b.pose.apply(np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1)
-                                            for sz in (-1, 1)]) * b.size / 2.0)[:, 2].min()
-                  < top + float(np.max(ps)) - tol]
+                  if _corners(b)[:, 2].min() < top + float(np.max(ps)) - tol]
         nx = int(np.floor((tx1 - tx0 + margin) / (ps[0] + margin) + 1e-9))
         ny = int(np.floor((ty1 - ty0 + margin) / (ps[1] + margin) + 1e-9))
         for i in range(nx):
