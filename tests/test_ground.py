@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from utamp.search import solve
 from utamp.search.ground import ground
 from utamp.search.heuristic import relaxation_adds
 from utamp.search.pddl import load
 
-from .conftest import REFERENCE, assert_plan_valid
+from .conftest import REFERENCE, assert_plan_valid, sized
 
 
 def _ground(domain: str, problem: str):
@@ -126,3 +128,19 @@ def test_dominated_unary_operators_dropped_from_the_relaxation(npre_dominator):
     assert kept["(again)"] == ["(h)"], "its (g) is reached by small from fewer preconditions"
     assert kept["(big)"] == ["(c)"], "its (g) repeats again's (g) exactly"
     assert kept["(last)"] == ["(a)"]
+
+
+@settings(max_examples=sized(60), deadline=None)
+@given(st.integers(1, 200), st.integers(1, 8), st.integers(0, 6), st.integers(0, 2**32 - 1))
+def test_the_first_of_equal_rows_by_hash_is_the_first_by_sorting(n, width, values, seed):
+    """Duplicate operators found by hashing their rows keep the same operators as sorting
+    the rows column by column (the exact method, also the fallback on a collision)."""
+    import numpy as np
+
+    from utamp.search.ground import _first_of_equal_rows, _first_of_equal_rows_sorted
+    rng = np.random.default_rng(seed)
+    sig = rng.integers(-1, values + 1, size=(n, width))
+    sig = np.concatenate([sig, sig[rng.integers(0, n, size=n // 2)]])   # some repeated
+    got = _first_of_equal_rows(sig)
+    assert np.array_equal(got, _first_of_equal_rows_sorted(sig))
+    assert len({tuple(r) for r in sig}) == len(got)

@@ -534,6 +534,37 @@ def _sort_ops_by_name(task: GroundTask) -> None:
     task.op_schema, task.op_args = task.op_schema[order], task.op_args[order]
 
 
+def _first_of_equal_rows(sig: np.ndarray) -> np.ndarray:
+    """The rows of ``sig`` (ascending) that no earlier row equals: rows hashed to 64 bits
+    and sorted by hash (stably, so the first of equal rows leads), equal hashes then
+    compared in full; where two different rows share a hash, all rows sorted column by
+    column instead (np.lexsort over every column was 0.9 s of grounding 337,000
+    operators)."""
+    n = sig.shape[0]
+    h = np.full(n, 0xCBF29CE484222325, dtype=np.uint64)
+    for col in sig.T:                               # FNV-style, wrapping in uint64
+        h ^= (col + 2).astype(np.uint64)
+        h *= np.uint64(0x100000001B3)
+    h ^= h >> np.uint64(29)
+    order = np.argsort(h, kind="stable")
+    hs = h[order]
+    starts = np.ones(n, dtype=bool)
+    starts[1:] = hs[1:] != hs[:-1]
+    later = np.flatnonzero(~starts)
+    if (sig[order[later]] == sig[order[later - 1]]).all():
+        return np.sort(order[starts])
+    return _first_of_equal_rows_sorted(sig)        # a collision: the exact sort
+
+
+def _first_of_equal_rows_sorted(sig: np.ndarray) -> np.ndarray:
+    """:func:`_first_of_equal_rows` by sorting the rows column by column (stable)."""
+    order = np.lexsort(sig.T[::-1])
+    srt = sig[order]
+    starts = np.ones(sig.shape[0], dtype=bool)
+    starts[1:] = (srt[1:] != srt[:-1]).any(axis=1)
+    return np.sort(order[starts])
+
+
 def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, dele,
            op_schema: np.ndarray, op_args: np.ndarray, goal_false: bool) -> GroundTask:
     """Forward reachability, static facts, goal relevance, useless and duplicate operators."""
@@ -582,11 +613,7 @@ def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, 
     if nops > 1:
         sig = np.concatenate([csr_to_padded(*pre), csr_to_padded(*add),
                               csr_to_padded(*dele)], axis=1)
-        order = np.lexsort(sig.T[::-1])
-        srt = sig[order]
-        starts = np.ones(nops, dtype=bool)
-        starts[1:] = (srt[1:] != srt[:-1]).any(axis=1)
-        rows = np.sort(order[starts])
+        rows = _first_of_equal_rows(sig)
         if len(rows) != nops:
             pre = csr_select_rows(*pre, rows)
             add = csr_select_rows(*add, rows)

@@ -208,25 +208,39 @@ def _is_subset_pick(pre_ptr, pre_idx, a, lo, hi, m):
 
 def make_kernel_task(task: GroundTask) -> KernelTask:
     """The task as named contiguous int32 arrays (numba reads a named tuple of one array
-    type field by field as fast as a plain tuple: docs/architecture.md has the figures)."""
+    type field by field as fast as a plain tuple: docs/architecture.md has the figures).
+    What depends only on the operators is made once for the same operator arrays (a goal
+    agenda's stages share them: sort-clutter:24's 48 stages spent 4 s making it again)."""
     nf = task.n_facts
-    preof_ptr, preof_idx = csr_transpose(task.pre_ptr, task.pre_idx, nf)
-    npre = np.diff(task.pre_ptr).astype(np.int32)
+    ops = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
+           task.del_idx, task.succ_rank)
+    base = next((v for k, v in _OPERATOR_ARRAYS
+                 if all(a is b for a, b in zip(k, ops, strict=True))), None)
+    if base is None:
+        preof_ptr, preof_idx = csr_transpose(task.pre_ptr, task.pre_idx, nf)
+        npre = np.diff(task.pre_ptr).astype(np.int32)
+        rank = (np.arange(task.n_ops) if task.succ_rank is None
+                else np.asarray(task.succ_rank))
+        succ_op = np.empty(task.n_ops, dtype=np.int64)
+        succ_op[rank] = np.arange(task.n_ops)
+        hadd_ptr, hadd_idx = relaxation_adds(task)
+        addof_ptr, addof_idx = csr_transpose(task.add_ptr, task.add_idx, nf)
+        base = tuple(np.ascontiguousarray(a, dtype=np.int32) for a in (
+            task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
+            task.del_idx, preof_ptr, preof_idx, npre, np.flatnonzero(npre == 0), rank,
+            succ_op, hadd_ptr, hadd_idx, addof_ptr, addof_idx))
+        _OPERATOR_ARRAYS.insert(0, (ops, base))       # (the kernels only read them)
+        del _OPERATOR_ARRAYS[_KEPT_OPERATOR_ARRAYS:]
     is_goal = np.zeros(nf, dtype=np.int32)
     is_goal[task.goal] = 1
-    if task.succ_rank is None:
-        rank = np.arange(task.n_ops)
-    else:
-        rank = np.asarray(task.succ_rank)
-    succ_op = np.empty(task.n_ops, dtype=np.int64)
-    succ_op[rank] = np.arange(task.n_ops)
-    hadd_ptr, hadd_idx = relaxation_adds(task)
-    addof_ptr, addof_idx = csr_transpose(task.add_ptr, task.add_idx, nf)
-    arrays = (task.pre_ptr, task.pre_idx, task.add_ptr, task.add_idx, task.del_ptr,
-              task.del_idx, preof_ptr, preof_idx, npre,
-              np.flatnonzero(npre == 0), task.goal, is_goal, rank, succ_op, hadd_ptr, hadd_idx,
-              addof_ptr, addof_idx)
-    return KernelTask(*(np.ascontiguousarray(a, dtype=np.int32) for a in arrays))
+    return KernelTask(*base[:10], np.ascontiguousarray(task.goal, dtype=np.int32), is_goal,
+                      *base[10:])
+
+
+# the operator arrays of the last tasks made into kernel tasks, and what was made of them:
+# kept by identity (the arrays held here, so an id is never reused while kept)
+_OPERATOR_ARRAYS: list[tuple[tuple, tuple]] = []
+_KEPT_OPERATOR_ARRAYS = 2
 
 
 def make_scratch(task: GroundTask) -> tuple[Scratch, np.ndarray]:
