@@ -5,9 +5,10 @@ allowed (the ``[task]`` defaults), each layout new to the process.
 
 Cubes of 4-6 cm at random 11 cm apart, 30-65 cm ahead of a Panda at the origin, within
 +-35 cm across (no [robot] section: the default arm); a goal of one cube on another. The
-process' cache of the arm's answers is emptied before each layout (the URDF loaded again),
-after one untimed layout has loaded the kernels. Printed: the pass's seconds, the poses
-asked, those computed (distinct: one IK each), and the facts kept.
+process' cache of the arm's answers is emptied before each layout, after one untimed layout
+has loaded the kernels and the URDF (the pybullet arm comes from the process' pool, as a
+new scene in a process finds it). Printed: the pass's seconds, the poses asked, those
+computed (distinct: one IK each), and the facts kept.
 """
 
 from __future__ import annotations

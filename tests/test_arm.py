@@ -90,6 +90,26 @@ def test_pybullet_agrees_with_the_chain_after_the_rail_moves_the_base():
         a.close()
 
 
+def test_pybullet_agrees_with_the_chain_after_a_pooled_arm_is_turned():
+    """An arm from the pool is turned and moved for the next scene (RobotArm.place): the
+    collision shapes follow the kinematics there too, and IK answers in the new frame."""
+    from utamp.arm.robot import RobotArm
+    a = RobotArm.shared(np.array([0.5, 0.0, 0.0]), np.pi)
+    a.release()
+    rng = np.random.default_rng(4)
+    for base, yaw in ((np.array([0.0, 0.2, 0.1]), 0.3), (np.array([0.4, -0.3, 0.0]), -2.0)):
+        b = RobotArm.shared(base, yaw)
+        assert b is a and np.allclose(a.base.position, base)
+        assert np.allclose(a.base.rotation, rotation_from_rpy(0.0, 0.0, yaw))
+        q = rng.uniform(a.lower, a.upper)
+        ours, theirs = a.target_pose(q), a.pybullet_target_pose(q)
+        assert np.linalg.norm(ours.position - theirs.position) < 1e-6
+        assert angle_between(ours.rotation, theirs.rotation) < 1e-6
+        hand = a.hand_pose(q)
+        got = a.ik(hand)
+        assert got.reached and np.linalg.norm(a.hand_pose(got.q).position
+                                              - hand.position) <= POSITION_TOL
+        b.release()
 
 
 def test_an_object_two_metres_away_is_unreachable_at_the_first_pose():
@@ -577,3 +597,48 @@ def test_the_batched_pass_finds_what_pose_by_pose_ik_finds(seed):
     assert batched or single, "no pose of the table reached"
     assert len(batched ^ single) <= 0.05 * max(len(batched | single), 1), (
         sorted(batched - single), sorted(single - batched))
+
+
+def test_an_arm_from_the_pool_carries_no_bodies_of_the_scene_before():
+    """A checker given back (forget_answers, or the least recently used beyond
+    KEPT_CHECKERS) returns its pybullet arm to the pool with its bodies removed: the next
+    scene's checker, on the same arm, finds a pose clear that a support of the scene before
+    blocked."""
+    from utamp.arm import reach as R
+    from utamp.geometry import Box, hand_pose_grasping
+
+    R.forget_answers()
+    scene = load_scene(far_scene(x=0.6))
+    cube = next(b for b in scene.boxes if b.kind == "object")
+    table = [i.box() for i in scene.items if i.kind == "table"]
+    hand = hand_pose_grasping(cube.pose, ("on", "left", "right"), cube.size)
+    # a wall standing where the arm's links pass on the way to the top grasp
+    wall = Box("wall", np.array([0.3, 0.3, 0.3]),
+               Pose(hand.position + np.array([-0.05, 0.0, 0.2]), np.eye(3)), kind="support")
+    blocked = R.PoseChecker.shared(scene, table + [wall]).check(hand)
+    assert not blocked.ok and "into wall" in blocked.reason
+    pooled = R.PoseChecker.shared(scene, table + [wall]).arm
+    R.forget_answers()
+    free = R.PoseChecker.shared(scene, table)
+    assert free.check(hand).ok
+    assert free.arm is pooled                     # the same pybullet arm, reused
+    # its world: the arm and the table, the wall gone
+    assert pooled.pb.getNumBodies(physicsClientId=pooled.client) == 1 + len(table)
+    for k in range(R.KEPT_CHECKERS + 1):          # the least recently used given back
+        R.PoseChecker.shared(scene, table + [Box(f"b{k}", np.full(3, 0.05),
+                             Pose(np.array([2.0 + k, 0.0, 0.0]), np.eye(3)),
+                             kind="support")]).check(hand)
+    assert free.arm is None and len(R._CHECKERS) == R.KEPT_CHECKERS
+    assert R.PoseChecker.shared(scene, table).check(hand).ok
+    R.forget_answers()
+
+
+@settings(max_examples=sized(30), deadline=None)
+@given(st.lists(st.tuples(st.floats(-2, 2), st.floats(-2, 2), st.floats(-2, 2),
+                          st.floats(-np.pi, np.pi), st.floats(-np.pi, np.pi),
+                          st.floats(-np.pi, np.pi)), min_size=1, max_size=20))
+def test_poses_keyed_at_once_get_the_bytes_keyed_one_by_one(poses):
+    from utamp.arm.reach import _arrays, _turn, _turns, pose_key, pose_keys
+    hands = [Pose(np.array(p[:3]), rotation_from_rpy(*p[3:])) for p in poses]
+    assert pose_keys(hands) == [pose_key(h) for h in hands]
+    assert _turns(_arrays(hands)[1]) == [_turn(h) for h in hands]

@@ -22,97 +22,96 @@ ROT_SCALE = 0.1         # metres per radian when position and rotation errors ar
 
 
 @njit(cache=True, inline="always")
-def _rotation(axis, angle):
-    x, y, z = axis[0], axis[1], axis[2]
-    c, s = np.cos(angle), np.sin(angle)
-    t = 1.0 - c
-    R = np.empty((3, 3))
-    R[0, 0] = t * x * x + c
-    R[0, 1] = t * x * y - s * z
-    R[0, 2] = t * x * z + s * y
-    R[1, 0] = t * x * y + s * z
-    R[1, 1] = t * y * y + c
-    R[1, 2] = t * y * z - s * x
-    R[2, 0] = t * x * z - s * y
-    R[2, 1] = t * y * z + s * x
-    R[2, 2] = t * z * z + c
-    return R
-
-
-@njit(cache=True, inline="always")
 def _mul(A, B, out):
     """out = A @ B for rigid 4x4 transforms (the last row is 0 0 0 1), no allocation."""
-    for i in range(3):
-        a0, a1, a2 = A[i, 0], A[i, 1], A[i, 2]
-        for j in range(4):
-            out[i, j] = a0 * B[0, j] + a1 * B[1, j] + a2 * B[2, j]
-        out[i, 3] += A[i, 3]
-    out[3, 0] = 0.0
-    out[3, 1] = 0.0
-    out[3, 2] = 0.0
-    out[3, 3] = 1.0
+    for r in range(3):
+        a0, a1, a2 = A[r, 0], A[r, 1], A[r, 2]
+        for c in range(4):
+            out[r, c] = a0 * B[0, c] + a1 * B[1, c] + a2 * B[2, c]
+        out[r, 3] += A[r, 3]
+    out[3, 0], out[3, 1], out[3, 2], out[3, 3] = 0.0, 0.0, 0.0, 1.0
+
+
+@njit(cache=True)
+def _fk(origins, axes, tip, q, frames, A, out):
+    """The tool's transform at ``q`` into ``out``; ``frames[i]`` gets joint i's frame
+    (after its rotation), all in the base frame. ``A``: a 4x4 scratch. Rigid transforms
+    multiplied by hand (their last row is 0 0 0 1), no allocation: the IK's inner loop."""
+    n = q.shape[0]
+    for i in range(n):
+        G, F = origins[i], frames[i]
+        if i == 0:
+            A[:3, :] = G[:3, :]
+        else:
+            _mul(frames[i - 1], G, A)
+        # F = A @ (the rotation by q[i] about axes[i])
+        x, y, z = axes[i, 0], axes[i, 1], axes[i, 2]
+        cq, sq = np.cos(q[i]), np.sin(q[i])
+        t = 1.0 - cq
+        m00, m01, m02 = t * x * x + cq, t * x * y - sq * z, t * x * z + sq * y
+        m10, m11, m12 = t * x * y + sq * z, t * y * y + cq, t * y * z - sq * x
+        m20, m21, m22 = t * x * z - sq * y, t * y * z + sq * x, t * z * z + cq
+        for r in range(3):
+            a0, a1, a2 = A[r, 0], A[r, 1], A[r, 2]
+            F[r, 0] = a0 * m00 + a1 * m10 + a2 * m20
+            F[r, 1] = a0 * m01 + a1 * m11 + a2 * m21
+            F[r, 2] = a0 * m02 + a1 * m12 + a2 * m22
+            F[r, 3] = A[r, 3]
+        F[3, 0], F[3, 1], F[3, 2], F[3, 3] = 0.0, 0.0, 0.0, 1.0
+    _mul(frames[n - 1], tip, out)
 
 
 @njit(cache=True)
 def forward(origins, axes, tip, q, frames):
     """The tool's transform at ``q``; ``frames[i]`` gets joint i's frame (after its
-    rotation), all in the base frame. Allocates only the returned 4x4."""
-    T = np.eye(4)
-    A = np.empty((4, 4))
-    M = np.zeros((4, 4))
-    M[3, 3] = 1.0
-    for i in range(q.shape[0]):
-        _mul(T, origins[i], A)
-        M[:3, :3] = _rotation(axes[i], q[i])
-        _mul(A, M, frames[i])
-        T = frames[i]
+    rotation), all in the base frame."""
     out = np.empty((4, 4))
-    _mul(T, tip, out)
+    _fk(origins, axes, tip, q, frames, np.empty((4, 4)), out)
     return out
 
 
 @njit(cache=True)
-def rotation_log(R):
-    """The rotation vector of ``R`` (axis times angle), stable near 0 and pi."""
-    c = (R[0, 0] + R[1, 1] + R[2, 2] - 1.0) / 2.0
-    c = min(1.0, max(-1.0, c))
-    angle = np.arccos(c)
-    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    if angle < 1e-7:
-        return w / 2.0
-    if angle < np.pi - 1e-4:
-        return w * (angle / (2.0 * np.sin(angle)))
-    # near pi: the axis from the diagonal of (R + I) / 2, its sign from the skew part
-    d = np.array([R[0, 0], R[1, 1], R[2, 2]])
-    k = int(np.argmax(d))
-    axis = np.empty(3)
-    axis[k] = np.sqrt(max(0.0, (d[k] + 1.0) / 2.0))
-    for j in range(3):
-        if j != k:
-            axis[j] = (R[k, j] + R[j, k]) / (4.0 * axis[k])
-    axis /= np.linalg.norm(axis)
-    if axis @ w < 0.0:
-        axis = -axis
-    return axis * angle
-
-
-@njit(cache=True, inline="always")
-def _relative(goal, T):
-    """goal's rotation times T's transposed, by hand: both are slices of 4x4 arrays."""
-    R = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            R[i, j] = goal[i, 0] * T[j, 0] + goal[i, 1] * T[j, 1] + goal[i, 2] * T[j, 2]
-    return R
-
-
-@njit(cache=True, inline="always")
 def _error(goal, T, e):
+    """``e``: the position error, then the rotation vector (axis times angle, stable near
+    0 and pi) of goal's rotation times T's transposed; returns their sum, the rotation
+    weighted by ROT_SCALE. Scalars only."""
     e[0] = goal[0, 3] - T[0, 3]
     e[1] = goal[1, 3] - T[1, 3]
     e[2] = goal[2, 3] - T[2, 3]
-    r = rotation_log(_relative(goal, T))
-    e[3], e[4], e[5] = r[0], r[1], r[2]
+    g = goal
+    r00 = g[0, 0] * T[0, 0] + g[0, 1] * T[0, 1] + g[0, 2] * T[0, 2]
+    r01 = g[0, 0] * T[1, 0] + g[0, 1] * T[1, 1] + g[0, 2] * T[1, 2]
+    r02 = g[0, 0] * T[2, 0] + g[0, 1] * T[2, 1] + g[0, 2] * T[2, 2]
+    r10 = g[1, 0] * T[0, 0] + g[1, 1] * T[0, 1] + g[1, 2] * T[0, 2]
+    r11 = g[1, 0] * T[1, 0] + g[1, 1] * T[1, 1] + g[1, 2] * T[1, 2]
+    r12 = g[1, 0] * T[2, 0] + g[1, 1] * T[2, 1] + g[1, 2] * T[2, 2]
+    r20 = g[2, 0] * T[0, 0] + g[2, 1] * T[0, 1] + g[2, 2] * T[0, 2]
+    r21 = g[2, 0] * T[1, 0] + g[2, 1] * T[1, 1] + g[2, 2] * T[1, 2]
+    r22 = g[2, 0] * T[2, 0] + g[2, 1] * T[2, 1] + g[2, 2] * T[2, 2]
+    c = min(1.0, max(-1.0, (r00 + r11 + r22 - 1.0) / 2.0))
+    angle = np.arccos(c)
+    w0, w1, w2 = r21 - r12, r02 - r20, r10 - r01
+    if angle < 1e-7:
+        e[3], e[4], e[5] = w0 / 2.0, w1 / 2.0, w2 / 2.0
+    elif angle < np.pi - 1e-4:
+        f = angle / (2.0 * np.sin(angle))
+        e[3], e[4], e[5] = w0 * f, w1 * f, w2 * f
+    else:
+        # near pi: the axis from the diagonal of (R + I) / 2, its sign from the skew part
+        if r00 >= r11 and r00 >= r22:
+            a0 = np.sqrt(max(0.0, (r00 + 1.0) / 2.0))
+            a1, a2 = (r01 + r10) / (4.0 * a0), (r02 + r20) / (4.0 * a0)
+        elif r11 >= r22:
+            a1 = np.sqrt(max(0.0, (r11 + 1.0) / 2.0))
+            a0, a2 = (r10 + r01) / (4.0 * a1), (r12 + r21) / (4.0 * a1)
+        else:
+            a2 = np.sqrt(max(0.0, (r22 + 1.0) / 2.0))
+            a0, a1 = (r20 + r02) / (4.0 * a2), (r21 + r12) / (4.0 * a2)
+        norm = np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+        a0, a1, a2 = a0 / norm, a1 / norm, a2 / norm
+        if a0 * w0 + a1 * w1 + a2 * w2 < 0.0:
+            a0, a1, a2 = -a0, -a1, -a2
+        e[3], e[4], e[5] = a0 * angle, a1 * angle, a2 * angle
     return np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2) + ROT_SCALE * np.sqrt(
         e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
 
@@ -184,17 +183,23 @@ def solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol):
 def _solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol, stall):
     """:func:`solve`, given up when ``stall`` > 0 and the error has not fallen by a tenth
     over the last ``stall`` iterations (a start that creeps along a limit or towards a
-    pose out of reach: the pass's restarts, not a trajectory)."""
+    pose out of reach: the pass's restarts, not a trajectory). Its arrays are made once
+    a start: the iterations allocate nothing."""
     n = q0.shape[0]
     q = np.minimum(np.maximum(q0.copy(), lower), upper)
+    q2 = np.empty(n)
     frames = np.empty((n, 4, 4))
+    frames2 = np.empty((n, 4, 4))
+    T = np.empty((4, 4))
+    T2 = np.empty((4, 4))
+    S = np.empty((4, 4))
     e = np.empty(6)
     e2 = np.empty(6)
     J = np.empty((6, n))
     A = np.empty((6, 6))
     y = np.empty(6)
     dq = np.empty(n)
-    T = forward(origins, axes, tip, q, frames)
+    _fk(origins, axes, tip, q, frames, S, T)
     err = _error(goal, T, e)
     mark = err
     for it in range(iterations):
@@ -212,26 +217,35 @@ def _solve(origins, axes, tip, lower, upper, goal, q0, iterations, tol, stall):
             for i in range(n):
                 if (q[i] <= lower[i] and dq[i] < 0.0) or (q[i] >= upper[i] and dq[i] > 0.0):
                     if J[0, i] != 0.0 or J[3, i] != 0.0 or J[4, i] != 0.0 or J[5, i] != 0.0:
-                        J[:, i] = 0.0
+                        for r in range(6):
+                            J[r, i] = 0.0
                         again = True
             if not again:
                 break
-        norm = np.sqrt(dq @ dq)
+        norm = 0.0
+        for i in range(n):
+            norm += dq[i] * dq[i]
+        norm = np.sqrt(norm)
         if norm > MAX_STEP:
-            dq *= MAX_STEP / norm
+            for i in range(n):
+                dq[i] *= MAX_STEP / norm
         accepted = False
         for _half in range(5):
-            q2 = np.minimum(np.maximum(q + dq, lower), upper)
-            T2 = forward(origins, axes, tip, q2, frames)
+            for i in range(n):
+                q2[i] = min(max(q[i] + dq[i], lower[i]), upper[i])
+            _fk(origins, axes, tip, q2, frames2, S, T2)
             err2 = _error(goal, T2, e2)
-            if err2 < err:
-                q, T, err = q2, T2, err2
-                e[:] = e2
+            if err2 < err:            # the trial's arrays become the kept ones
+                q, q2 = q2, q
+                T, T2 = T2, T
+                frames, frames2 = frames2, frames
+                e, e2 = e2, e
+                err = err2
                 accepted = True
                 break
-            dq *= 0.5
+            for i in range(n):
+                dq[i] *= 0.5
         if not accepted:
-            forward(origins, axes, tip, q, frames)     # frames of the kept q
             break
     pe = np.sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2)
     ae = np.sqrt(e[3] ** 2 + e[4] ** 2 + e[5] ** 2)
@@ -255,7 +269,7 @@ def solve_seeds(origins, axes, tip, lower, upper, goal, seeds, iterations, tol, 
 
 @njit(cache=True)
 def solve_batch(origins, axes, tip, lower, upper, goals, seed_of, flip, need, hints, rest,
-                restarts, iterations, tol, ptol, atol, stall):
+                restarts, iterations, tol, ptol, atol, stall, mirror_restarts):
     """:func:`solve_seeds` for every goal of ``goals`` (M, 4, 4) in turn, each seeded by
     the answers of earlier goals: the columns of ``seed_of[i]`` name them (-1: none), each
     tried when it reached its own goal, with its last joint turned half round where
@@ -263,7 +277,11 @@ def solve_batch(origins, axes, tip, lower, upper, goals, seed_of, flip, need, hi
     then ``hints[i]`` (a row of NaN: none), ``rest``, and the ``restarts``. Goal ``i`` is
     skipped (``done[i]`` false) when goal ``need[i]`` (>= 0) was not reached. Returns the
     configurations, position and angle errors, and which goals were solved. ``stall``:
-    as in :func:`_solve` (0: never given up early)."""
+    as in :func:`_solve` (0: never given up early). A goal whose mirror (a ``flip`` seed)
+    was asked and not reached gets only ``mirror_restarts`` of the restarts: the two
+    differ by half a turn of the last joint, so a configuration reaching one reaches the
+    other unless that joint is within half a turn of both its limits; the unreached
+    poses were four fifths of the pass's iterations, each running every restart."""
     M, n, K = goals.shape[0], rest.shape[0], seed_of.shape[1]
     Q = np.empty((M, n))
     pe = np.full(M, np.inf)
@@ -277,7 +295,12 @@ def solve_batch(origins, axes, tip, lower, upper, goals, seed_of, flip, need, hi
             continue
         done[i] = True
         best = np.inf
-        for s in range(K + 2 + restarts.shape[0]):
+        R = restarts.shape[0]
+        for c in range(K):
+            j = seed_of[i, c]
+            if j >= 0 and flip[i, c] and done[j] and not ok[j]:
+                R = min(R, mirror_restarts)
+        for s in range(K + 2 + R):
             if s < K:
                 j = seed_of[i, s]
                 if j < 0 or not ok[j]:
@@ -394,7 +417,7 @@ def warm_up(origins, axes, tip, lower, upper) -> None:
     solve_seeds(origins, axes, tip, lower, upper, goal, q[None], 2, 1e-6, 1e-3, 1e-2)
     solve_batch(origins, axes, tip, lower, upper, goal[None], -np.ones((1, 2), np.int64),
                 np.zeros((1, 2), np.bool_), -np.ones(1, np.int64), q[None], q, q[None], 2,
-                1e-6, 1e-3, 1e-2, 10)
+                1e-6, 1e-3, 1e-2, 10, 2)
     track(origins, axes, tip, lower, upper, goal[None], q, 2, 1e-6, 1, 1e-3, 1e-2)
     Q = np.stack([q, q])
     tool_poses(origins, axes, tip, Q)

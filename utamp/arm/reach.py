@@ -5,9 +5,9 @@ supports) at that configuration. Movable objects are not obstacles here: whether
 touches one that stands beside the target depends on the state, and stays the closed
 loop's (a denial).
 
-Answers depend only on geometry, so they are kept for the life of the process, keyed by
-the arm, its base, the static bodies and the pose (``PoseChecker.shared``): replans and
-repeated tasks ask again for free.
+Answers depend only on geometry, so they are kept in the process, keyed by the arm, its
+base, the static bodies and the pose (``PoseChecker.shared``; the last ``KEPT_CHECKERS``
+such sets): replans and repeated tasks ask again for free.
 """
 
 from __future__ import annotations
@@ -36,6 +36,10 @@ RESTARTS = 16
 # the 10-cube tables of bench/arm_pass.py the same poses reached as with none, in 0.55x
 # the kernel's time (the unreachable poses ran every iteration of every restart)
 STALL = 10
+# the restarts of a pose whose mirrored grasp at the same place (half a turn of the last
+# joint) was asked and not reached: on 400,000 poses of random tables (session 15) 8 of
+# the 374,825 reached with every restart were missed, in 0.4x the kernel's time
+MIRROR_RESTARTS = 2
 
 
 def pose_key(hand: Pose) -> bytes:
@@ -49,9 +53,33 @@ def pose_key(hand: Pose) -> bytes:
 _KEY_SCALE = np.array([1e5] * 3 + [1e6] * 9)
 
 
+def pose_keys(hands: list[Pose]) -> list[bytes]:
+    """:func:`pose_key` of every pose, in one rounding (the same bytes)."""
+    P, R = _arrays(hands)
+    V = np.concatenate((P, R.reshape(-1, 9)), axis=1)
+    V *= _KEY_SCALE
+    np.rint(V, out=V)
+    return [row.tobytes() for row in V]
+
+
+def _arrays(hands: list[Pose]) -> tuple[np.ndarray, np.ndarray]:
+    """The poses' positions (N, 3) and rotations (N, 3, 3)."""
+    P = np.empty((len(hands), 3))
+    R = np.empty((len(hands), 3, 3))
+    for i, h in enumerate(hands):
+        P[i] = h.position
+        R[i] = h.rotation
+    return P, R
+
+
 def _turn(hand: Pose) -> bytes:
     """The hand's rotation to 1e-4 (the key of the last configuration found for it)."""
     return np.round(hand.rotation.ravel() * 1e4).tobytes()
+
+
+def _turns(R: np.ndarray) -> list[bytes]:
+    """:func:`_turn` of every rotation of ``R`` (N, 3, 3), in one rounding."""
+    return [row.tobytes() for row in np.round(R.reshape(-1, 9) * 1e4)]
 
 
 def box_key(b: Box) -> tuple:
@@ -90,33 +118,53 @@ class PoseChecker:
         self.obstacles = None
         self._beside = None                          # the movable boxes (beside)
         self._beside_sig: tuple | None = None
-        self._beside_memo: dict = {}                 # (pose, skipped) -> beside_entered
+        # pose key -> every box entered there; (pose key, skipped) -> those but skipped
+        self._beside_memo: dict = {}
         # per hand rotation, the last configuration found: a seed for the next pose of
         # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
         self.near: dict[bytes, np.ndarray] = {}
 
     @classmethod
     def shared(cls, scene: Scene, static: list[Box]) -> PoseChecker:
-        """One checker per arm, base, rail and set of static bodies in the process."""
+        """One checker per arm, base, rail and set of static bodies in the process (the
+        last ``KEPT_CHECKERS`` of them)."""
         sig = (scene.robot.model, tuple(np.round(scene.robot_base, 6)),
                round(float(scene.base_yaw), 9), scene.robot.rail,
                tuple(box_key(b) for b in static))
-        got = _CHECKERS.get(sig)
+        got = _CHECKERS.pop(sig, None)
         if got is None:
-            got = _CHECKERS[sig] = cls(scene, static)
+            got = cls(scene, static)
+            while len(_CHECKERS) >= KEPT_CHECKERS:         # the least recently used
+                _CHECKERS.pop(next(iter(_CHECKERS))).close()
+        _CHECKERS[sig] = got
         return got
 
     def _open(self) -> None:
         if self.arm is None:
             from .obstacles import Obstacles
             s = self.scene
-            self.arm = RobotArm(s.robot_base, yaw=s.base_yaw, model=s.robot.model)
+            self.arm = RobotArm.shared(s.robot_base, s.base_yaw, model=s.robot.model)
             self.obstacles = Obstacles(self.arm, [(b, b.kind) for b in self.static])
+
+    def close(self) -> None:
+        """Its bodies out of the arm's world and the arm back to the pool (its answers
+        stay; a later ask takes an arm again)."""
+        if self.arm is None:
+            return
+        for obs in (self.obstacles, self._beside):
+            if obs is not None:
+                obs.remove()
+        self.obstacles = self._beside = None
+        self._beside_sig = None
+        self._beside_memo = {}
+        self.arm.release()
+        self.arm = None
 
     def base_for(self, hand: Pose) -> np.ndarray:
         base = self.scene.robot_base.copy()
-        if self.scene.robot.rail is not None:
-            base[1] = float(np.clip(hand.position[1], *self.scene.robot.rail))
+        rail = self.scene.robot.rail
+        if rail is not None:                  # (np.clip of a scalar: 5 us a pose)
+            base[1] = min(max(float(hand.position[1]), rail[0]), rail[1])
         return base
 
     def check(self, hand: Pose, label: str = "the pose", seed: np.ndarray | None = None
@@ -131,14 +179,16 @@ class PoseChecker:
             got = self.answers[k] = self._compute(hand, seed)
         return got if got.ok else PoseAnswer(False, f"{label} {got.reason}")
 
-    def check_many(self, asks: list[Ask]) -> list[PoseAnswer | None]:
+    def check_many(self, asks: list[Ask], keys: list[bytes] | None = None
+                   ) -> list[PoseAnswer | None]:
         """:meth:`check` for every ask at once: one kernel call for the poses not yet
         answered, each seeded by the answers of the asks it names (its pre-pose, its
         mirror turned half round) and by the last pose of its rotation. A pose is not
         asked (``None``, and not kept) when every ask of it needs a pose that was not
-        reached or is in a body."""
+        reached or is in a body. ``keys``: the asks' :func:`pose_keys`, if known."""
         self.asked += len(asks)
-        keys = [pose_key(a.hand) for a in asks]
+        if keys is None:
+            keys = pose_keys([a.hand for a in asks])
         got: list[PoseAnswer | None] = [self.answers.get(k) for k in keys]
         slot: dict[bytes, int] = {}            # a pose new to the checker: its row
         rows: list[int] = []                   # the first ask of each row
@@ -185,13 +235,15 @@ class PoseChecker:
         need = np.full(M, -1, np.int64)
         skip = np.zeros(M, np.bool_)
         hints = np.full((M, n), np.nan)
-        bases = np.empty((M, 3))
         turn_row: dict[bytes, int] = {}
         hands = [asks[i].hand for i in rows]
-        turns = [_turn(h) for h in hands]
+        P, R = _arrays(hands)
+        turns = _turns(R)
+        bases = np.tile(self.scene.robot_base, (M, 1))
+        if self.scene.robot.rail is not None:          # as base_for, every pose at once
+            bases[:, 1] = np.clip(P[:, 1], *self.scene.robot.rail)
         for r, i in enumerate(rows):
             a = asks[i]
-            bases[r] = self.base_for(a.hand)
             for c, (j, f) in enumerate(a.seeds[:2]):
                 known = got[j]
                 if known is not None:              # answered before: its q as the hint
@@ -221,7 +273,7 @@ class PoseChecker:
         out = far | skip
         need[out] = np.flatnonzero(out)      # needing itself: never asked of the kernel
         res = arm.ik_batch(hands, bases, seed_of, flip, need, hints, restarts=RESTARTS,
-                           stall=STALL)
+                           stall=STALL, mirror_restarts=MIRROR_RESTARTS, arrays=(P, R))
         held = np.zeros(M, np.bool_)          # rows answered yes
         for r, i in enumerate(rows):
             nd = needs[r]
@@ -280,21 +332,20 @@ class PoseChecker:
 
     def beside(self, boxes: list[Box]) -> None:
         """The movable boxes where they stand at the start, as bodies beside the arm for
-        :meth:`hits_beside` (left out of every other check): made again only when the
-        scene's boxes differ from the last ones."""
+        :meth:`beside_entered` (in its world until :meth:`beside_off`): made again only
+        when the scene's boxes differ from the last ones."""
         from .obstacles import Obstacles
         self._open()
         sig = tuple(box_key(b) for b in boxes)
-        if sig == self._beside_sig:
-            return
-        if self._beside is not None:
-            self._beside.remove()
-        assert self.arm is not None
-        self._beside = Obstacles(self.arm, [(b, b.kind) for b in boxes])
-        self._beside_sig = sig
-        self._beside_memo = {}
+        if sig != self._beside_sig:
+            if self._beside is not None:
+                self._beside.remove()
+            assert self.arm is not None
+            self._beside = Obstacles(self.arm, [(b, b.kind) for b in boxes])
+            self._beside_sig = sig
+            self._beside_memo = {}
         for name in self._beside.bodies:
-            self._beside.enable(name, False)
+            self._beside.enable(name, True)
 
     def hits_beside(self, hand: Pose, q: np.ndarray, skip: set[str]) -> str:
         """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
@@ -308,22 +359,24 @@ class PoseChecker:
         """Each box of :meth:`beside` but those of ``skip`` that the arm at ``q`` (holding
         the hand at ``hand``; ``key``: its :func:`pose_key`, if known) enters: its depth
         and the reason. One query serves every object the hand could hold there (each
-        then leaves out its own box); answers are kept until the boxes change."""
+        then leaves out its own box: a contact is a pair's, whatever else is there);
+        answers are kept until the boxes change."""
         arm, obs = self.arm, self._beside
         assert arm is not None and obs is not None
-        key = (pose_key(hand) if key is None else key, skip)
+        key = pose_key(hand) if key is None else key
+        out = self._beside_memo.get((key, skip))
+        if out is not None:
+            return out
         got = self._beside_memo.get(key)
-        if got is not None:
-            return got
-        for name in obs.bodies:
-            obs.enable(name, name not in skip)
-        if self.scene.robot.rail is not None:
-            arm.move_base(self.base_for(hand))
-        arm.set_q(q, 2 * arm.finger_travel)
-        got = {n: (h.depth, f"puts the arm's {h.link} {fmt_length(h.depth)} into {n}")
-               for n, h in obs.entered(TOLERANCE).items()}
-        self._beside_memo[key] = got
-        return got
+        if got is None:
+            if self.scene.robot.rail is not None:
+                arm.move_base(self.base_for(hand))
+            arm.set_q(q, 2 * arm.finger_travel)
+            got = self._beside_memo[key] = {
+                n: (h.depth, f"puts the arm's {h.link} {fmt_length(h.depth)} into {n}")
+                for n, h in obs.entered(TOLERANCE).items()}
+        out = self._beside_memo[key, skip] = {n: v for n, v in got.items() if n not in skip}
+        return out
 
     def beside_off(self) -> None:
         """The boxes of :meth:`beside` out of the arm's world again."""
@@ -342,11 +395,14 @@ class PoseChecker:
 
 
 _CHECKERS: dict[tuple, PoseChecker] = {}
+# checkers kept in a process, the least recently used given up beyond (a sweep over many
+# scenes): each holds a pybullet world; their arms go back to RobotArm's pool
+KEPT_CHECKERS = 8
 
 
 def forget_answers() -> None:
-    """Empty the process' checkers (benchmarks that time the arm's answers afresh)."""
+    """Empty the process' checkers (benchmarks that time the arm's answers afresh); their
+    arms go back to the pool, as a new scene in a process would find them."""
     for c in _CHECKERS.values():
-        if c.arm is not None:
-            c.arm.close()
+        c.close()
     _CHECKERS.clear()

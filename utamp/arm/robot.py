@@ -168,25 +168,37 @@ class RobotArm:
         H = self.hand_to_target                       # and so in utamp's hand frame
         self._wrist_in_hand = H.position + H.rotation @ self.wrist_in_tool
 
-    _pool: dict[tuple[str, float], list[RobotArm]] = {}
+    _pool: dict[str, list[RobotArm]] = {}
 
     @classmethod
     def shared(cls, base: np.ndarray, yaw: float, model: str = "panda") -> RobotArm:
-        """An arm turned by ``yaw`` at ``base``, reused if one was released: loading the
-        Panda's URDF costs 70 ms, a fifth of checking a paper task. Give it back with
-        :meth:`release`."""
-        free = cls._pool.setdefault((model, round(float(yaw), 9)), [])
+        """An arm turned by ``yaw`` at ``base``, reused if one was released (turned and
+        moved there): loading the Panda's URDF costs 70 ms, a fifth of checking a paper
+        task. Give it back with :meth:`release`."""
+        free = cls._pool.setdefault(model, [])
         if free:
             arm = free.pop()
-            arm.move_base(np.asarray(base, float))
+            arm.place(np.asarray(base, float), float(yaw))
             arm.set_q(arm.rest)
             return arm
         return cls(base, yaw=yaw, model=model)
 
     def release(self) -> None:
         """Back to the pool of :meth:`shared` (bodies added beside it removed first)."""
-        RobotArm._pool.setdefault((self.model.name, round(float(self.yaw), 9)),
-                                  []).append(self)
+        RobotArm._pool.setdefault(self.model.name, []).append(self)
+
+    def place(self, position: np.ndarray, yaw: float) -> None:
+        """The base at ``position``, turned by ``yaw`` radians (what the arm's answers
+        depend on; its reach and links are the same whatever the turn)."""
+        if yaw == self.yaw:
+            self.move_base(position)
+            return
+        self.yaw = yaw
+        self._set_base(Pose(np.asarray(position, float), rotation_from_rpy(0.0, 0.0, yaw)))
+        self._base_quat = _quat_xyzw(self.base.rotation)
+        com = self.base.position + self.base.rotation @ self._base_inertia
+        self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(), self._base_quat,
+                                                physicsClientId=self.client)
 
     def close(self) -> None:
         self.pb.disconnect(self.client)
@@ -199,8 +211,9 @@ class RobotArm:
         """Put the base at ``position`` (a rail moves it), its rotation kept. pybullet
         places a base by its inertial frame, which the URDF puts 5 cm above the link's."""
         position = np.asarray(position, float)
-        if np.array_equal(position, self.base.position):
-            return
+        b = self.base.position
+        if position[0] == b[0] and position[1] == b[1] and position[2] == b[2]:
+            return                              # (np.array_equal: 30 us a pose)
         base = object.__new__(Pose)          # the rotation is the checked one, kept
         object.__setattr__(base, "position", position)
         object.__setattr__(base, "rotation", self.base.rotation)
@@ -308,19 +321,25 @@ class RobotArm:
 
     def ik_batch(self, hands: list[Pose], bases: np.ndarray, seed_of: np.ndarray,
                  flip: np.ndarray, need: np.ndarray, hints: np.ndarray,
-                 restarts: int = 64, stall: int = 0) -> list[IKResult | None]:
+                 restarts: int = 64, stall: int = 0, mirror_restarts: int | None = None,
+                 arrays: tuple[np.ndarray, np.ndarray] | None = None
+                 ) -> list[IKResult | None]:
         """:meth:`ik` for many hand poses in one kernel call (utamp.arm.kernels.solve_batch:
         the seeds, the skipped poses), the base at ``bases[i]`` for pose ``i`` (a rail);
         ``None`` for a pose skipped because the one it needs was not reached. The base is
         left at the last pose's. ``stall``: give a start up when its error has not
-        fallen by a tenth in that many iterations (0: never)."""
+        fallen by a tenth in that many iterations (0: never); ``mirror_restarts``: the
+        restarts of a pose whose mirror (a flipped seed) was not reached (None: all);
+        ``arrays``: the hands' positions (M, 3) and rotations (M, 3, 3), if made."""
         M = len(hands)
         if M == 0:
             return []
         H = np.zeros((M, 4, 4))
         H[:, 3, 3] = 1.0
-        H[:, :3, :3] = [h.rotation for h in hands]
-        H[:, :3, 3] = [h.position for h in hands]
+        if arrays is None:
+            arrays = (np.array([h.position for h in hands]),
+                      np.array([h.rotation for h in hands]))
+        H[:, :3, 3], H[:, :3, :3] = arrays
         # the goal in the base's frame: the base turned by yaw, at bases[i]
         Rt = self.base.rotation.T
         inv = np.zeros((M, 4, 4))
@@ -334,7 +353,8 @@ class RobotArm:
             np.ascontiguousarray(seed_of, np.int64), np.ascontiguousarray(flip, np.bool_),
             np.ascontiguousarray(need, np.int64), np.ascontiguousarray(hints, float),
             np.asarray(self.rest, float), self._restart_seeds(restarts), ITERATIONS, SOLVE_TOL,
-            POSITION_TOL, ANGLE_TOL, stall)
+            POSITION_TOL, ANGLE_TOL, stall, restarts if mirror_restarts is None
+            else mirror_restarts)
         out: list[IKResult | None] = []
         bound = pe + ae * self._hand_offset        # as in ik: the hand's miss at most this
         within = (ae <= ANGLE_TOL * (1 - 1e-6)) & (bound <= POSITION_TOL * (1 - 1e-6))

@@ -25,14 +25,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..domains import vocabulary as V
-from ..geometry import (
-    Percept,
-    Pose,
-    hand_pose_grasping,
-    object_pose_placed,
-    pre_grasp_pose,
-    pre_place_pose,
-)
+from ..geometry import Percept, Pose, grasp_pose, object_pose_placed
+from ..geometry.kinematics import pre_grasp_offset, pre_place_object_pose
 from ..geometry.parts import axis
 from ..scene.model import Scene
 from .tamp import in_space_pose, mirror
@@ -76,7 +70,7 @@ _AXIS = {p: axis(p) for p in V.SIDES}
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
     ``grasps`` (mirrors included by the caller) and ``placements``."""
-    from ..arm.reach import Ask, PoseChecker, box_key, pose_key
+    from ..arm.reach import Ask, PoseChecker, box_key, pose_keys
     t0 = time.perf_counter()
     boxes = {b.name: b for b in scene.boxes}
     static = [i.box() for i in scene.items if i.kind in ("table", "support")]
@@ -123,6 +117,9 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     for o1 in objects:
         b1 = boxes[o1]
         here = start.get(o1)
+        # the hand's pose and pre-grasp pose in the object's frame per grasp (as
+        # utamp.geometry.kinematics composes them: a pose is the object's pose times these)
+        hold = {g: (grasp_pose(*g, b1.size), pre_grasp_offset(g, b1.size)) for g in grasps}
         # picks where it stands, at its perceived pose
         if here is not None:
             o2, a, b = here
@@ -131,8 +128,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 if here[1] != V.IN and a in g:
                     continue                     # a grasp part on the contact face
                 key = ("grasp", geo[o1], g)
-                hand = hand_pose_grasping(b1.pose, g, b1.size)
-                pre = pre_grasp_pose(b1.pose, g, b1.size)
+                hand, pre = b1.pose @ hold[g][0], b1.pose @ hold[g][1]
                 if key not in memo and key not in todo:
                     twin = todo.get(("grasp", geo[o1], mirror(g)))
                     todo[key] = ask("grasp", hand, pre, g, b1.size, twin)
@@ -153,11 +149,15 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 if key in memo or key in todo:
                     continue
                 target = _placed(b1, b2, a, b)
+                # the object at the pre-place pose (into a space: the pre-grasp's hand)
+                lifted = None if b == V.IN else pre_place_object_pose(
+                    b2.pose, (a, b), b1.size, b2.size)
                 per: dict = {}
                 for g in grasps:
                     if b != V.IN and a in g:
                         continue
-                    hand, pre = _place_poses(target, b1, b2, a, b, g)
+                    hand = target @ hold[g][0]
+                    pre = target @ hold[g][1] if lifted is None else lifted @ hold[g][0]
                     twin = per.get(mirror(g), (None, None))
                     place = ask("place", hand, pre, g, b1.size, twin[0])
                     again = place
@@ -166,13 +166,14 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                         # place's own ask), from its pre-grasp pose, asked only when the
                         # place is made
                         mate = twin[1] if isinstance(twin[1], tuple) else None
-                        asks.append(Ask(pre_grasp_pose(target, g, b1.size), "pre-grasp",
+                        asks.append(Ask(target @ hold[g][1], "pre-grasp",
                                         ((place[1], False),) + (((mate[0], True),)
                                                                 if mate else ()), place[1]))
                         again = (len(asks) - 1, place[1])
                     per[g] = (place, again)
                 todo[key] = per
-    answers = checker.check_many(asks)
+    keys = pose_keys([a.hand for a in asks])
+    answers = checker.check_many(asks, keys)
 
     def verdict(h) -> str:
         if isinstance(h, str):
@@ -194,7 +195,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                 # a place made: its pose and pre-pose with the arm's answers, for the
                 # check against the boxes beside it
                 made = None if why else tuple(
-                    (asks[i].hand, answers[i].q, pose_key(asks[i].hand))
+                    (asks[i].hand, answers[i].q, keys[i])
                     for i in (place[1], place[0]))
                 res[g] = (why, "" if why else verdict(again), made)
             memo[key] = res
@@ -210,8 +211,9 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     # per support: the boxes near enough to be met placing onto it, those left out of
     # the check (it, what stands on it), its table or itself
     near_of: dict[str, tuple[set[str], frozenset[str], str]] = {}
-    reach_r = max((0.5 * float(np.linalg.norm(boxes[o].size)) for o in objects),
-                  default=0.0)
+    objects_xy = np.array([boxes[o].pose.position[:2] for o in objects]).reshape(-1, 2)
+    objects_r = np.array([0.5 * float(np.linalg.norm(boxes[o].size)) for o in objects])
+    reach_r = float(objects_r.max(initial=0.0))
     # (object, its table or support) -> the places left out: (support, their facts)
     blocked_places: dict[tuple[str, str], list] = {}
     free_places: set[tuple[str, str]] = set()
@@ -252,13 +254,14 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
         _, o1, here, (o2, a, b), key = step
         judged = memo[key]
         if o2 not in near_of:
-            near_of[o2] = (_near(boxes[o2], reach_r, [boxes[x] for x in objects if x != o2]),
+            near_of[o2] = (_near(boxes[o2], reach_r, objects, objects_xy, objects_r),
                            frozenset({o2} | above.get(o2, set())),
                            scene.table_of(o2) or o2)
         near, skip, where = near_of[o2]
         near = near - skip - {o1}
         group = (o1, where)
-        for g, (why, again, poses) in judged.items():
+        hits: dict = {}              # grasp -> why its place is in a box beside, or ""
+        for g, (why, again, _made) in judged.items():
             # the hand keeps the finger order it picked with, and the task's state does
             # not tell the two apart (the same parts touch the hand): a place is the arm's
             # only if it can make it in both orders
@@ -275,15 +278,10 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             # there), in both finger orders
             hit = ""
             for h in ((g, mirror(g)) if near else ()):
-                made_h = poses if h == g else judged.get(h, ("", "", None))[2]
-                for label, (pose, q, k) in zip(("place", "pre-place"), made_h or (),
-                                               strict=True):
-                    entered = [v for n, v in checker.beside_entered(pose, q, skip, k).items()
-                               if n != o1]
-                    if entered:
-                        hit = f"{label} {max(entered)[1]}"
-                        break
-                if hit:
+                if h not in hits:
+                    hits[h] = _beside_hit(checker, judged.get(h, ("", "", None))[2], skip, o1)
+                if hits[h]:
+                    hit = hits[h]
                     break
             if hit:
                 out.place_beside_blocked += 1
@@ -309,6 +307,17 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     return out
 
 
+def _beside_hit(checker, made, skip: frozenset[str], o1: str) -> str:
+    """Why a place made with the poses ``made`` ((pose, q, key) of the place, then of the
+    pre-place; None: not made) puts the arm into a box standing beside it at the start
+    (but those of ``skip`` and the object ``o1`` itself), or ""."""
+    for label, (pose, q, k) in zip(("place", "pre-place"), made or (), strict=True):
+        entered = [v for n, v in checker.beside_entered(pose, q, skip, k).items() if n != o1]
+        if entered:
+            return f"{label} {max(entered)[1]}"
+    return ""
+
+
 def _placed(b1, b2, a: str, b: str) -> Pose:
     """Where a place of ``b1`` onto (or into) ``b2``, its part ``a`` on ``b2``'s ``b``,
     puts it."""
@@ -317,29 +326,20 @@ def _placed(b1, b2, a: str, b: str) -> Pose:
     return object_pose_placed(b2.pose, (a, b), b1.size, b2.size)
 
 
-def _place_poses(target: Pose, b1, b2, a: str, b: str, g) -> tuple[Pose, Pose]:
-    """The hand's pose and pre-pose of a place of ``b1`` at ``target`` with grasp ``g``."""
-    hand = hand_pose_grasping(target, g, b1.size)
-    pre = (pre_grasp_pose(target, g, b1.size) if b == V.IN else
-           pre_place_pose(b2.pose, (a, b), g, b1.size, b2.size))
-    return hand, pre
-
-
 # a box standing farther than this (metres, from the placed box's footprint to its own,
 # across the table) is not asked of a place beside it: the Panda's hand is some 20 cm
 # across the fingers, and with the wrist it reaches some 20 cm back from a side grasp
 BESIDE_R = 0.25
 
 
-def _near(support, r1: float, others) -> set[str]:
-    """The boxes among ``others`` standing within ``BESIDE_R`` of a box of radius ``r1``
-    put onto or into ``support`` (above its centre; footprints bounded by circles)."""
-    out = set()
-    for o in others:
-        d = float(np.hypot(*(o.pose.position[:2] - support.pose.position[:2])))
-        if d - r1 - 0.5 * float(np.linalg.norm(o.size)) < BESIDE_R:
-            out.add(o.name)
-    return out
+def _near(support, r1: float, names: list[str], xy: np.ndarray, radii: np.ndarray
+          ) -> set[str]:
+    """The boxes of ``names`` (centres ``xy`` across the table, footprints bounded by
+    circles of ``radii``) standing within ``BESIDE_R`` of a box of radius ``r1`` put onto
+    or into ``support`` (above its centre), the support itself left out."""
+    d = np.hypot(*(xy - support.pose.position[:2]).T) - r1 - radii
+    return {n for n, close in zip(names, d < BESIDE_R, strict=True)
+            if close and n != support.name}
 
 
 def _cm(m: float) -> str:

@@ -37,13 +37,25 @@ def hand_pose_placing(support_pose: Pose, placement: tuple[str, str],
                               grasp, size)
 
 
-def pre_grasp_pose(object_pose: Pose, grasp: tuple[str, str, str], size) -> Pose:
+def pre_grasp_offset(grasp: tuple[str, str, str], size) -> Pose:
+    """1ξh^pg: the pre-grasp hand pose in the object frame (3x the grasp's offset)."""
     g = grasp_pose(*grasp, size)
-    return object_pose @ Pose._of_checked(APPROACH_FACTOR * g.position, g.rotation)
+    return Pose._of_checked(APPROACH_FACTOR * g.position, g.rotation)
+
+
+def pre_grasp_pose(object_pose: Pose, grasp: tuple[str, str, str], size) -> Pose:
+    return object_pose @ pre_grasp_offset(grasp, size)
+
+
+def pre_place_object_pose(support_pose: Pose, placement: tuple[str, str], size,
+                          support_size) -> Pose:
+    """rξ1^pp: where the object is at the pre-place pose (3x as far from the support's
+    centre as when placed); the hand holds it there as in the grasp."""
+    p = placement_pose(*placement, size, support_size)
+    return support_pose @ Pose._of_checked(APPROACH_FACTOR * p.position, p.rotation)
 
 
 def pre_place_pose(support_pose: Pose, placement: tuple[str, str],
                    grasp: tuple[str, str, str], size, support_size) -> Pose:
-    p = placement_pose(*placement, size, support_size)
-    obj = support_pose @ Pose._of_checked(APPROACH_FACTOR * p.position, p.rotation)
-    return hand_pose_grasping(obj, grasp, size)
+    return hand_pose_grasping(pre_place_object_pose(support_pose, placement, size,
+                                                    support_size), grasp, size)
