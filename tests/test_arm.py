@@ -642,3 +642,30 @@ def test_poses_keyed_at_once_get_the_bytes_keyed_one_by_one(poses):
     hands = [Pose(np.array(p[:3]), rotation_from_rpy(*p[3:])) for p in poses]
     assert pose_keys(hands) == [pose_key(h) for h in hands]
     assert _turns(_arrays(hands)[1]) == [_turn(h) for h in hands]
+
+
+def test_the_arm_facts_kept_for_the_same_table_are_those_computed_afresh():
+    """The same table perceived alike gives the facts the checker kept (none asked of the
+    arm), equal to those computed again from nothing; a box moved by 2 cm gives new ones."""
+    import re
+
+    from utamp.arm.reach import forget_answers
+    from utamp.execution.problem import utamp_task
+
+    from .scene_gen import random_default_scene
+    text = random_default_scene(5, robot=None)
+    forget_answers()
+    first = utamp_task(load_scene(text)).arm
+    again = utamp_task(load_scene(text)).arm
+    assert first is not None and again is not None and first.facts
+    assert again.reused and again.asked == 0 and not first.reused
+    assert again.facts == first.facts and again.stuck == first.stuck
+    assert again.unplaceable == first.unplaceable
+    forget_answers()
+    fresh = utamp_task(load_scene(text)).arm
+    assert not fresh.reused and fresh.facts == first.facts
+    m = re.search(r"\[\[object\]\].*?position = \[([-0-9.]+)", text, re.S)
+    assert m is not None
+    moved = text[:m.start(1)] + f"{float(m.group(1)) + 0.02:.4f}" + text[m.end(1):]
+    other = utamp_task(load_scene(moved)).arm
+    assert not other.reused and other.asked > 0

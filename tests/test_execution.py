@@ -184,3 +184,34 @@ def test_random_stacks(cells, data):
         assert_plan_valid(Path(tmp), sol.task.domain, sol.task.problem, sol.plan)
     facts = reperceived(sol)
     assert f"(oc under b{top} b{bottom})" in facts and f"(oc on b{bottom} b{top})" in facts
+
+
+@pytest.mark.parametrize("which", ["green-blocks-panda", "random", "capitals"])
+def test_parsed_task_is_the_problem_text_parsed(which):
+    """The search reads a task with the arm's facts added as atoms (parsed_task), not read
+    back from the text: the same domain and problem as parsing the whole text, names in
+    capitals included (PDDL is read lower-cased)."""
+    pytest.importorskip("pybullet")
+    from tests.scene_gen import random_default_scene
+    from utamp.execution.problem import utamp_task
+    from utamp.search.pddl import parse_domain, parse_problem
+    if which == "random":
+        scene = load_scene(random_default_scene(11, robot=None))
+    elif which == "capitals":
+        scene = load_scene('[scene]\nname = "Caps"\nrobot_base = [0.0, 0.0, 0.0]\n'
+                           '[task]\nmode = "support"\ngoal = ["Small on Big"]\n'
+                           '[[table]]\nname = "Table"\nsize = [0.6, 0.8, 0.05]\n'
+                           'position = [0.5, 0.0, -0.025]\n'
+                           '[[object]]\nname = "Big"\nsize = [0.06, 0.06, 0.06]\n'
+                           'position = [0.45, 0.1, 0.03]\n'
+                           '[[object]]\nname = "Small"\nsize = [0.04, 0.04, 0.04]\n'
+                           'position = [0.45, -0.1, 0.02]\n')
+    else:
+        scene = load_scene(scene_path(which))
+    task = utamp_task(scene)
+    assert task.arm is not None and task.arm.facts and task.lean_problem
+    dom, prob = task.parsed()
+    ref = parse_problem(task.problem, parse_domain(task.domain))
+    assert prob.init == ref.init and prob.goal == ref.goal and prob.objects == ref.objects
+    assert len(prob.init) > len(parse_problem(task.lean_problem, dom).init)
+    assert task.parsed() is task.parsed()               # kept with the task

@@ -250,3 +250,23 @@ def test_free_parts_of_grasp():
 @given(grasps)
 def test_grasp_free_parts_include_the_face_opposite_the_palm(g):
     assert opposite(g[0]) in free_parts_of_grasp()[g]
+
+
+@settings(deadline=None)                   # (scipy's import on the first example)
+@given(poses(), st.sampled_from([None, 0, 1, 2]))
+def test_quaternion_is_scipys_up_to_sign(p, half_turn_axis):
+    """Shepperd's quaternion (each of its four branches: a half turn about an axis makes
+    that diagonal entry the largest) is scipy's, up to the sign, and a unit one."""
+    from scipy.spatial.transform import Rotation
+
+    from utamp.geometry.rotations import quaternion_wxyz
+    R = p.rotation
+    if half_turn_axis is not None:                # a half turn, then the drawn rotation
+        H = -np.eye(3)
+        H[half_turn_axis, half_turn_axis] = 1.0
+        R = H @ rotation_from_rpy(*(0.1 * np.array(p.rpy())))
+    q = quaternion_wxyz(R)
+    x, y, z, w = Rotation.from_matrix(R).as_quat()
+    ref = np.array([w, x, y, z])
+    assert abs(np.linalg.norm(q) - 1.0) < 1e-12
+    assert min(np.abs(q - ref).max(), np.abs(q + ref).max()) < 1e-9

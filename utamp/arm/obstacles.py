@@ -31,7 +31,9 @@ class Contact:
 class Obstacles:
     """One static pybullet box per solid; objects follow the simulator's world."""
 
-    def __init__(self, arm: RobotArm, solids: list[tuple[Box, str]]):
+    def __init__(self, arm: RobotArm, solids: list[tuple[Box, str]], self_pairs: bool = True):
+        """``self_pairs``: find the arm's own pairs that touch by construction (the first
+        set of a world; a second set beside it, read only by :meth:`entered`, needs none)."""
         pb, c = arm.pb, arm.client
         self.arm = arm
         self.bodies: dict[str, int] = {}
@@ -52,7 +54,7 @@ class Obstacles:
         self.link_names = {j: n for n, j in arm.links.items()}
         self.link_names[-1] = arm.model.base_link
         self.checked = {j for j in self.link_names if j not in skip}
-        self.touching = self._touching()
+        self.touching = self._touching() if self_pairs else set()
 
     def _touching(self) -> set[tuple[int, int]]:
         """Pairs of the arm's own links left out of the self-collision check: those that
@@ -90,15 +92,22 @@ class Obstacles:
                                                     physicsClientId=self.arm.client)
             self.enabled[name] = on
 
-    def entered(self, tolerance: float) -> dict[str, Contact]:
-        """Per box a checked link enters beyond ``tolerance``, the deepest such contact,
-        at the configuration pybullet's copy of the arm is in (the arm into itself not
-        counted)."""
+    def contacts(self) -> tuple:
+        """pybullet's contact points of the arm at the configuration its copy is in: one
+        query that :meth:`entered` and :meth:`deepest` of every body set in the same world
+        can read (a pose checked against the static bodies and the boxes beside at once)."""
         pb, c = self.arm.pb, self.arm.client
         pb.performCollisionDetection(physicsClientId=c)
+        return pb.getContactPoints(bodyA=self.arm.robot, physicsClientId=c)
+
+    def entered(self, tolerance: float, contacts: tuple | None = None
+                ) -> dict[str, Contact]:
+        """Per box a checked link enters beyond ``tolerance``, the deepest such contact,
+        at the configuration pybullet's copy of the arm is in (the arm into itself not
+        counted); ``contacts``: :meth:`contacts` there, if queried already."""
         out: dict[str, Contact] = {}
         robot = self.arm.robot
-        for cp in pb.getContactPoints(bodyA=robot, physicsClientId=c):
+        for cp in self.contacts() if contacts is None else contacts:
             link, depth = cp[3], -cp[8]
             if depth <= tolerance or cp[2] == robot or link not in self.checked:
                 continue
@@ -107,14 +116,13 @@ class Obstacles:
                 out[name] = Contact(self.link_names[link], name, depth)
         return out
 
-    def deepest(self, tolerance: float) -> Contact | None:
+    def deepest(self, tolerance: float, contacts: tuple | None = None) -> Contact | None:
         """The deepest penetration beyond ``tolerance`` of a checked link into a box, at
-        the configuration pybullet's copy of the arm is in."""
-        pb, c = self.arm.pb, self.arm.client
-        pb.performCollisionDetection(physicsClientId=c)
+        the configuration pybullet's copy of the arm is in; ``contacts``: as
+        :meth:`entered`'s."""
         worst: Contact | None = None
         robot = self.arm.robot
-        for cp in pb.getContactPoints(bodyA=robot, physicsClientId=c):
+        for cp in self.contacts() if contacts is None else contacts:
             link, depth = cp[3], -cp[8]
             if depth <= tolerance or (worst is not None and depth <= worst.depth):
                 continue

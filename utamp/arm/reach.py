@@ -110,6 +110,8 @@ class PoseChecker:
     static: list[Box]
     answers: dict = field(default_factory=dict)
     memo: dict = field(default_factory=dict)      # the task's judgements (execution.reach)
+    ids: dict = field(default_factory=dict)       # their keys' geometries, numbered
+    results: dict = field(default_factory=dict)   # whole fact sets per input (ditto)
     asked: int = 0
     computed: int = 0
 
@@ -120,6 +122,7 @@ class PoseChecker:
         self._beside_sig: tuple | None = None
         # pose key -> every box entered there; (pose key, skipped) -> those but skipped
         self._beside_memo: dict = {}
+        self._beside_on = False                      # its boxes in the arm's world
         # per hand rotation, the last configuration found: a seed for the next pose of
         # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
         self.near: dict[bytes, np.ndarray] = {}
@@ -157,6 +160,7 @@ class PoseChecker:
         self.obstacles = self._beside = None
         self._beside_sig = None
         self._beside_memo = {}
+        self._beside_on = False
         self.arm.release()
         self.arm = None
 
@@ -286,7 +290,7 @@ class PoseChecker:
             elif res[r] is None:
                 continue
             else:
-                ans = self._judged(hands[r], bases[r], res[r])
+                ans = self._judged(hands[r], bases[r], res[r], keys[i])
             held[r] = ans.ok
             self.computed += 1
             self.answers[keys[i]] = ans
@@ -296,8 +300,11 @@ class PoseChecker:
             if got[i] is None:
                 got[i] = self.answers.get(k)
 
-    def _judged(self, hand: Pose, base: np.ndarray, res) -> PoseAnswer:
-        """An IK answer checked for the arm's links in the static bodies."""
+    def _judged(self, hand: Pose, base: np.ndarray, res, key: bytes | None = None
+                ) -> PoseAnswer:
+        """An IK answer checked for the arm's links in the static bodies; while the boxes
+        of :meth:`beside` are in the arm's world, the same query's contacts with them are
+        kept for :meth:`beside_entered` (``key``: the pose's :func:`pose_key`)."""
         if not res.reached:
             return PoseAnswer(False, res.reason)
         arm = self.arm
@@ -305,11 +312,21 @@ class PoseChecker:
         if self.scene.robot.rail is not None:
             arm.move_base(base)
         arm.set_q(res.q, 2 * arm.finger_travel)
-        hit = self.obstacles.deepest(TOLERANCE)
+        contacts = self.obstacles.contacts()
+        hit = self.obstacles.deepest(TOLERANCE, contacts)
         if hit is not None:
             return PoseAnswer(False, f"puts the arm's {hit.link} {fmt_length(hit.depth)} "
                                      f"into {hit.other}")
+        if self._beside_on and key is not None:
+            self._beside_memo[key] = self._entered(contacts)
         return PoseAnswer(True, q=res.q)
+
+    def _entered(self, contacts: tuple | None = None) -> dict[str, tuple[float, str]]:
+        """Each box of :meth:`beside` a link enters (``contacts``: the arm's, if queried
+        already): its depth and the reason."""
+        assert self._beside is not None
+        return {n: (h.depth, f"puts the arm's {h.link} {fmt_length(h.depth)} into {n}")
+                for n, h in self._beside.entered(TOLERANCE, contacts).items()}
 
     def _compute(self, hand: Pose, seed: np.ndarray | None) -> PoseAnswer:
         self._open()
@@ -341,11 +358,12 @@ class PoseChecker:
             if self._beside is not None:
                 self._beside.remove()
             assert self.arm is not None
-            self._beside = Obstacles(self.arm, [(b, b.kind) for b in boxes])
+            self._beside = Obstacles(self.arm, [(b, b.kind) for b in boxes], self_pairs=False)
             self._beside_sig = sig
             self._beside_memo = {}
         for name in self._beside.bodies:
             self._beside.enable(name, True)
+        self._beside_on = True
 
     def hits_beside(self, hand: Pose, q: np.ndarray, skip: set[str]) -> str:
         """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
@@ -361,28 +379,33 @@ class PoseChecker:
         and the reason. One query serves every object the hand could hold there (each
         then leaves out its own box: a contact is a pair's, whatever else is there);
         answers are kept until the boxes change."""
-        arm, obs = self.arm, self._beside
-        assert arm is not None and obs is not None
         key = pose_key(hand) if key is None else key
         out = self._beside_memo.get((key, skip))
         if out is not None:
             return out
+        got = self.beside_all(hand, q, key)
+        out = self._beside_memo[key, skip] = {n: v for n, v in got.items() if n not in skip}
+        return out
+
+    def beside_all(self, hand: Pose, q: np.ndarray, key: bytes) -> dict[str, tuple[float, str]]:
+        """:meth:`beside_entered` with none skipped (``key`` the pose's): the memo as it
+        stands, for a caller that skips by itself."""
         got = self._beside_memo.get(key)
         if got is None:
+            arm = self.arm
+            assert arm is not None and self._beside is not None
             if self.scene.robot.rail is not None:
                 arm.move_base(self.base_for(hand))
             arm.set_q(q, 2 * arm.finger_travel)
-            got = self._beside_memo[key] = {
-                n: (h.depth, f"puts the arm's {h.link} {fmt_length(h.depth)} into {n}")
-                for n, h in obs.entered(TOLERANCE).items()}
-        out = self._beside_memo[key, skip] = {n: v for n, v in got.items() if n not in skip}
-        return out
+            got = self._beside_memo[key] = self._entered()
+        return got
 
     def beside_off(self) -> None:
         """The boxes of :meth:`beside` out of the arm's world again."""
         if self._beside is not None:
             for name in self._beside.bodies:
                 self._beside.enable(name, False)
+        self._beside_on = False
 
     def answer(self, hand: Pose) -> PoseAnswer | None:
         """What the checker knows of ``hand`` (None: never asked)."""

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..geometry.pose import Pose
-from ..geometry.rotations import rotation_from_rpy
+from ..geometry.rotations import quaternion_wxyz, rotation_from_rpy
 from ..scene.robots import arm_model
 from . import kernels as K
 from .chain import read_chain
@@ -44,8 +44,9 @@ class IKResult:
 
 
 def _quat_xyzw(R: np.ndarray) -> list[float]:
-    from scipy.spatial.transform import Rotation
-    return Rotation.from_matrix(R).as_quat().tolist()
+    """pybullet's quaternion (x, y, z, w) of a rotation matrix."""
+    w, x, y, z = quaternion_wxyz(R).tolist()
+    return [x, y, z, w]
 
 
 def _matrix(q_xyzw) -> np.ndarray:
@@ -205,7 +206,14 @@ class RobotArm:
 
     def _set_base(self, base: Pose) -> None:
         self.base = base
-        self._base_inv_m = base.inverse().matrix()      # the goal of every IK asks for it
+        self._base_inv = None            # the goal of an IK asks for it: made when asked
+        # (the feasibility pass moves a rail's base for each collision query, not IK)
+
+    @property
+    def _base_inv_m(self) -> np.ndarray:
+        if self._base_inv is None:
+            self._base_inv = self.base.inverse().matrix()
+        return self._base_inv
 
     def move_base(self, position: np.ndarray) -> None:
         """Put the base at ``position`` (a rail moves it), its rotation kept. pybullet

@@ -185,13 +185,14 @@ def arm_pick(obj: str, where: str, part: str, where_part: str, palm: str, finger
     ``where_part``; ``in in`` for a space) with the palm on ``palm`` and the first finger
     on ``finger``: the grasp pose and its pre-grasp pose are reached and no link enters a
     static body (``[task] kin = "arm"``, utamp.execution.reach)."""
-    return Fact("arm-pick", obj, where, part, where_part, palm, finger)
+    # (tuple's own constructor: the arm pass makes some 10,000 of these on a table)
+    return tuple.__new__(Fact, ("arm-pick", obj, where, part, where_part, palm, finger))
 
 
 def arm_place(obj: str, where: str, part: str, where_part: str, palm: str, finger: str
               ) -> Fact:
     """The same for putting ``obj`` down there, held so, through its pre-place pose."""
-    return Fact("arm-place", obj, where, part, where_part, palm, finger)
+    return tuple.__new__(Fact, ("arm-place", obj, where, part, where_part, palm, finger))
 
 
 KIN_TESTS = ("paper", "base-or-top", "arm")

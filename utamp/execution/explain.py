@@ -113,10 +113,8 @@ _MAX_BINDINGS = 200_000
 def unreachable_goal(scene: Scene, task) -> str:
     """Why the scene's goal is not relaxed-reachable, in its words ("" if it is)."""
     from ..search.ground import ground_actions
-    from ..search.pddl import parse_domain, parse_problem
     from .problem import goal_facts
-    domain = parse_domain(task.domain)
-    problem = parse_problem(task.problem, domain)
+    domain, problem = task.parsed()
     reach = set(ground_actions(domain, problem).names) | {str(a) for a in problem.init}
     by_pred: dict[str, list[tuple[str, ...]]] = {}
     for atom in reach:

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from functools import lru_cache
 
 from .. import geometry as G
 from ..domains import domain_text
@@ -19,6 +21,7 @@ from ..geometry.symmetry import (
 )
 from ..scene.model import Goal, Scene
 from ..scene.robots import NO_ARM
+from ..search.pddl import Atom, Domain, Problem, parse_domain, parse_problem
 from .reach import ArmFacts, arm_facts, mirrored
 
 
@@ -35,6 +38,35 @@ class UTampTask:
     symmetry: tuple[str, ...] = ()        # the reductions by the boxes' symmetry applied
     #                                       ("mirror grasps", "upright placements",
     #                                       "top grasps")
+    lean_problem: str = ""                # the problem without the arm's facts (none: "")
+    #                                       for parsed_task, which adds them as atoms
+
+    def parsed(self) -> tuple[Domain, Problem]:
+        """The task parsed (kept with it): :func:`parsed_task`."""
+        got = self.__dict__.get("_parsed")
+        if got is None:
+            got = parsed_task(self)
+            object.__setattr__(self, "_parsed", got)
+        return got
+
+
+@lru_cache(maxsize=16)
+def _domain(text: str) -> Domain:
+    """A domain text parsed (a scene's few domain variants, parsed once a process)."""
+    return parse_domain(text)
+
+
+def parsed_task(task: UTampTask) -> tuple[Domain, Problem]:
+    """The task's domain and problem as the search reads them: the same as parsing its
+    ``problem`` text, with the arm's facts (thousands on a table: most of that text)
+    added as atoms instead of read back from it (they are utamp's own, in the domain's
+    predicates and the problem's objects; tests/test_execution.py compares the two)."""
+    dom = _domain(task.domain)
+    if not task.lean_problem or task.arm is None:
+        return dom, parse_problem(task.problem, dom)
+    prob = parse_problem(task.lean_problem, dom)
+    atoms = frozenset(Atom(f[0], tuple(a.lower() for a in f[1:])) for f in task.arm.facts)
+    return dom, dataclasses.replace(prob, init=prob.init | atoms)
 
 
 def goal_facts(goal: Goal, percept: Percept, tables: frozenset[str] = frozenset()
@@ -134,8 +166,10 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
             grasps = tuple(mirrored(grasps))
             arm = arm_facts(scene, percept, grasps, placements)
     init += static_facts(grasps, placements, kin)
+    arm_at = len(init)                   # the arm's facts: init[arm_at:arm_end]
     if arm is not None:
         init += [str(f) for f in arm.facts]
+    arm_end = len(init)
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
     tables = frozenset(i.name for i in scene.of_kind("table"))
@@ -151,13 +185,16 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                  if (t := scene.table_of(b.name)) is not None]
         names = sorted(set(names) | tables)
     parts = " ".join(V.PARTS)
-    problem = (f"(define (problem {scene.name}) (:domain utamp)\n"
-               f"  (:objects {' '.join(names)} - thing)\n"
-               f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
-               "  (:init\n    " + "\n    ".join(init) + ")\n"
-               "  (:goal (and " + " ".join(goal) + ")))\n")
-    return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), problem,
-                     percept, tuple(goal), kin, arm, note, reduced)
+
+    def text(init: list[str]) -> str:
+        return (f"(define (problem {scene.name}) (:domain utamp)\n"
+                f"  (:objects {' '.join(names)} - thing)\n"
+                f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
+                "  (:init\n    " + "\n    ".join(init) + ")\n"
+                "  (:goal (and " + " ".join(goal) + ")))\n")
+    lean = text(init[:arm_at] + init[arm_end:]) if arm_end > arm_at else ""
+    return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), text(init),
+                     percept, tuple(goal), kin, arm, note, reduced, lean)
 
 
 def _reduced(scene: Scene, percept: Percept, kin: str, holding: bool

@@ -19,6 +19,7 @@ a grasp of its own in the task, asked of the arm in its own right).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 
@@ -48,6 +49,7 @@ class ArmFacts:
     beside_kept: list[str] = field(default_factory=list)
     # places left out for a link in a box standing beside the target at the start
     place_beside_blocked: int = 0
+    reused: bool = False          # the checker's facts for the same input, none asked
 
 
 def mirrored(grasps) -> list[tuple[str, str, str]]:
@@ -69,12 +71,42 @@ _AXIS = {p: axis(p) for p in V.SIDES}
 
 def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
-    ``grasps`` (mirrors included by the caller) and ``placements``."""
-    from ..arm.reach import Ask, PoseChecker, box_key, pose_keys
+    ``grasps`` (mirrors included by the caller) and ``placements``. They depend on
+    geometry alone: the same boxes where they were, perceived alike, with the same grasps
+    and placements (another goal on the same table, the same scene planned again) give
+    the facts the checker kept (``reused``; the last ``KEPT_RESULTS``)."""
+    from ..arm.reach import PoseChecker
     t0 = time.perf_counter()
-    boxes = {b.name: b for b in scene.boxes}
     static = [i.box() for i in scene.items if i.kind in ("table", "support")]
     checker = PoseChecker.shared(scene, static)
+    geo, sid = _geometry_ids(checker.ids, scene.boxes)
+    sig = (tuple((b.name, b.kind, geo[b.name]) for b in scene.boxes), tuple(grasps),
+           tuple(placements), frozenset(percept.facts), tuple(sorted(percept.absorbed.items())))
+    kept = checker.results.pop(sig, None)
+    if kept is None:
+        kept = _arm_facts(scene, percept, grasps, placements, checker, geo, sid, t0)
+        while len(checker.results) >= KEPT_RESULTS:        # the least recently used
+            checker.results.pop(next(iter(checker.results)))
+        checker.results[sig] = kept
+        return kept
+    checker.results[sig] = kept
+    return dataclasses.replace(kept, facts=list(kept.facts), stuck=dict(kept.stuck),
+                               unplaceable=dict(kept.unplaceable),
+                               beside_kept=list(kept.beside_kept),
+                               seconds=time.perf_counter() - t0, asked=0, computed=0,
+                               reused=True)
+
+
+# the arm facts a checker keeps, per input (a sweep of goals on one table reuses them)
+KEPT_RESULTS = 4
+
+
+def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
+               geo: dict[str, int], sid: dict[str, int], t0: float) -> ArmFacts:
+    """:func:`arm_facts` computed (``geo``, ``sid``: :func:`_geometry_ids` of the scene's
+    boxes)."""
+    from ..arm.reach import Ask, pose_keys
+    boxes = {b.name: b for b in scene.boxes}
     asked0, computed0 = checker.asked, checker.computed
     opens = checker.opens()
     out = ArmFacts()
@@ -110,7 +142,9 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     # judgements by geometry alone (the boxes' rounded poses and sizes, the parts, the
     # grasp), kept with the checker: a replan, or the same scene again, recomputes only
     # the pairs that moved
-    geo = {n: box_key(b)[1:] for n, b in boxes.items()}      # (position, rotation, size)
+    # (each box's rounded position, rotation and size, and its size alone, as small
+    # numbers the checker keeps, geo and sid: keys hashed some 20,000 times a table)
+    gk = checker.ids.setdefault(("grasps", tuple(grasps)), len(checker.ids))
     memo = checker.memo
     todo: dict = {}                  # memo key -> the judgements' asks, until answered
     steps: list = []                 # what the facts are made from, in order
@@ -144,7 +178,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             for a, b in ([V.IN_SPACE] if V.IN in parts else placements):
                 if b not in parts:
                     continue
-                key = ("place", geo[o1][2], geo[o2], a, b, tuple(grasps))
+                key = ("place", sid[o1], geo[o2], a, b, gk)
                 steps.append(("place", o1, here, (o2, a, b), key))
                 if key in memo or key in todo:
                     continue
@@ -172,6 +206,9 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
                         again = (len(asks) - 1, place[1])
                     per[g] = (place, again)
                 todo[key] = per
+    # the boxes standing at the start in the arm's world first: the static check of each
+    # pose new to the checker reads their contacts in the same query (checks below)
+    checker.beside([boxes[o] for o in objects])
     keys = pose_keys([a.hand for a in asks])
     answers = checker.check_many(asks, keys)
 
@@ -205,8 +242,10 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     # later, but the start is known now. An object whose every such pick is blocked so
     # keeps them (the neighbour may be moved first; the loop's denial decides). Objects in
     # spaces are left to the hand-room rule (the spaces at the palm and fingers empty)
-    checker.beside([boxes[o] for o in objects])
     placed: set[tuple[str, str]] = set()
+    outcomes: dict = {}              # place judgement key -> _outcomes
+    # place judgement key -> per grasp whose place or pre-place enters a box, _entered
+    entered: dict = {}
     placed_why: dict[tuple[str, str], str] = {}
     # per support: the boxes near enough to be met placing onto it, those left out of
     # the check (it, what stands on it), its table or itself
@@ -247,8 +286,8 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
             if not free and blocked:
                 out.beside_kept.append(o1)
             for g in free or blocked:
-                out.facts.append(V.arm_pick(o1, o2, a, b, *g[:2]))
-            if not V.arm_allows(out.facts, o1):
+                out.facts.append(V.arm_pick(o1, o2, a, b, g[0], g[1]))
+            if not (free or blocked):        # (its first step: no pick of it made before)
                 out.stuck[o1] = _first_reason(reasons)
             continue
         _, o1, here, (o2, a, b), key = step
@@ -260,29 +299,29 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
         near, skip, where = near_of[o2]
         near = near - skip - {o1}
         group = (o1, where)
-        hits: dict = {}              # grasp -> why its place is in a box beside, or ""
-        for g, (why, again, _made) in judged.items():
-            # the hand keeps the finger order it picked with, and the task's state does
-            # not tell the two apart (the same parts touch the hand): a place is the arm's
-            # only if it can make it in both orders
-            why = why or judged.get(mirror(g), ("",))[0]
+        outs = outcomes.get(key)
+        if outs is None:
+            outs = outcomes[key] = _outcomes(judged)
+        for g, why, again in outs:
             if why:
                 placed_why.setdefault((o1, o2), why)
                 continue
             placed.add((o1, o2))
-            made = [V.arm_place(o1, o2, a, b, *g[:2])]
+            made = [V.arm_place(o1, o2, a, b, g[0], g[1])]
             if here != (o2, a, b) and not again:
-                made.append(V.arm_pick(o1, o2, a, b, *g[:2]))
+                made.append(V.arm_pick(o1, o2, a, b, g[0], g[1]))
             # against the boxes standing beside the target at the start (the support and
             # what stands on it aside: it is clear by then; the object itself is not
             # there), in both finger orders
             hit = ""
-            for h in ((g, mirror(g)) if near else ()):
-                if h not in hits:
-                    hits[h] = _beside_hit(checker, judged.get(h, ("", "", None))[2], skip, o1)
-                if hits[h]:
-                    hit = hits[h]
-                    break
+            if near:
+                ents = entered.get(key)
+                if ents is None:
+                    ents = entered[key] = {h: e for h, (_, _, made) in judged.items()
+                                           if made and (e := _entered(checker, made))}
+                for h in ((g, mirror(g)) if ents else ()):
+                    if h in ents and (hit := _beside_hit(ents[h], skip, o1)):
+                        break
             if hit:
                 out.place_beside_blocked += 1
                 blocked_places.setdefault(group, []).append((o2, made))
@@ -307,14 +346,50 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     return out
 
 
-def _beside_hit(checker, made, skip: frozenset[str], o1: str) -> str:
-    """Why a place made with the poses ``made`` ((pose, q, key) of the place, then of the
-    pre-place; None: not made) puts the arm into a box standing beside it at the start
-    (but those of ``skip`` and the object ``o1`` itself), or ""."""
-    for label, (pose, q, k) in zip(("place", "pre-place"), made or (), strict=True):
-        entered = [v for n, v in checker.beside_entered(pose, q, skip, k).items() if n != o1]
-        if entered:
-            return f"{label} {max(entered)[1]}"
+def _geometry_ids(ids: dict, boxes: list) -> tuple[dict[str, int], dict[str, int]]:
+    """Per box, the number ``ids`` gives its geometry (position, rotation and size to
+    1e-6, as :func:`utamp.arm.reach.box_key`), and the one it gives its size alone; new
+    geometries get the next numbers."""
+    P = np.round(np.array([b.pose.position for b in boxes]).reshape(-1, 3), 6).tolist()
+    R = np.round(np.array([b.pose.rotation for b in boxes]).reshape(-1, 9), 6).tolist()
+    S = np.round(np.array([b.size for b in boxes]).reshape(-1, 3), 6).tolist()
+    geo, sid = {}, {}
+    for b, p, r, s in zip(boxes, P, R, S, strict=True):
+        geo[b.name] = ids.setdefault((tuple(p), tuple(r), tuple(s)), len(ids))
+        sid[b.name] = ids.setdefault(("size", tuple(s)), len(ids))
+    return geo, sid
+
+
+def _outcomes(judged: dict) -> list[tuple[tuple[str, str, str], str, str]]:
+    """Per grasp of a place's judgements: why the place is not the arm's (or ""), and why
+    picking it again from there is not. The hand keeps the finger order it picked with,
+    and the task's state does not tell the two apart (the same parts touch the hand): a
+    place is the arm's only if it can make it in both orders. The same for every object of
+    that size put there: made once per judgement."""
+    return [(g, why or judged.get(mirror(g), ("",))[0], again)
+            for g, (why, again, _made) in judged.items()]
+
+
+def _entered(checker, made) -> list[tuple[str, dict]]:
+    """For a place made with the poses ``made`` ((pose, q, key) of the place, then of the
+    pre-place): each pose's label and the boxes standing beside at the start that the arm
+    enters there (poses that enter none left out)."""
+    out = []
+    for label, (pose, q, k) in zip(("place", "pre-place"), made, strict=True):
+        got = checker.beside_all(pose, q, k)
+        if got:
+            out.append((label, got))
+    return out
+
+
+def _beside_hit(entered: list[tuple[str, dict]], skip: frozenset[str], o1: str) -> str:
+    """Why a place whose poses enter the boxes ``entered`` (:func:`_entered`) puts the arm
+    into one (but those of ``skip`` and the object ``o1`` itself), or "": the first pose
+    that does, its deepest box."""
+    for label, got in entered:
+        boxes = [v for n, v in got.items() if n not in skip and n != o1]
+        if boxes:
+            return f"{label} {max(boxes)[1]}"
     return ""
 
 

@@ -10,7 +10,6 @@ from dataclasses import dataclass, field
 from ..domains.vocabulary import paper_notation
 from ..geometry import Pose
 from ..scene.model import Scene
-from ..search.pddl import parse_domain, parse_problem
 from ..search.plan import PlanOutcome, Step, as_steps
 from ..search.validate import validate_plan
 from .problem import UTampTask
@@ -65,5 +64,4 @@ def plan_solution(scene: Scene, task: UTampTask, plan: list | None, *,
 
 def plan_holds(task: UTampTask, plan: list) -> bool:
     """Does ``plan`` reach ``task``'s goal from its initial state (the lifted validator)?"""
-    domain = parse_domain(task.domain)
-    return validate_plan(domain, parse_problem(task.problem, domain), plan).valid
+    return validate_plan(*task.parsed(), plan).valid

@@ -158,11 +158,18 @@ def _solve_once(scene: Scene, *, time_limit: float | None, samples: int, progres
         # proves most impossible tables in milliseconds where their spaces take seconds
         proof = (None if not fresh else lambda: projected_conflict(
             scene, task, PROOF_S if left is None else min(PROOF_S, left / 4)))
-        res = solve(task.domain, task.problem, time_limit=left, progress=progress,
+        tp = time.perf_counter()
+        dom, prob = task.parsed()        # (the arm's facts as atoms: parsed_task)
+        parse_s = time.perf_counter() - tp
+        res = solve(dom, prob, time_limit=None if left is None else left - parse_s,
+                    progress=progress,
                     proof=proof, **search_options(scene, task.goal_atoms, encoding))
     except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None
+    # the parse made before the search is the search's, as when it reads the text
+    res.stats["parse_s"] = res.stats.get("parse_s", 0.0) + parse_s
+    res.stats["total_s"] = res.stats.get("total_s", 0.0) + parse_s
     t2 = time.perf_counter()
     if res.status == "unsolvable" and res.stats.get("expanded") == 0 and goal_atoms is None:
         why = unreachable_goal(scene, task)       # relaxed-unreachable: say which, and why

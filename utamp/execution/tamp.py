@@ -135,7 +135,9 @@ def mirror(grasp: tuple[str, str, str]) -> tuple[str, str, str]:
 def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose:
     """An object aligned with a space, centred in its footprint, resting on its floor."""
     drop = (space_size[2] - size[2]) / 2.0
-    return space @ Pose(np.array([0.0, 0.0, -drop]), np.eye(3))
+    # the space's pose lowered along its own z axis: space @ ((0, 0, -drop), I), the same
+    # values, made from a checked pose's parts (the arm pass asks it some 60 times a table)
+    return Pose._of_checked(space.position - drop * space.rotation[:, 2], space.rotation.copy())
 
 
 def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,

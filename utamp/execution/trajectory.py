@@ -16,6 +16,7 @@ import numpy as np
 
 from ..geometry import Pose
 from ..geometry.motion import Trajectory
+from ..geometry.rotations import quaternion_wxyz
 
 
 def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
@@ -38,7 +39,7 @@ def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
     # straight, eased motion, so the path never overshoots a waypoint into an obstacle
     ease = (3.0 - 2.0 * s) * s * s
     pos = P[i] + ease[:, None] * (P[i + 1] - P[i])
-    q = np.stack([_quaternion(w.rotation) for w in pts])
+    q = np.stack([quaternion_wxyz(w.rotation) for w in pts])
     return Trajectory(t, pos, _matrices(_slerp(q[i], q[i + 1], s)))
 
 
@@ -54,31 +55,6 @@ def keyframes(waypoints: list[Pose]) -> tuple[list[Pose], np.ndarray]:
     P = np.stack([w.position for w in pts])
     seg = np.maximum(np.linalg.norm(np.diff(P, axis=0), axis=1), 1e-6)
     return pts, np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
-
-
-def _quaternion(R: np.ndarray) -> np.ndarray:
-    """The unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method: from the
-    largest of the trace and the diagonal, so never dividing by a small number)."""
-    tr = R[0, 0] + R[1, 1] + R[2, 2]
-    k = int(np.argmax([tr, R[0, 0], R[1, 1], R[2, 2]]))
-    if k == 0:
-        r = np.sqrt(1.0 + tr) * 2.0
-        q = [0.25 * r, (R[2, 1] - R[1, 2]) / r, (R[0, 2] - R[2, 0]) / r,
-             (R[1, 0] - R[0, 1]) / r]
-    elif k == 1:
-        r = np.sqrt(1.0 + R[0, 0] - R[1, 1] - R[2, 2]) * 2.0
-        q = [(R[2, 1] - R[1, 2]) / r, 0.25 * r, (R[0, 1] + R[1, 0]) / r,
-             (R[0, 2] + R[2, 0]) / r]
-    elif k == 2:
-        r = np.sqrt(1.0 + R[1, 1] - R[0, 0] - R[2, 2]) * 2.0
-        q = [(R[0, 2] - R[2, 0]) / r, (R[0, 1] + R[1, 0]) / r, 0.25 * r,
-             (R[1, 2] + R[2, 1]) / r]
-    else:
-        r = np.sqrt(1.0 + R[2, 2] - R[0, 0] - R[1, 1]) * 2.0
-        q = [(R[1, 0] - R[0, 1]) / r, (R[0, 2] + R[2, 0]) / r, (R[1, 2] + R[2, 1]) / r,
-             0.25 * r]
-    q = np.asarray(q)
-    return q / np.linalg.norm(q)
 
 
 def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:

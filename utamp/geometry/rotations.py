@@ -77,3 +77,30 @@ def rpy_from_rotation(R) -> tuple[float, float, float]:
         angle = float(np.arctan2(R[1, 0], R[1, 1]))  # roll + yaw (pitch +π/2) or yaw - roll
         roll = angle if s > 0 else -angle
     return roll, pitch, yaw
+
+
+def quaternion_wxyz(R: np.ndarray) -> np.ndarray:
+    """The unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method: from the
+    largest of the trace and the diagonal, so never dividing by a small number; a tenth of
+    scipy's ``Rotation.from_matrix`` time on one matrix, which pybullet asks for each body it
+    places)."""
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    k = int(np.argmax([tr, R[0, 0], R[1, 1], R[2, 2]]))
+    if k == 0:
+        r = np.sqrt(1.0 + tr) * 2.0
+        q = [0.25 * r, (R[2, 1] - R[1, 2]) / r, (R[0, 2] - R[2, 0]) / r,
+             (R[1, 0] - R[0, 1]) / r]
+    elif k == 1:
+        r = np.sqrt(1.0 + R[0, 0] - R[1, 1] - R[2, 2]) * 2.0
+        q = [(R[2, 1] - R[1, 2]) / r, 0.25 * r, (R[0, 1] + R[1, 0]) / r,
+             (R[0, 2] + R[2, 0]) / r]
+    elif k == 2:
+        r = np.sqrt(1.0 + R[1, 1] - R[0, 0] - R[2, 2]) * 2.0
+        q = [(R[0, 2] - R[2, 0]) / r, (R[0, 1] + R[1, 0]) / r, 0.25 * r,
+             (R[1, 2] + R[2, 1]) / r]
+    else:
+        r = np.sqrt(1.0 + R[2, 2] - R[0, 0] - R[1, 1]) * 2.0
+        q = [(R[1, 0] - R[0, 1]) / r, (R[0, 2] + R[2, 0]) / r, (R[1, 2] + R[2, 1]) / r,
+             0.25 * r]
+    q = np.asarray(q)
+    return q / np.linalg.norm(q)

@@ -177,11 +177,15 @@ class Scene:
 
     def table_of(self, part: str) -> str | None:
         """The table a tabletop part ``part`` lies on (None: not a tabletop part)."""
-        for t in self.of_kind("table"):
-            prefix = self.part_prefix(t.name)
+        for prefix, name in self._part_prefixes:
             if part.startswith(prefix) and part[len(prefix):].isdigit():
-                return t.name
+                return name
         return None
+
+    @cached_property
+    def _part_prefixes(self) -> list[tuple[str, str]]:
+        """(prefix of its parts' names, table name) per table, in the scene's order."""
+        return [(self.part_prefix(t.name), t.name) for t in self.of_kind("table")]
 
     @cached_property
     def _layout(self) -> tuple[list[Box], dict[str, str]]:
