@@ -515,13 +515,13 @@ def test_a_pick_that_puts_the_hand_into_a_box_beside_it_is_left_out():
         "tall": ([0.04, 0.04, 0.12], [0.5, 0.06, 0.06]),
         "d": ([0.06, 0.06, 0.06], [0.45, -0.25, 0.03])})
     task = utamp_task(load_scene(text))
-    facts = {str(f) for f in task.arm.facts}
     spot = V.resting(task.percept.facts, {"c"})["c"][0]       # the table part under c
-    top = {g[2] for g in (("on", "left", "right"), ("on", "right", "left"),
-                          ("on", "front", "back"), ("on", "back", "front"))
-           if str(V.arm_pick("c", spot, "under", "on", *g[:2])) in facts}
+    # the grasps the picks from the top are made with (one fact per finger pair, its
+    # order the arm's: ArmFacts.orders)
+    made = {task.arm.orders[f] for f in task.arm.facts
+            if f[:6] == V.arm_pick("c", spot, "under", "on", "on", "")[:6]}
     assert task.arm.beside_blocked > 0
-    assert top == {"front", "back"}, top            # fingers front and back only
+    assert made and {g[1] for g in made} <= {"front", "back"}, made   # fingers front, back
 
 
 def test_a_place_that_puts_the_hand_into_a_box_beside_the_target_is_left_out():
@@ -530,6 +530,7 @@ def test_a_place_that_puts_the_hand_into_a_box_beside_the_target_is_left_out():
     those places out (d has other places that are clear), and the plan executes with no
     arm replan. With the tall box far away, the same places are the arm's."""
     from utamp.domains import vocabulary as V
+    from utamp.geometry.parts import opposite
     from utamp.execution.problem import utamp_task
     from utamp.run import execute
 
@@ -541,21 +542,22 @@ def test_a_place_that_puts_the_hand_into_a_box_beside_the_target_is_left_out():
             "d": ([0.06, 0.06, 0.06], [0.5, 0.0, 0.03]),
             "tall": ([0.04, 0.04, 0.14], [0.5, y, 0.07])}))
 
-    def top_places(task) -> set[str]:
-        """The first fingers of c's places on d with the palm on c's top."""
-        return {f[6] for f in task.arm.facts
+    def top_places(task) -> set[frozenset[str]]:
+        """The finger pairs of c's places on d with the palm on c's top (the task names
+        one order of each pair: a place is the arm's in both)."""
+        return {frozenset((f[6], opposite(f[6]))) for f in task.arm.facts
                 if tuple(f[:6]) == tuple(V.arm_place("c", "d", "under", "on", "on", "")[:6])}
 
     near = scene(0.07)
     task = utamp_task(near)
     assert task.arm.place_beside_blocked > 0
-    assert top_places(task) == {"front", "back"}, top_places(task)
+    assert top_places(task) == {frozenset({"front", "back"})}, top_places(task)
     sol = solve_scene(near)
     assert sol.solved
     report = execute(near, sol)
     assert report.ok and not report.arm_replans, str(report.failure)
     far = utamp_task(scene(0.3))
-    assert {"left", "right"} <= top_places(far), top_places(far)
+    assert frozenset({"left", "right"}) in top_places(far), top_places(far)
 
 
 @settings(max_examples=sized(6), deadline=None,

@@ -163,8 +163,10 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
         if missing:
             kin, note = "paper", f"the arm test needs the arm ({missing}): the paper's Kin"
         else:
-            grasps = tuple(mirrored(grasps))
-            arm = arm_facts(scene, percept, grasps, placements)
+            # both finger orders asked of the arm, one per pair in the task (the arm's
+            # facts say which it can make: utamp.execution.reach)
+            arm = arm_facts(scene, percept, tuple(mirrored(grasps)), placements)
+            grasps = tuple(one_per_mirror(grasps))
     init += static_facts(grasps, placements, kin)
     arm_at = len(init)                   # the arm's facts: init[arm_at:arm_end]
     if arm is not None:

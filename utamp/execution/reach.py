@@ -13,8 +13,13 @@ placed pose and its pre-place pose. Supports are taken where they stand now: a p
 or a place onto an object that was moved since is judged at that object's current pose,
 and the closed loop's denials handle what this misses (docs/arm.md measures how often).
 
-Execution makes a grasp as the plan names it under this test (no jaw mirror: the mirror is
-a grasp of its own in the task, asked of the arm in its own right).
+Both finger orders of each grasp are asked of the arm (a parallel gripper grips alike
+turned half round, but the arm's wrist does not), and the task keeps one per pair: the two
+leave the same state (the same parts touch the hand), so ``arm-pick`` of the grasp the
+task names holds when the arm can pick in either order, and ``arm-place`` when it can place
+in both (the hand keeps the order it picked with, which the state does not tell). Which
+order a pick is made in is kept (``ArmFacts.orders``); execution makes it so (no jaw
+mirror).
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ from ..domains import vocabulary as V
 from ..geometry import Percept, Pose, grasp_pose, object_pose_placed
 from ..geometry.kinematics import pre_grasp_offset, pre_place_object_pose
 from ..geometry.parts import axis
+from ..geometry.symmetry import one_per_mirror
 from ..scene.model import Scene
 from .tamp import in_space_pose, mirror
 
@@ -49,6 +55,8 @@ class ArmFacts:
     beside_kept: list[str] = field(default_factory=list)
     # places left out for a link in a box standing beside the target at the start
     place_beside_blocked: int = 0
+    # per arm-pick fact (the finger order the task names): the grasp to make it with
+    orders: dict[V.Fact, tuple[str, str, str]] = field(default_factory=dict)
     reused: bool = False          # the checker's facts for the same input, none asked
 
 
@@ -91,6 +99,7 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
         return kept
     checker.results[sig] = kept
     return dataclasses.replace(kept, facts=list(kept.facts), stuck=dict(kept.stuck),
+                               orders=dict(kept.orders),
                                unplaceable=dict(kept.unplaceable),
                                beside_kept=list(kept.beside_kept),
                                seconds=time.perf_counter() - t0, asked=0, computed=0,
@@ -108,6 +117,9 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
     from ..arm.reach import Ask, pose_keys
     boxes = {b.name: b for b in scene.boxes}
     asked0, computed0 = checker.asked, checker.computed
+    # the finger order the task names for each grasp: the first of its pair in ``grasps``
+    reps = set(one_per_mirror(grasps))
+    named = {g: g if g in reps else mirror(g) for g in grasps}
     opens = checker.opens()
     out = ArmFacts()
     facts = percept.facts
@@ -286,7 +298,10 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
             if not free and blocked:
                 out.beside_kept.append(o1)
             for g in free or blocked:
-                out.facts.append(V.arm_pick(o1, o2, a, b, g[0], g[1]))
+                n = named[g]
+                fact = V.arm_pick(o1, o2, a, b, n[0], n[1])
+                out.facts.append(fact)
+                out.orders.setdefault(fact, g)
             if not (free or blocked):        # (its first step: no pick of it made before)
                 out.stuck[o1] = _first_reason(reasons)
             continue
@@ -307,9 +322,12 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
                 placed_why.setdefault((o1, o2), why)
                 continue
             placed.add((o1, o2))
-            made = [V.arm_place(o1, o2, a, b, g[0], g[1])]
+            n = named[g]
+            made = [V.arm_place(o1, o2, a, b, n[0], n[1])]
             if here != (o2, a, b) and not again:
-                made.append(V.arm_pick(o1, o2, a, b, g[0], g[1]))
+                fact = V.arm_pick(o1, o2, a, b, n[0], n[1])
+                made.append(fact)
+                out.orders.setdefault(fact, g)
             # against the boxes standing beside the target at the start (the support and
             # what stands on it aside: it is clear by then; the object itself is not
             # there), in both finger orders

@@ -55,7 +55,8 @@ def plan_solution(scene: Scene, task: UTampTask, plan: list | None, *,
     """A Solution for a plan already known to reach ``task``'s goal (None: not solved):
     its TAMP actions and trajectories. ``plan``: steps, or IPC lines."""
     plan = as_steps(plan or [])
-    actions, final = (tamp_actions(scene, plan, hand, retreat, held, task.kin == "arm")
+    actions, final = (tamp_actions(scene, plan, hand, retreat, held, task.kin == "arm",
+                                   task.arm.orders if task.arm is not None else None)
                       if status == "solved" else ([], {}))
     trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
              else None for a in actions]

@@ -8,7 +8,8 @@ poses are updated along the plan, so a second move of an object starts where the
 left it. ``clean`` and ``cook`` move nothing.
 
 Each pick grips in the jaw order nearer the hand's home orientation (``jaw_order``): the
-fingers as the plan names them, or swapped, which a parallel gripper cannot tell apart.
+fingers as the plan names them, or swapped, which a parallel gripper cannot tell apart;
+under the arm test, in the order the arm was found to make (``orders``).
 
 Placing into a space: the paper's ``in``/``in`` placement aligns the object with the space;
 here the object is also lowered onto the space's floor (centred in its footprint), since a
@@ -143,14 +144,15 @@ def in_space_pose(space: Pose, space_size: np.ndarray, size: np.ndarray) -> Pose
 def tamp_actions(scene: Scene, plan: list[str], hand: Pose | None = None,
                  retreat: Pose | None = None,
                  held: tuple[str, tuple[str, str, str]] | None = None,
-                 as_named: bool = False,
+                 as_named: bool = False, orders: dict | None = None,
                  ) -> tuple[list[TampAction], dict[str, Pose]]:
     """The TAMP actions of ``plan`` and the object poses at its end. The hand starts at
     ``hand`` (default: ``home_pose``), backing off through ``retreat`` first if given (when
     a plan continues from where another one left the hand), holding ``held`` (object,
-    grasp sides) if given. ``as_named``: each grasp made as the plan names it (the arm
-    test asked the arm of exactly that grasp), not in the jaw order nearer home."""
-    cursor = TampCursor(scene, hand, retreat, held, as_named)
+    grasp sides) if given. ``as_named``: each grasp made in the finger order the arm test
+    found for it (``orders``: per ``arm-pick`` fact, utamp.execution.reach; else as the
+    plan names it), not in the jaw order nearer home."""
+    cursor = TampCursor(scene, hand, retreat, held, as_named, orders)
     out = [a for k, step in enumerate(plan) for a in cursor.advance(k, step)]
     return out, cursor.object_poses()
 
@@ -162,8 +164,9 @@ class TampCursor:
 
     def __init__(self, scene: Scene, hand: Pose | None = None, retreat: Pose | None = None,
                  held: tuple[str, tuple[str, str, str]] | None = None,
-                 as_named: bool = False):
+                 as_named: bool = False, orders: dict | None = None):
         self.as_named = as_named
+        self.orders = orders or {}
         boxes = {b.name: b for b in scene.boxes}
         self.objects = {n for n, b in boxes.items() if b.kind == "object"}
         self.world = {n: b.pose for n, b in boxes.items()}
@@ -196,6 +199,8 @@ class TampCursor:
         if r.roles.picks:
             if not self.as_named:
                 g = jaw_order(self.home, world[o1], g, size[o1])
+            elif self.orders:
+                g = self.orders.get(V.arm_pick(o1, o2, *pl, g[0], g[1]), g)
             end = hand_pose_grasping(world[o1], g, size[o1])
             pre = pre_grasp_pose(world[o1], g, size[o1])
             via = motion_waypoints(hand, retreat, pre, end, self.height)
