@@ -530,8 +530,8 @@ def test_a_place_that_puts_the_hand_into_a_box_beside_the_target_is_left_out():
     those places out (d has other places that are clear), and the plan executes with no
     arm replan. With the tall box far away, the same places are the arm's."""
     from utamp.domains import vocabulary as V
-    from utamp.geometry.parts import opposite
     from utamp.execution.problem import utamp_task
+    from utamp.geometry.parts import opposite
     from utamp.run import execute
 
     from .scene_gen import table_scene
