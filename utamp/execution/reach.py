@@ -117,6 +117,9 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
     from ..arm.reach import Ask, pose_keys
     boxes = {b.name: b for b in scene.boxes}
     asked0, computed0 = checker.asked, checker.computed
+    # spaces that only give the hand room (tagged "room": the domain's (room s) keeps
+    # Place-space out of them; an object standing in one at the start is a pick above)
+    rooms = {i.name for i in scene.items if V.ROOM_TAG in i.tags}
     # the finger order the task names for each grasp: the first of its pair in ``grasps``
     reps = set(one_per_mirror(grasps))
     named = {g: g if g in reps else mirror(g) for g in grasps}
@@ -183,6 +186,8 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
         # places (and picks from there) anywhere it could be put
         for o2, parts in sorted(force.items()):       # one order: IK seeds follow it
             if o2 == o1 or o2 not in boxes or (o2, o1) not in fits and V.IN not in parts:
+                continue
+            if o2 in rooms:                  # Place-space never puts anything there
                 continue
             b2 = boxes[o2]
             # into a space the placement is in/in whatever the task lists (Place-space
