@@ -171,11 +171,18 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
             res = _shorter(res, task, how, lookahead, left())
             res.stats["total_s"] = time.perf_counter() - t0
     if res is None and items and len(items) > 1 and not (failed or task.relaxed_unsolvable):
-        first = left()
-        res = whole(ITEMS_AFTER_S if first is None else min(first, ITEMS_AFTER_S))
-        if res.status == "timeout" and (first is None or first > ITEMS_AFTER_S):
-            res = staged(items) or whole(left(), 0)
-            res.stats["items_after_s"] = ITEMS_AFTER_S
+        if ITEMS_FIRST:
+            res = staged(items)
+            if res is not None and _spent(res) <= AGENDA_COMPARE_S:
+                res = _shorter(res, task, how, lookahead, left(), ITEMS_AFTER_S)
+            res = res or whole(left(), 0)
+            res.stats["items_first"] = True
+        else:
+            first = left()
+            res = whole(ITEMS_AFTER_S if first is None else min(first, ITEMS_AFTER_S))
+            if res.status == "timeout" and (first is None or first > ITEMS_AFTER_S):
+                res = staged(items) or whole(left(), 0)
+                res.stats["items_after_s"] = ITEMS_AFTER_S
     # after a failed stage, the whole goal without the lookahead: most often its proof is an
     # exhausted space, where lookahead states only cost (random_default_scene(40)'s proof:
     # 18.5 s with them and the stages per object, 11.7 s without, bench/run_defaults.py)
@@ -190,6 +197,7 @@ AGENDA_COMPARE_S = 0.5
 # ``items`` is tried: on sort-clutter:12 the whole goal took 7 s of search, one stage per
 # object 0.6 s (docs/search.md, "Lookahead")
 ITEMS_AFTER_S = 0.5
+ITEMS_FIRST = True
 # scenes' ``plain_first``: the plain search runs this long first and the lookahead only
 # when it has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
 # lookahead's, as long, put a glass where the Panda's wrist met the turnips beside it
@@ -202,10 +210,12 @@ def _spent(res: SearchResult) -> float:
 
 
 def _shorter(staged: SearchResult, task: GroundTask, how: _How, lookahead: int,
-             left: float | None) -> SearchResult:
+             left: float | None, cap: float | None = None) -> SearchResult:
     """The staged plan, or the whole goal's plan when that search finds a shorter one in
-    twice the staged search's time (and within ``left`` seconds)."""
+    twice the staged search's time (at most ``cap``, and within ``left`` seconds)."""
     budget = max(0.05, 2 * _spent(staged))
+    if cap is not None:
+        budget = min(budget, cap)
     if left is not None:
         budget = min(budget, left)
     if budget <= 0:
