@@ -67,6 +67,9 @@ def opposite(part: str) -> str:
 
 
 _NORMAL_ARRAY = {p: np.array(_NORMAL[p], dtype=float) for p in SIDES}
+# the sides' normals in SIDES order (6, 3): times a size already checked (a Box's), every
+# side's adjacent_space_center at once; halved, every centroid (the same values)
+SIDE_NORMALS = np.array([_NORMAL[p] for p in SIDES], dtype=float)
 _SIDE_OF_AXIS = np.array([[next(p for p in SIDES if _NORMAL[p][k] == sign) for sign in (-1, 1)]
                           for k in range(3)], dtype=object)
 

@@ -42,7 +42,7 @@ from ..domains.vocabulary import (
     rests_on,
 )
 from .errors import GeometryError
-from .parts import SIDES, adjacent_space_center, centroid, check_size, normal
+from .parts import SIDE_NORMALS, SIDES, check_size, normal
 from .pose import Pose, check_vector
 
 KINDS = ("object", "support", "space")
@@ -93,7 +93,7 @@ def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str
     if not candidates:
         return [AIR] * len(SIDES)
     local = (centers - box.pose.position) @ box.pose.rotation        # (n, 3) in box frame
-    offs = np.array([adjacent_space_center(p, box.size) for p in SIDES])  # (6, 3) centres
+    offs = SIDE_NORMALS * box.size                                   # (6, 3) centres
     rel = local[None, :, :] - offs[:, None, :]                       # (6, n, 3)
     inside = np.all(np.abs(rel) <= box.size / 2.0 + 1e-9, axis=2)    # (6, n)
     names = [c.name for c in candidates]
@@ -192,8 +192,9 @@ def base_side_of(box: Box, robot_base: np.ndarray,
     if rail is not None:
         robot_base = np.array(robot_base, float)
         robot_base[1] = float(np.clip(box.pose.position[1], *rail))
-    d = [(float(np.linalg.norm(box.pose.apply(centroid(p, box.size)) - robot_base)), i)
-         for i, p in enumerate(SIDES)]
+    cents = SIDE_NORMALS * box.size / 2.0            # every side's centroid
+    d = [(float(np.linalg.norm(box.pose.apply(cents[i]) - robot_base)), i)
+         for i in range(len(SIDES))]
     return SIDES[min(d)[1]]
 
 
@@ -232,8 +233,14 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
     spaces = [b for b in boxes if b.kind == "space"]
     things = [b for b in boxes if b.kind != "space"]
     out = Percept()
+    objects = [b for b in boxes if b.kind == "object"]
+    object_centers = np.array([b.pose.position for b in objects]).reshape(-1, 3)
     for s in spaces:
-        inside = [b for b in boxes if b.kind == "object" and s.contains(b.pose.position)]
+        # Box.contains of every object at once (a shelf of 250 spaces beside 48 objects:
+        # 12,000 calls)
+        local = np.abs((object_centers - s.pose.position) @ s.pose.rotation)
+        hit = np.all(local <= s.size / 2.0 + 1e-9, axis=1)
+        inside = [objects[i] for i in np.flatnonzero(hit).tolist()]
         if len(inside) > 1:
             raise GeometryError(f"space {s.name} holds several objects: "
                                 f"{', '.join(sorted(b.name for b in inside))}")
