@@ -75,9 +75,10 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     stage first; when a stage finds no plan, the whole goal is searched for at once, as
     without it. ``lookahead`` > 0 adds YAHSP's lookahead states to the search and
     shortens the plan found (utamp.search.shorten); 0 (the default) is Fast Downward's
-    search exactly. ``items``: a finer agenda (one stage per goal object), tried when
-    the whole goal's search has not ended within ``ITEMS_AFTER_S``; when it finds no plan
-    either, the whole goal's search runs again for the time left. Raises
+    search exactly. ``items``: a finer agenda (one stage per goal object), tried first
+    when the agenda has one stage (its plan, found quickly, compared with the whole
+    goal's search given twice its time, at most ``ITEMS_AFTER_S``); when it finds no plan,
+    the whole goal's search runs for the time left. Raises
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
     outcome, unsolvable included, is a status of the result. With ``lookahead`` and
     ``plain_first`` seconds, the search without the lookahead runs first for that long, and
@@ -145,10 +146,10 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
             items: list[list[str]] | None, lookahead: int,
             deadline: float | None) -> SearchResult:
     """One planning of ``task``: the agenda's stages (compared with the whole goal's
-    search when found quickly), else the whole goal at once, or, with ``items``, the whole
-    goal for ``ITEMS_AFTER_S`` and then ``items``' stages; a staged search that finds no
-    plan gives way to the whole goal's search for the time left, then without the
-    lookahead, and ``items`` is not tried."""
+    search when found quickly), else the whole goal at once, or, with ``items``,
+    ``items``' stages first (compared likewise, the whole goal given at most
+    ``ITEMS_AFTER_S``); a staged search that finds no plan gives way to the whole goal's
+    search for the time left, then without the lookahead, and ``items`` is not tried."""
     def left() -> float | None:
         return None if deadline is None else deadline - time.perf_counter()
 
@@ -193,10 +194,12 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
 # given twice that time, and the shorter plan kept: staging halves tower plans, but on
 # Towers of Hanoi it made them 6-40% longer (docs/search.md)
 AGENDA_COMPARE_S = 0.5
-# the whole goal's search (with lookahead) gets this long before the finer agenda of
-# ``items`` is tried: on sort-clutter:12 the whole goal took 7 s of search, one stage per
-# object 0.6 s (docs/search.md, "Lookahead")
+# the most the whole goal's search (with lookahead) gets to beat the plan of ``items``'
+# stages: on sort-clutter:12 the whole goal took 7 s of search, one stage per object
+# 0.6 s (docs/search.md, "Lookahead")
 ITEMS_AFTER_S = 0.5
+# ``items``' stages first (session 16); False: the whole goal first, for ITEMS_AFTER_S,
+# as before (kept to measure the two again: docs/search.md)
 ITEMS_FIRST = True
 # scenes' ``plain_first``: the plain search runs this long first and the lookahead only
 # when it has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
