@@ -77,7 +77,7 @@ def main() -> int:
              "at once; `towers`, a tower's items bottom up, else as `none`; `items`, one "
              "stage per goal object (docs/search.md, \"Goal agenda\"). `default`: what a "
              "scene gets when it says neither, the lookahead with `towers`, one stage per "
-             "object first when a single tower leaves one stage, compared with the whole "
+             "object first when the towers agenda has a single stage, compared with the whole "
              "goal given twice its time, at most 0.5 s (docs/search.md, \"Lookahead\"). Each "
              "cell: seconds of `solve_scene` (perception, grounding, search, trajectories), "
              "plan steps, and whether the simulator executed the plan to the goal.", "",
