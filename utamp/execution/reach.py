@@ -89,7 +89,8 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     checker = PoseChecker.shared(scene, static)
     geo, sid = _geometry_ids(checker.ids, scene.boxes)
     sig = (tuple((b.name, b.kind, geo[b.name]) for b in scene.boxes), tuple(grasps),
-           tuple(placements), frozenset(percept.facts), tuple(sorted(percept.absorbed.items())))
+           tuple(placements), frozenset(percept.facts), tuple(sorted(percept.absorbed.items())),
+           frozenset(_rooms(scene)))
     kept = checker.results.pop(sig, None)
     if kept is None:
         kept = _arm_facts(scene, percept, grasps, placements, checker, geo, sid, t0)
@@ -119,7 +120,7 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
     asked0, computed0 = checker.asked, checker.computed
     # spaces that only give the hand room (tagged "room": the domain's (room s) keeps
     # Place-space out of them; an object standing in one at the start is a pick above)
-    rooms = {i.name for i in scene.items if V.ROOM_TAG in i.tags}
+    rooms = _rooms(scene)
     # the finger order the task names for each grasp: the first of its pair in ``grasps``
     reps = set(one_per_mirror(grasps))
     named = {g: g if g in reps else mirror(g) for g in grasps}
@@ -367,6 +368,11 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
     out.asked = checker.asked - asked0
     out.computed = checker.computed - computed0
     return out
+
+
+def _rooms(scene: Scene) -> set[str]:
+    """The scene's spaces tagged "room" (hand room only: nothing is placed there)."""
+    return {i.name for i in scene.items if V.ROOM_TAG in i.tags}
 
 
 def _geometry_ids(ids: dict, boxes: list) -> tuple[dict[str, int], dict[str, int]]:
