@@ -118,18 +118,13 @@ def test_lookahead_off_in_the_scene_is_the_plain_search():
         load_scene(text.replace("lookahead = false", 'lookahead = "yes"'))
 
 
-def test_the_stages_per_object_come_first_and_the_whole_goal_second(tmp_path, monkeypatch):
+def test_the_stages_per_object_come_first_and_the_whole_goal_second(tmp_path):
     """Under the default agenda a one-stage goal is searched one stage per object first
     (``items_first``), the whole goal's lookahead only to beat that plan within
-    ``ITEMS_AFTER_S``; ``ITEMS_FIRST = False`` gives the old order (the whole goal first,
-    ``items_after_s`` when it ran out). Both plans are valid (VAL and the lifted
-    validator)."""
-    import sys
-
+    ``ITEMS_AFTER_S``; the plan is valid (VAL and the lifted validator)."""
     from utamp.execution.problem import utamp_task
     from utamp.execution.solve import search_options
     from utamp.scene import open_scene
-    S = sys.modules["utamp.search.solve"]
     scene = open_scene("non-monotonic:8")
     task = utamp_task(scene)
     how = dict(search_options(scene, task.goal_atoms), plain_first=0.0)
@@ -139,9 +134,3 @@ def test_the_stages_per_object_come_first_and_the_whole_goal_second(tmp_path, mo
     # the stages' plan kept, or the whole goal's shorter one (the stages' length said)
     assert res.stats.get("agenda_stages", 0) > 1 or "agenda_longer" in res.stats
     assert_plan_valid(tmp_path, task.domain, task.problem, res.plan)
-    monkeypatch.setattr(S, "ITEMS_FIRST", False)
-    monkeypatch.setattr(S, "ITEMS_AFTER_S", 0.0)      # the whole goal runs out at once
-    old = solve(*task.parsed(), time_limit=60, **how)
-    assert old.solved and not old.stats.get("items_first")
-    assert old.stats.get("items_after_s") == 0.0
-    assert_plan_valid(tmp_path, task.domain, task.problem, old.plan)

@@ -120,8 +120,7 @@ class PoseChecker:
         self.obstacles = None
         self._beside = None                          # the movable boxes (beside)
         self._beside_sig: tuple | None = None
-        # pose key -> every box entered there; (pose key, skipped) -> those but skipped
-        self._beside_memo: dict = {}
+        self._beside_memo: dict = {}                 # pose key -> every box entered there
         self._beside_on = False                      # its boxes in the arm's world
         # per hand rotation, the last configuration found: a seed for the next pose of
         # that rotation, which is mostly a few centimetres away (the same grasp elsewhere)
@@ -369,27 +368,22 @@ class PoseChecker:
         """Why the arm at ``q`` (holding the hand at ``hand``) is not clear of the boxes
         of :meth:`beside` but those of ``skip`` (the one it holds), or "": the deepest box
         :meth:`beside_entered` finds."""
-        entered = self.beside_entered(hand, q, frozenset(skip))
+        entered = self.beside_entered(hand, q, skip)
         return max(entered.values())[1] if entered else ""
 
-    def beside_entered(self, hand: Pose, q: np.ndarray, skip: frozenset[str],
+    def beside_entered(self, hand: Pose, q: np.ndarray, skip: set[str] | frozenset[str],
                        key: bytes | None = None) -> dict[str, tuple[float, str]]:
         """Each box of :meth:`beside` but those of ``skip`` that the arm at ``q`` (holding
         the hand at ``hand``; ``key``: its :func:`pose_key`, if known) enters: its depth
         and the reason. One query serves every object the hand could hold there (each
         then leaves out its own box: a contact is a pair's, whatever else is there);
         answers are kept until the boxes change."""
-        key = pose_key(hand) if key is None else key
-        out = self._beside_memo.get((key, skip))
-        if out is not None:
-            return out
-        got = self.beside_all(hand, q, key)
-        out = self._beside_memo[key, skip] = {n: v for n, v in got.items() if n not in skip}
-        return out
+        got = self.beside_all(hand, q, pose_key(hand) if key is None else key)
+        return {n: v for n, v in got.items() if n not in skip}
 
     def beside_all(self, hand: Pose, q: np.ndarray, key: bytes) -> dict[str, tuple[float, str]]:
-        """:meth:`beside_entered` with none skipped (``key`` the pose's): the memo as it
-        stands, for a caller that skips by itself."""
+        """:meth:`beside_entered` with none skipped (``key`` the pose's), queried once a
+        pose while the boxes stand (a caller that skips by itself reads it as it is)."""
         got = self._beside_memo.get(key)
         if got is None:
             arm = self.arm

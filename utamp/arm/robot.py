@@ -197,9 +197,7 @@ class RobotArm:
         self.yaw = yaw
         self._set_base(Pose(np.asarray(position, float), rotation_from_rpy(0.0, 0.0, yaw)))
         self._base_quat = _quat_xyzw(self.base.rotation)
-        com = self.base.position + self.base.rotation @ self._base_inertia
-        self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(), self._base_quat,
-                                                physicsClientId=self.client)
+        self._push_base()
 
     def close(self) -> None:
         self.pb.disconnect(self.client)
@@ -222,11 +220,12 @@ class RobotArm:
         b = self.base.position
         if position[0] == b[0] and position[1] == b[1] and position[2] == b[2]:
             return                              # (np.array_equal: 30 us a pose)
-        base = object.__new__(Pose)          # the rotation is the checked one, kept
-        object.__setattr__(base, "position", position)
-        object.__setattr__(base, "rotation", self.base.rotation)
-        self._set_base(base)
-        com = position + self.base.rotation @ self._base_inertia
+        self._set_base(Pose._of_checked(position, self.base.rotation))   # rotation kept
+        self._push_base()
+
+    def _push_base(self) -> None:
+        """pybullet's copy of the base where :attr:`base` is (by its inertial frame)."""
+        com = self.base.position + self.base.rotation @ self._base_inertia
         self.pb.resetBasePositionAndOrientation(self.robot, com.tolist(), self._base_quat,
                                                 physicsClientId=self.client)
 

@@ -172,18 +172,11 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
             res = _shorter(res, task, how, lookahead, left())
             res.stats["total_s"] = time.perf_counter() - t0
     if res is None and items and len(items) > 1 and not (failed or task.relaxed_unsolvable):
-        if ITEMS_FIRST:
-            res = staged(items)
-            if res is not None and _spent(res) <= AGENDA_COMPARE_S:
-                res = _shorter(res, task, how, lookahead, left(), ITEMS_AFTER_S)
-            res = res or whole(left(), 0)
-            res.stats["items_first"] = True
-        else:
-            first = left()
-            res = whole(ITEMS_AFTER_S if first is None else min(first, ITEMS_AFTER_S))
-            if res.status == "timeout" and (first is None or first > ITEMS_AFTER_S):
-                res = staged(items) or whole(left(), 0)
-                res.stats["items_after_s"] = ITEMS_AFTER_S
+        res = staged(items)
+        if res is not None and _spent(res) <= AGENDA_COMPARE_S:
+            res = _shorter(res, task, how, lookahead, left(), ITEMS_AFTER_S)
+        res = res or whole(left(), 0)
+        res.stats["items_first"] = True
     # after a failed stage, the whole goal without the lookahead: most often its proof is an
     # exhausted space, where lookahead states only cost (random_default_scene(40)'s proof:
     # 18.5 s with them and the stages per object, 11.7 s without, bench/run_defaults.py)
@@ -198,9 +191,6 @@ AGENDA_COMPARE_S = 0.5
 # stages: on sort-clutter:12 the whole goal took 7 s of search, one stage per object
 # 0.6 s (docs/search.md, "Lookahead")
 ITEMS_AFTER_S = 0.5
-# ``items``' stages first (session 16); False: the whole goal first, for ITEMS_AFTER_S,
-# as before (kept to measure the two again: docs/search.md)
-ITEMS_FIRST = True
 # scenes' ``plain_first``: the plain search runs this long first and the lookahead only
 # when it has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
 # lookahead's, as long, put a glass where the Panda's wrist met the turnips beside it
