@@ -120,8 +120,8 @@ def test_lookahead_off_in_the_scene_is_the_plain_search():
 
 def test_the_stages_per_object_come_first_and_the_whole_goal_second(tmp_path):
     """Under the default agenda a one-stage goal is searched one stage per object first
-    (``items_first``), the whole goal's lookahead only to beat that plan within
-    ``ITEMS_AFTER_S``; the plan is valid (VAL and the lifted validator)."""
+    (``items_first``) and that plan kept; the plan is valid (VAL and the lifted
+    validator)."""
     from utamp.execution.problem import utamp_task
     from utamp.execution.solve import search_options
     from utamp.scene import open_scene
@@ -131,6 +131,30 @@ def test_the_stages_per_object_come_first_and_the_whole_goal_second(tmp_path):
     assert how["items"] and len(how["items"]) > 1
     res = solve(*task.parsed(), time_limit=60, **how)
     assert res.solved and res.stats.get("items_first")
-    # the stages' plan kept, or the whole goal's shorter one (the stages' length said)
-    assert res.stats.get("agenda_stages", 0) > 1 or "agenda_longer" in res.stats
+    assert res.stats["agenda_stages"] == len(how["items"])
     assert_plan_valid(tmp_path, task.domain, task.problem, res.plan)
+
+
+def test_the_plain_search_is_skipped_from_a_far_initial_state(tmp_path):
+    """``plain_max_h``: the plain search first only when the initial state's h_FF is
+    below it; at or above, the lookahead's search at once (``plain_skipped_h`` says the
+    h), and its plan is valid."""
+    from utamp.execution.problem import utamp_task
+    from utamp.execution.solve import search_options
+    from utamp.scene import open_scene
+    from utamp.search.heuristic import evaluate_facts
+    from utamp.search.solve import ground_task
+    scene = open_scene("green-blocks")
+    task = utamp_task(scene)
+    how = search_options(scene, task.goal_atoms)
+    dom, prob = task.parsed()
+    ground = ground_task(dom, prob, how["encoding"])
+    h0 = evaluate_facts(ground, ground.init)[0]
+    assert h0 is not None and 0 < h0 < how["plain_max_h"]
+    kept = solve(dom, prob, time_limit=60, **how)
+    assert kept.solved and "plain_skipped_h" not in kept.stats
+    assert "lookaheads" not in kept.stats or kept.stats["lookaheads"] == 0
+    skipped = solve(dom, prob, time_limit=60, **{**how, "plain_max_h": h0})
+    assert skipped.solved and skipped.stats["plain_skipped_h"] == h0
+    assert skipped.stats["lookaheads"] > 0
+    assert_plan_valid(tmp_path, task.domain, task.problem, skipped.plan)

@@ -65,8 +65,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
           memory_limit_mb: float | None = None, progress: bool = False,
           encoding: str = "fdr", agenda: list[list[str]] | None = None,
           lookahead: int = 0, items: list[list[str]] | None = None,
-          plain_first: float = 0.0, proof: Callable[[], str] | None = None
-          ) -> SearchResult:
+          plain_first: float = 0.0, plain_max_h: int | None = None,
+          proof: Callable[[], str] | None = None) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
@@ -76,16 +76,17 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     without it. ``lookahead`` > 0 adds YAHSP's lookahead states to the search and
     shortens the plan found (utamp.search.shorten); 0 (the default) is Fast Downward's
     search exactly. ``items``: a finer agenda (one stage per goal object), tried first
-    when the agenda has one stage (its plan, found quickly, compared with the whole
-    goal's search given twice its time, at most ``ITEMS_AFTER_S``); when it finds no plan,
-    the whole goal's search runs for the time left. Raises
+    when the agenda has one stage; when it finds no plan, the whole goal's search runs
+    for the time left. Raises
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
     outcome, unsolvable included, is a status of the result. With ``lookahead`` and
     ``plain_first`` seconds, the search without the lookahead runs first for that long, and
-    the lookahead's only when it has not ended (scenes: ``PLAIN_S``); ``proof``, the
-    caller's own way to show there is no plan, is asked then, before the lookahead's
-    search: its answer, if not "", is the reason of an "unsolvable" result (scenes: the
-    goal on fewer objects, utamp.execution.explain.projected_conflict).
+    the lookahead's only when it has not ended (scenes: ``PLAIN_S``), and not at all when
+    the initial state's h_FF is ``plain_max_h`` or more (scenes: ``PLAIN_MAX_H``;
+    ``stats.plain_skipped_h``); ``proof``, the caller's own way to show there is no plan,
+    is asked then, before the lookahead's search: its answer, if not "", is the reason of
+    an "unsolvable" result (scenes: the goal on fewer objects,
+    utamp.execution.explain.projected_conflict).
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -108,8 +109,13 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         # the plain search first: on small and medium tasks its plans are the shorter (a
         # tower of two: 4 steps, the lookahead's 8; the paper's tasks: 34 and 47 against
         # 54 and 61); then the lookahead, for the time left
-        end = time.perf_counter() + plain_first
-        res = _search(task, how, agenda, None, 0, end if deadline is None else min(end, deadline))
+        h0 = _initial_h(task) if plain_max_h is not None else None
+        if h0 is not None and h0 >= plain_max_h:
+            res = SearchResult("timeout", [], dict(plain_skipped_h=h0), task)
+        else:
+            end = time.perf_counter() + plain_first
+            res = _search(task, how, agenda, None, 0,
+                          end if deadline is None else min(end, deadline))
         if res.status == "timeout" and (deadline is None or time.perf_counter() < deadline):
             tp = time.perf_counter()
             why = proof() if proof is not None else ""
@@ -119,8 +125,12 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
                                                       "proof_s": time.perf_counter() - tp},
                                    task)
             else:
+                skipped = res.stats.get("plain_skipped_h")
                 res = _search(task, how, agenda, items, lookahead, deadline)
-                res.stats["lookahead_after_s"] = plain_first
+                if skipped is None:
+                    res.stats["lookahead_after_s"] = plain_first
+                else:
+                    res.stats["plain_skipped_h"] = skipped
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
@@ -130,6 +140,14 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         if k in task.stats:
             res.stats[k] = task.stats[k]
     return res
+
+
+def _initial_h(task: GroundTask) -> int | None:
+    """h_FF of the initial state (None: a dead end), as the search would evaluate it."""
+    if task.relaxed_unsolvable:
+        return None
+    from .heuristic import evaluate_facts
+    return evaluate_facts(task, task.init, "ff")[0]
 
 
 @dataclass(frozen=True)
@@ -147,9 +165,10 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
             deadline: float | None) -> SearchResult:
     """One planning of ``task``: the agenda's stages (compared with the whole goal's
     search when found quickly), else the whole goal at once, or, with ``items``,
-    ``items``' stages first (compared likewise, the whole goal given at most
-    ``ITEMS_AFTER_S``); a staged search that finds no plan gives way to the whole goal's
-    search for the time left, then without the lookahead, and ``items`` is not tried."""
+    ``items``' stages first (their plan kept: the whole goal's lookahead search, given
+    twice their time, found a shorter plan on none of the benchmark tables, docs/search.md);
+    a staged search that finds no plan gives way to the whole goal's search for the time
+    left, then without the lookahead, and ``items`` is not tried."""
     def left() -> float | None:
         return None if deadline is None else deadline - time.perf_counter()
 
@@ -172,10 +191,7 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
             res = _shorter(res, task, how, lookahead, left())
             res.stats["total_s"] = time.perf_counter() - t0
     if res is None and items and len(items) > 1 and not (failed or task.relaxed_unsolvable):
-        res = staged(items)
-        if res is not None and _spent(res) <= AGENDA_COMPARE_S:
-            res = _shorter(res, task, how, lookahead, left(), ITEMS_AFTER_S)
-        res = res or whole(left(), 0)
+        res = staged(items) or whole(left(), 0)
         res.stats["items_first"] = True
     # after a failed stage, the whole goal without the lookahead: most often its proof is an
     # exhausted space, where lookahead states only cost (random_default_scene(40)'s proof:
@@ -187,14 +203,17 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
 # given twice that time, and the shorter plan kept: staging halves tower plans, but on
 # Towers of Hanoi it made them 6-40% longer (docs/search.md)
 AGENDA_COMPARE_S = 0.5
-# the most the whole goal's search (with lookahead) gets to beat the plan of ``items``'
-# stages: on sort-clutter:12 the whole goal took 7 s of search, one stage per object
-# 0.6 s (docs/search.md, "Lookahead")
-ITEMS_AFTER_S = 0.5
 # scenes' ``plain_first``: the plain search runs this long first and the lookahead only
 # when it has not ended: dinner-for-two-panda's plain plan, the one it always had, executes; the
 # lookahead's, as long, put a glass where the Panda's wrist met the turnips beside it
 PLAIN_S = 0.5
+# scenes' ``plain_max_h``: no plain search first when the initial state's h_FF is this or
+# more. Of the benchmark tables and random tables measured, every plain search that ended
+# within PLAIN_S began at h_FF 32 or less (non-monotonic:8: 32, 0.51 s); kitchen:3 (36)
+# took 0.66 s; from 48 on (non-monotonic:12, kitchen:6-12, sort-clutter:12+) none ended
+# in 3 s. Towers of Hanoi's relaxed plans are short (13 at 12 discs): it keeps the plain
+# search its plans need (docs/search.md, "Lookahead")
+PLAIN_MAX_H = 40
 
 
 def _spent(res: SearchResult) -> float:
@@ -203,12 +222,10 @@ def _spent(res: SearchResult) -> float:
 
 
 def _shorter(staged: SearchResult, task: GroundTask, how: _How, lookahead: int,
-             left: float | None, cap: float | None = None) -> SearchResult:
+             left: float | None) -> SearchResult:
     """The staged plan, or the whole goal's plan when that search finds a shorter one in
-    twice the staged search's time (at most ``cap``, and within ``left`` seconds)."""
+    twice the staged search's time (and within ``left`` seconds)."""
     budget = max(0.05, 2 * _spent(staged))
-    if cap is not None:
-        budget = min(budget, cap)
     if left is not None:
         budget = min(budget, left)
     if budget <= 0:
