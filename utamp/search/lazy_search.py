@@ -547,12 +547,13 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     limit_bytes = None if memory_limit_mb is None else memory_limit_mb * 2**20
     t0 = time.perf_counter()
     setup_s = t0 - t_setup  # kernel arrays, dominance pruning: not search time (as in FD)
-    budget = 64
+    budget = 64           # expansions a kernel call, doubled while a call is short
+    chunk = budget        # this call's: no more than the time left allows, at the last rate
     while True:
         c0 = time.perf_counter()
         status = search_kernel(T, S, heap, kind, use_pref, init_words, A.states, A.table,
                                A.st_parent, A.head_blk, A.head_pos, A.tail_blk,
-                               A.tail_pos, A.blk, A.blk_next, sc, events, budget, A.cand,
+                               A.tail_pos, A.blk, A.blk_next, sc, events, chunk, A.cand,
                                A.st_macro, A.mac, lookahead, LA_MODE)
         now = time.perf_counter()
         if progress:
@@ -562,9 +563,16 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
                       file=sys.stderr)
         if limit_bytes is not None and A.nbytes() + A.growth_bytes(status) > limit_bytes:
             return SearchOutcome("memory", [], _stats(sc, now - t0, A, setup_s))
+        ran, chunk = chunk, budget
         if status == BUDGET:
             if now - c0 < 0.05:
                 budget = min(budget * 2, 1 << 20)
+            chunk = budget
+            if time_limit is not None and now > c0:
+                # a call of the full budget can run 0.1 s past the limit: the last call's
+                # expansions a second say how many the time left holds
+                left = time_limit - (now - t_setup)
+                chunk = max(16, min(budget, int(left * ran / (now - c0)) + 1))
         elif status == NEED_STATES:
             A.grow_states()
         elif status == NEED_TABLE:
