@@ -42,13 +42,13 @@ def search_options(scene: Scene, goal_atoms: tuple[str, ...],
                    encoding: str = SCENE_ENCODING) -> dict:
     """How a scene's task is searched (:func:`utamp.search.solve`'s keywords): the
     encoding, the goal agenda of ``[task] agenda``, and with ``[task] lookahead`` (the
-    default) the plain search for ``PLAIN_S`` (unless the initial h_FF is ``PLAIN_MAX_H``
-    or more), then the lookahead states and, under the
-    default agenda, one stage per object when the whole goal takes long."""
+    default) the operators that clobber the goal's last (utamp.search.order), the plain
+    search for ``PLAIN_S`` (unless the initial h_FF is ``PLAIN_MAX_H`` or more), then the
+    lookahead states and, under the default agenda, one stage per object."""
     on = scene.task.lookahead
     return dict(encoding=encoding, agenda=goal_stages(goal_atoms, scene.task.agenda),
                 lookahead=SCENE_LOOKAHEAD if on else 0, plain_first=PLAIN_S if on else 0.0,
-                plain_max_h=PLAIN_MAX_H if on else None,
+                plain_max_h=PLAIN_MAX_H if on else None, clobbers_last=on,
                 items=goal_stages(goal_atoms, "items") if (
                     on and scene.task.agenda == "towers") else None)
 

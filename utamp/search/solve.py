@@ -66,7 +66,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
           encoding: str = "fdr", agenda: list[list[str]] | None = None,
           lookahead: int = 0, items: list[list[str]] | None = None,
           plain_first: float = 0.0, plain_max_h: int | None = None,
-          proof: Callable[[], str] | None = None) -> SearchResult:
+          clobbers_last: bool = False, proof: Callable[[], str] | None = None
+          ) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
@@ -75,7 +76,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     stage first; when a stage finds no plan, the whole goal is searched for at once, as
     without it. ``lookahead`` > 0 adds YAHSP's lookahead states to the search and
     shortens the plan found (utamp.search.shorten); 0 (the default) is Fast Downward's
-    search exactly. ``items``: a finer agenda (one stage per goal object), tried first
+    search exactly. ``clobbers_last``: the operators that take away what a goal's
+    operators need tried after the others (utamp.search.order; scenes: on, PDDL input:
+    off, Fast Downward's order). ``items``: a finer agenda (one stage per goal object), tried first
     when the agenda has one stage; when it finds no plan, the whole goal's search runs
     for the time left. Raises
     :class:`~utamp.errors.PDDLError` / ``UnsupportedFeature`` on bad input; every other
@@ -98,6 +101,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     except OutOfTime as exc:
         return SearchResult("timeout", [], dict(parse_s=t1 - t0, reason=str(exc),
                                                 total_s=time.perf_counter() - t0))
+    if clobbers_last:
+        from .order import clobbers_last as reorder
+        task = reorder(task)
     t2 = time.perf_counter()
     deadline = None if time_limit is None else t0 + time_limit
     how = _How(heuristic, preferred, memory_limit_mb, progress)
