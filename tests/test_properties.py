@@ -114,3 +114,21 @@ def test_switch_to_heap_keeps_each_keys_push_order(keys):
     got = [(int(x) >> 32, int(x) & 0xFFFFFFFF) for x in fh[:n]]
     assert got == sorted((k, i) for i, k in enumerate(keys))
     assert (bhead == -1).all()
+
+
+@settings(max_examples=sized(200), deadline=None)
+@given(n=st.integers(0, 300), data=st.data())
+def test_a_packed_state_holds_exactly_its_facts(n, data):
+    """pack_state: bit f of word f // 64 set for every fact given and for no other, the
+    words uint64 and writable (the search copies and edits them), as many as the facts
+    need."""
+    import numpy as np
+
+    from utamp.search.heuristic import pack_state, state_words
+    facts = data.draw(st.sets(st.integers(0, max(n - 1, 0)), max_size=n)) if n else set()
+    words = pack_state(np.array(sorted(facts), dtype=np.int32), n)
+    assert words.dtype == np.uint64 and words.flags.writeable
+    assert words.shape == (state_words(n),)
+    got = {w * 64 + b for w in range(words.shape[0]) for b in range(64)
+           if (int(words[w]) >> b) & 1}
+    assert got == facts

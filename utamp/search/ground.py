@@ -351,6 +351,15 @@ def ground(domain: Domain, problem: Problem) -> GroundTask:
     return strips_task(ground_actions(domain, problem))
 
 
+def _atom_names(pred: str, rows: np.ndarray, objects: tuple[str, ...]) -> list[str]:
+    """``(pred a b)`` for each row of object ids (kitchen:25's 44,000 facts: 0.05 s, where
+    a generator over numpy rows took 0.38 s)."""
+    if rows.shape[1] == 0:
+        return [f"({pred})"] * rows.shape[0]
+    head = "(" + pred + " "
+    return [head + " ".join([objects[o] for o in row]) + ")" for row in rows.tolist()]
+
+
 def ground_actions(domain: Domain, problem: Problem, deadline: float | None = None
                    ) -> Grounding:
     """Relaxed reachability over the lifted actions: reachable atoms and ground actions.
@@ -384,7 +393,7 @@ def ground_actions(domain: Domain, problem: Problem, deadline: float | None = No
     for k, p in enumerate(fluent_preds):
         base[p] = len(names)
         rows = rel[p]
-        names.extend("(" + " ".join([p, *(objects[o] for o in row)]) + ")" for row in rows)
+        names.extend(_atom_names(p, rows, objects))
         fpred.append(np.full(rows.shape[0], k, dtype=np.int32))
         fargs.append(np.pad(rows, ((0, 0), (0, max_pa - rows.shape[1])), constant_values=-1))
     n_pos = len(names)

@@ -647,10 +647,10 @@ def state_words(n_facts: int) -> int:
 
 def pack_state(facts: np.ndarray, n_facts: int) -> np.ndarray:
     """Fact ids -> packed uint64 bit vector."""
-    words = np.zeros(state_words(n_facts), dtype=np.uint64)
-    for f in np.asarray(facts, dtype=np.int64):
-        words[f >> 6] |= np.uint64(1) << np.uint64(f & 63)
-    return words
+    bits = np.zeros(state_words(n_facts) * 64, dtype=np.uint8)
+    bits[np.asarray(facts, dtype=np.int64)] = 1
+    # bit f of word f // 64 (little-endian bytes: bit k of byte k // 8 of the word)
+    return np.packbits(bits, bitorder="little").view("<u8").astype(np.uint64)
 
 
 def evaluate_facts(task: GroundTask, facts, heuristic: str = "ff") -> tuple[int | None, list[int]]:
