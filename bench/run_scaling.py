@@ -227,11 +227,14 @@ def report(data: dict) -> str:
           "the slopes alone. Where FD and utamp's finite-domain search both solved, they "
           "expanded exactly the same states (the last-but-one column): the difference in "
           "time is per state and in grounding and translation, not in the search. *utamp "
-          "scene* runs the plain STRIPS search for 0.5 s, then the lookahead: where the "
-          "plain search ends in that time the plan is its plan; beyond, the lookahead buys "
-          "its time with longer plans (the last column: on kitchen 1.2-1.6x FD's steps), "
-          "and on Towers of Hanoi, whose plans have no detours to skip, it is slower than "
-          "the plain search (docs/search.md, \"Lookahead\").", ""]
+          "scene* puts the operators that clobber a goal's operators last "
+          "(docs/search.md, \"Operator order\"), runs the plain STRIPS search for 0.5 s "
+          "unless the initial h_FF is 40 or more, then the lookahead, one stage per goal "
+          "object: where the plain search ends in that time the plan is its plan; beyond, "
+          "the stages buy their time with plans longer than FD's on kitchen (1.2-1.6x its "
+          "steps) and shorter on sort-clutter; on Towers of Hanoi, whose plans have no "
+          "detours to skip, the lookahead is slower than the plain search "
+          "(docs/search.md, \"Lookahead\").", ""]
     for fam, rows in data["families"].items():
         L += [f"## {fam}", "", "| size | objects | solve_scene s | utamp scene s | utamp fdr "
               "s | utamp strips s | FD s | lama s | BFWS s | ground actions utamp / FD | "
