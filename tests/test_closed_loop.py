@@ -89,17 +89,31 @@ def test_a_block_in_a_hand_room_cell_is_picked_and_none_is_placed_in_one():
     assert execute(moved, sol).ok
 
 
+def _pushed_while_holding(scene, sol, disturb: int, wanted, seeds: int = 12):
+    """The execution of the first seed (of ``seeds``) whose first push with something
+    held finds ``wanted(held)`` true."""
+    for seed in range(seeds):
+        r = execute(scene, sol, disturb=disturb, seed=seed)
+        held = next((d.holding for d in r.disturbances if d.holding), None)
+        if wanted(held):
+            return r
+    raise AssertionError(f"no push of seeds 0-{seeds - 1} came while the hand held one")
+
+
 def test_a_push_with_the_hand_full_replans_from_the_grasp():
     scene = load_scene(scene_path("green-blocks"))
     sol = solve_scene(scene)
-    r = execute(scene, sol, disturb=1, seed=7)     # pushes bcyan2 while bgreen1 is held
+    # the first seed whose push comes while a block is held (seed 7 of 0-11 pushed bcyan2
+    # while bgreen1 was held under the plan of 2026-12-22; the plan decides which seed)
+    r = _pushed_while_holding(scene, sol, 1, lambda held: held is not None)
     d = r.disturbances[0]
-    assert d.holding == "bgreen1" and d.obj == "bcyan2"
+    held = d.holding
+    assert d.obj != held
     assert r.ok and r.goal_reached, str(r.failure)
     new = r.solutions[1]
     init = new.task.problem.split("(:init", 1)[1].split("(:goal", 1)[0]
-    assert "(oc in hand bgreen1)" in init and "(oc in hand air)" not in init
-    assert new.steps[0].args[0] == "bgreen1" and new.actions[0].kind == "moveH"
+    assert f"(oc in hand {held})" in init and "(oc in hand air)" not in init
+    assert new.steps[0].args[0] == held and new.actions[0].kind == "moveH"
 
 
 def test_the_held_object_keeps_its_size_facts(dinner):
@@ -109,6 +123,8 @@ def test_the_held_object_keeps_its_size_facts(dinner):
     task = utamp_task(dinner, held=("bglass1", ("front", "left", "right")))
     init = task.problem.split("(:init", 1)[1].split("(:goal", 1)[0]
     assert "(can-support dishw bglass1)" in init and "(oc in hand bglass1)" in init
-    r = execute(dinner, solve_scene(dinner), disturb=3, seed=0)   # a push with bglass1 held
-    assert any(d.holding == "bglass1" for d in r.disturbances)
+    sol = solve_scene(dinner)
+    # the first seed with a push while a glass is held (seed 0 pushed with bglass1 held
+    # under the plan before 2026-12-22; the plan decides which seed)
+    r = _pushed_while_holding(dinner, sol, 3, lambda held: (held or "").startswith("bglass"))
     assert r.ok and r.goal_reached, str(r.failure)
