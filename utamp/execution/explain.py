@@ -314,7 +314,8 @@ def projected_conflict(scene: Scene, task, budget_s: float = 1.0) -> str:
     one. No plan there (its few states searched through) is no plan here; a table of ten
     boxes where three large ones must swap places with no room to do so
     (tests/scene_gen.random_default_scene(40)) is proved so in a few hundred states
-    instead of 76,520. Support mode only; each smaller task gets a share of ``budget_s``."""
+    instead of 76,520. Support mode only; each smaller task gets a share of ``budget_s``,
+    smallest first, and the first that times out ends the attempt."""
     import dataclasses
     import time
 
@@ -349,6 +350,11 @@ def projected_conflict(scene: Scene, task, budget_s: float = 1.0) -> str:
             task=dataclasses.replace(scene.task, goal=goal))
         sub = utamp_task(small)
         res = solve(sub.domain, sub.problem, encoding="strips", time_limit=min(left, 0.5))
+        if res.status == "timeout":
+            # the smaller tasks come first: one whose space is not exhausted in its time
+            # leaves the larger ones less chance (Hanoi of 9-10 discs spent the whole
+            # budget, a second, on projections it could not finish)
+            break
         if res.status != "unsolvable":
             continue
         names = sorted(keep)
