@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -52,6 +53,16 @@ def _as_file(tmp: Path, name: str, text_or_path) -> Path:
     p = tmp / name
     p.write_text(text_or_path)
     return p
+
+
+def assert_agrees_with_bfs(task, res, solvable: bool) -> None:
+    """A search of a random task (tests/strategies.py) ends "solved" exactly when
+    breadth-first search finds it solvable, else "unsolvable", and its plan is valid
+    (:func:`assert_plan_valid`)."""
+    assert res.status == ("solved" if solvable else "unsolvable")
+    if res.solved:
+        with tempfile.TemporaryDirectory() as tmp:
+            assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
 
 
 def assert_plan_valid(tmp_path: Path, domain, problem, plan: list[str]) -> None:

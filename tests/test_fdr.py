@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import gzip
 import re
-import tempfile
 from itertools import product
 from pathlib import Path
 
@@ -23,7 +22,7 @@ from utamp.search.pddl import load, parse_domain, parse_problem
 from utamp.search.sas import read_sas
 from utamp.search.solve import solve_task
 
-from .conftest import assert_plan_valid, sized
+from .conftest import assert_agrees_with_bfs, assert_plan_valid, sized
 from .strategies import _render, bfs, strips_tasks
 
 DATA = Path(__file__).parent / "data" / "fdr"
@@ -163,11 +162,7 @@ def test_every_mutex_group_holds_in_every_reachable_state(task):
 @given(transition_tasks())
 def test_finite_domain_plans_valid_and_unsolvable_agrees_with_bfs(task):
     solvable, _ = bfs(task)
-    res = solve(task.domain, task.problem, encoding="fdr")
-    assert res.status == ("solved" if solvable else "unsolvable")
-    if res.solved:
-        with tempfile.TemporaryDirectory() as tmp:
-            assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
+    assert_agrees_with_bfs(task, solve(task.domain, task.problem, encoding="fdr"), solvable)
 
 
 def test_transition_tasks_do_find_invariants():

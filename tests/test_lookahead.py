@@ -6,9 +6,6 @@ and on a scene family the lookahead's plan executes."""
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
-
 from hypothesis import HealthCheck, given, settings
 
 from utamp.search import solve
@@ -17,7 +14,7 @@ from utamp.search.lazy_search import lazy_gbfs
 from utamp.search.pddl import parse_domain, parse_problem
 from utamp.search.shorten import shorten
 
-from .conftest import assert_plan_valid, sized
+from .conftest import assert_agrees_with_bfs, assert_plan_valid, sized
 from .strategies import bfs, strips_tasks
 
 SETTINGS = settings(max_examples=sized(150), deadline=None,
@@ -46,10 +43,7 @@ def test_lookahead_plans_valid_and_unsolvable_agrees_with_bfs(task):
     solvable, _ = bfs(task)
     for la in (1, 2):
         res = solve(task.domain, task.problem, encoding="strips", lookahead=la)
-        assert res.status == ("solved" if solvable else "unsolvable")
-        if res.solved:
-            with tempfile.TemporaryDirectory() as tmp:
-                assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
+        assert_agrees_with_bfs(task, res, solvable)
 
 
 @SETTINGS

@@ -5,9 +5,6 @@ are the ones put last; scenes search with them last, PDDL input without."""
 
 from __future__ import annotations
 
-import tempfile
-from pathlib import Path
-
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -18,7 +15,7 @@ from utamp.search.order import clobbers_last, goal_clobbers, permuted
 from utamp.search.pddl import parse_domain, parse_problem
 from utamp.search.solve import solve_task
 
-from .conftest import assert_plan_valid, sized
+from .conftest import assert_agrees_with_bfs, assert_plan_valid, sized
 from .strategies import bfs, strips_tasks
 
 SETTINGS = settings(max_examples=sized(120), deadline=None,
@@ -50,11 +47,7 @@ def test_a_permuted_task_has_the_same_operators_and_plans_that_hold(task, seed):
     solvable, _ = bfs(task)
     for t in (p, clobbers_last(g)):
         for la in (0, 2):
-            res = solve_task(t, lookahead=la)
-            assert res.status == ("solved" if solvable else "unsolvable")
-            if res.solved:
-                with tempfile.TemporaryDirectory() as tmp:
-                    assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
+            assert_agrees_with_bfs(task, solve_task(t, lookahead=la), solvable)
 
 
 @SETTINGS

@@ -14,7 +14,7 @@ from utamp.search.ground import ground
 from utamp.search.heuristic import evaluate_facts
 from utamp.search.pddl import load
 
-from .conftest import assert_plan_valid, sized
+from .conftest import assert_agrees_with_bfs, assert_plan_valid, sized
 from .strategies import bfs, goal_holds, relaxed_solvable, strips_tasks
 
 SETTINGS = settings(max_examples=sized(150), deadline=None,
@@ -26,11 +26,8 @@ SETTINGS = settings(max_examples=sized(150), deadline=None,
 @given(task=strips_tasks())
 def test_plans_valid_and_unsolvable_agrees_with_bfs(task, encoding):
     solvable, _ = bfs(task)
-    res = solve(task.domain, task.problem, encoding=encoding)
-    assert res.status == ("solved" if solvable else "unsolvable")
-    if res.solved:
-        with tempfile.TemporaryDirectory() as tmp:
-            assert_plan_valid(Path(tmp), task.domain, task.problem, res.plan)
+    assert_agrees_with_bfs(task, solve(task.domain, task.problem, encoding=encoding),
+                           solvable)
 
 
 @SETTINGS

@@ -563,16 +563,13 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
                       file=sys.stderr)
         if limit_bytes is not None and A.nbytes() + A.growth_bytes(status) > limit_bytes:
             return SearchOutcome("memory", [], _stats(sc, now - t0, A, setup_s))
-        ran, chunk = chunk, budget
         if status == BUDGET:
             if now - c0 < 0.05:
                 budget = min(budget * 2, 1 << 20)
-            chunk = budget
-            if time_limit is not None and now > c0:
-                # a call of the full budget can run 0.1 s past the limit: the last call's
-                # expansions a second say how many the time left holds
-                left = time_limit - (now - t_setup)
-                chunk = max(16, min(budget, int(left * ran / (now - c0)) + 1))
+            # a call of the full budget can run 0.1 s past the limit: the last call's
+            # expansions a second say how many the time left holds
+            chunk = budget if time_limit is None or now <= c0 else max(16, min(
+                budget, int((time_limit - (now - t_setup)) * chunk / (now - c0)) + 1))
         elif status == NEED_STATES:
             A.grow_states()
         elif status == NEED_TABLE:

@@ -47,7 +47,7 @@ def permuted(task: GroundTask, order: np.ndarray) -> GroundTask:
     for name in ("pre", "add", "del"):
         ptr, idx = csr_select_rows(getattr(task, f"{name}_ptr"), getattr(task, f"{name}_idx"),
                                    order)
-        rows[f"{name}_ptr"], rows[f"{name}_idx"] = ptr, idx.astype(np.int32)
+        rows[f"{name}_ptr"], rows[f"{name}_idx"] = ptr, idx.astype(np.int32, copy=False)
     rank = None
     if task.succ_rank is not None:       # the same successor order as before
         rank = np.asarray(task.succ_rank)[order]

@@ -113,10 +113,12 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         res = _search(task, how, agenda, items, lookahead, deadline)
     else:
         # the plain search first: on small and medium tasks its plans are the shorter (a
-        # tower of two: 4 steps, the lookahead's 8; the paper's tasks: 34 and 47 against
-        # 54 and 61); then the lookahead, for the time left
+        # tower of two: 4 steps, the lookahead's 8; the paper's tasks, before the scenes'
+        # operator order: 34 and 47 against 54 and 61); then the lookahead, for the time
+        # left. Not from a far initial state, where it does not end in time (PLAIN_MAX_H)
         h0 = _initial_h(task) if plain_max_h is not None else None
-        if h0 is not None and h0 >= plain_max_h:
+        far = h0 is not None and h0 >= plain_max_h
+        if far:
             res = SearchResult("timeout", [], dict(plain_skipped_h=h0), task)
         else:
             end = time.perf_counter() + plain_first
@@ -131,12 +133,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
                                                       "proof_s": time.perf_counter() - tp},
                                    task)
             else:
-                skipped = res.stats.get("plain_skipped_h")
                 res = _search(task, how, agenda, items, lookahead, deadline)
-                if skipped is None:
-                    res.stats["lookahead_after_s"] = plain_first
-                else:
-                    res.stats["plain_skipped_h"] = skipped
+                res.stats.update(dict(plain_skipped_h=h0) if far else
+                                 dict(lookahead_after_s=plain_first))
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
