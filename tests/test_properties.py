@@ -5,6 +5,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -129,3 +130,39 @@ def test_a_packed_state_holds_exactly_its_facts(n, data):
     got = {w * 64 + b for w in range(words.shape[0]) for b in range(64)
            if (int(words[w]) >> b) & 1}
     assert got == facts
+
+
+@SETTINGS
+@given(strips_tasks(), st.lists(st.integers(0, 10**6), min_size=1, max_size=6))
+def test_creating_ops_is_the_first_operator_making_each_step(task, picks):
+    """The plan's operators read back from its states (lazy_search.creating_ops): for each
+    step of a random walk, the operator of lowest successor rank among those that make
+    the step, by a scan of every operator."""
+    from utamp.search.heuristic import make_kernel_task, pack_state
+    from utamp.search.lazy_search import creating_ops
+
+    g = ground(*load(task.domain, task.problem))
+    if g.n_ops == 0:
+        return
+    T = make_kernel_task(g)
+
+    def apply(facts: set[int], o: int) -> set[int] | None:
+        pre, add, dele = (set(idx[ptr[o]:ptr[o + 1]].tolist()) for ptr, idx in (
+            (g.pre_ptr, g.pre_idx), (g.add_ptr, g.add_idx), (g.del_ptr, g.del_idx)))
+        return (facts - dele) | add if pre <= facts else None
+
+    walk = [set(g.init.tolist())]
+    for p in picks:
+        nxt = [s for o in range(g.n_ops) if (s := apply(walk[-1], o)) is not None]
+        if not nxt:
+            break
+        walk.append(nxt[p % len(nxt)])
+    if len(walk) < 2:
+        return
+    path = np.stack([pack_state(np.array(sorted(s), dtype=np.int64), g.n_facts) for s in walk])
+    got = np.empty(len(walk) - 1, dtype=np.int32)
+    creating_ops(path, T, got)
+    rank = np.asarray(T.succ_rank)
+    for k in range(len(walk) - 1):
+        makers = [o for o in range(g.n_ops) if apply(walk[k], o) == walk[k + 1]]
+        assert int(got[k]) == min(makers, key=lambda o: rank[o])

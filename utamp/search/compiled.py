@@ -48,6 +48,7 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
                               "i32[:,:], i32[:,:], i32[:,:], i32[:,:], i32[:,:,:], i32[:], "
                               "i64[:], i64[:,:], i64, u64[:], i32[:], i32[:], i64, i64 -> i64",),
             "_successor": ("u64[:], i64, u64[:], KT -> none",),
+            "creating_ops": ("u64[:,:], KT, i32[:] -> none",),
             "rehash": ("u64[:,:], i64, i32[:] -> none",),
         },
         "utamp.search.shorten": {

@@ -130,6 +130,42 @@ def _successor(parent, op, out, T):
     _apply(out, op, T)
 
 
+@njit(cache=True)
+def creating_ops(path, T, out):
+    """``out[k]``: the first operator, in successor order, that leads from packed state
+    ``path[k]`` to ``path[k + 1]`` (-1: none). Only operators adding a fact the step makes
+    true can make it, so those are the candidates (all operators when it makes none)."""
+    nw = path.shape[1]
+    cand = np.empty(nw, dtype=np.uint64)
+    n_ops = T.npre.shape[0]
+    for k in range(path.shape[0] - 1):
+        parent, child = path[k], path[k + 1]
+        f = -1
+        for w in range(nw):
+            new = child[w] & ~parent[w]
+            if new != 0:
+                b = 0
+                while not (new >> np.uint64(b)) & np.uint64(1):
+                    b += 1
+                f = w * 64 + b
+                break
+        lo, hi = (T.addof_ptr[f], T.addof_ptr[f + 1]) if f >= 0 else (0, n_ops)
+        best, best_rank = -1, n_ops
+        for j in range(lo, hi):
+            o = T.addof_idx[j] if f >= 0 else j
+            if T.succ_rank[o] >= best_rank or not _applicable(parent, o, T):
+                continue
+            _successor(parent, o, cand, T)
+            same = True
+            for w in range(nw):
+                if cand[w] != child[w]:
+                    same = False
+                    break
+            if same:
+                best, best_rank = o, T.succ_rank[o]
+        out[k] = best
+
+
 @njit(cache=True, inline="always")
 def _applicable(words, o, T):
     return all_set(words, T.pre_idx, T.pre_ptr[o], T.pre_ptr[o + 1])
@@ -599,33 +635,22 @@ def lazy_gbfs(task: GroundTask, heuristic: str = "ff", preferred: bool = True,
     while A.st_parent[path[-1]] >= 0:
         path.append(int(A.st_parent[path[-1]]))
     path.reverse()
+    ops = np.empty(max(len(path) - 1, 0), dtype=np.int32)
+    if len(path) > 1:
+        creating_ops(A.states[np.array(path)], T, ops)
     plan: list[int] = []
-    for a, b in zip(path[:-1], path[1:], strict=True):
-        m = int(A.st_macro[b])
+    for k in range(len(path) - 1):
+        m = int(A.st_macro[path[k + 1]])
         if m >= 0:         # a lookahead state: its operators were kept
             plan += A.mac[m + 1:m + 1 + A.mac[m]].tolist()
+        elif ops[k] < 0:
+            raise AssertionError("no operator leads from a plan state to the next")
         else:
-            plan.append(_creating_op(task, T, A.states[a], A.states[b]))
+            plan.append(int(ops[k]))
     if lookahead > 0 and plan:   # the lookahead's detours, removed
         stats["plan_found"] = len(plan)
         plan = shorten(task, plan)
     return SearchOutcome("solved", plan, stats)
-
-
-def _creating_op(task: GroundTask, T: tuple, parent: np.ndarray, child: np.ndarray) -> int:
-    """The first operator, in successor order, that leads from ``parent`` to ``child``
-    (the search keeps no operator per state; this runs for the plan's states only)."""
-    facts = np.unpackbits(parent.view(np.uint8), bitorder="little")[:task.n_facts]
-    pre_rows = np.repeat(np.arange(task.n_ops), np.diff(task.pre_ptr))
-    sat = np.bincount(pre_rows, weights=facts[task.pre_idx], minlength=task.n_ops)
-    app = np.flatnonzero(sat >= np.diff(task.pre_ptr))
-    rank = np.asarray(T.succ_rank)
-    out = np.empty_like(parent)
-    for o in app[np.argsort(rank[app], kind="stable")]:
-        _successor(parent, int(o), out, T)
-        if np.array_equal(out, child):
-            return int(o)
-    raise AssertionError("no operator leads from a plan state to the next")
 
 
 _WARM = {"done": False, "seconds": 0.0}
