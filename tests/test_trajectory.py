@@ -11,8 +11,9 @@ from scipy.interpolate import CubicHermiteSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from utamp.execution import spline_trajectory
-from utamp.execution.trajectory import keyframes
+from utamp.execution.trajectory import keyframes, quaternions_wxyz, spline_trajectories
 from utamp.geometry import Pose
+from utamp.geometry.rotations import quaternion_wxyz
 
 
 def reference(waypoints: list[Pose], samples: int):
@@ -59,3 +60,31 @@ def test_half_turn_and_identity():
             assert np.allclose(R @ R.T, np.eye(3), atol=1e-9)
             assert np.isclose(np.linalg.det(R), 1.0)
         assert np.allclose(got.rotations[-1], wps[-1].rotation, atol=1e-9)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.lists(pose, min_size=1, max_size=5), min_size=1, max_size=6),
+       st.integers(3, 20), st.lists(st.tuples(st.integers(0, 5), st.integers(0, 4)),
+                                    max_size=4))
+def test_motions_at_once_as_one_by_one(motions, samples, repeats):
+    """A plan's motions computed together (spline_trajectories) are, sample for sample and
+    to the bit, what each gives alone, through its key frames (keyframes): repeated
+    waypoints and one-waypoint motions included."""
+    for m, k in repeats:
+        if m < len(motions) and k < len(motions[m]):
+            motions[m].insert(k, motions[m][k])
+    together = spline_trajectories(motions, samples)
+    assert len(together) == len(motions)
+    for wps, got in zip(motions, together, strict=True):
+        pts, key_t = keyframes(wps)
+        t = np.linspace(0.0, 1.0, samples)
+        i = np.clip(np.searchsorted(key_t, t, side="right") - 1, 0, len(pts) - 2)
+        s = (t - key_t[i]) / (key_t[i + 1] - key_t[i])
+        P = np.stack([w.position for w in pts])
+        want = P[i] + ((3.0 - 2.0 * s) * s * s)[:, None] * (P[i + 1] - P[i])
+        assert np.array_equal(got.times, t)
+        assert np.array_equal(got.positions, want)
+        q = np.stack([quaternion_wxyz(w.rotation) for w in pts])
+        assert np.array_equal(quaternions_wxyz(np.stack([w.rotation for w in pts])), q)
+        alone = spline_trajectory(wps, samples)
+        assert np.array_equal(got.rotations, alone.rotations)

@@ -14,7 +14,7 @@ from ..search.plan import PlanOutcome, Step, as_steps
 from ..search.validate import validate_plan
 from .problem import UTampTask
 from .tamp import TampAction, tamp_actions
-from .trajectory import Trajectory, spline_trajectory
+from .trajectory import Trajectory, spline_trajectories
 
 
 @dataclass
@@ -58,8 +58,11 @@ def plan_solution(scene: Scene, task: UTampTask, plan: list | None, *,
     actions, final = (tamp_actions(scene, plan, hand, retreat, held, task.kin == "arm",
                                    task.arm.orders if task.arm is not None else None)
                       if status == "solved" else ([], {}))
-    trajs = [spline_trajectory(list(a.via), samples) if a.kind in ("moveF", "moveH")
-             else None for a in actions]
+    moving = [k for k, a in enumerate(actions) if a.kind in ("moveF", "moveH")]
+    trajs: list[Trajectory | None] = [None] * len(actions)
+    for k, tr in zip(moving, spline_trajectories([list(actions[k].via) for k in moving],
+                                                 samples), strict=True):
+        trajs[k] = tr
     return Solution(scene, status, plan, actions, trajs, final, task, {})
 
 

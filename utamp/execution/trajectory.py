@@ -16,7 +16,6 @@ import numpy as np
 
 from ..geometry import Pose
 from ..geometry.motion import Trajectory
-from ..geometry.rotations import quaternion_wxyz
 
 
 def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
@@ -28,19 +27,37 @@ def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
     of their quaternions: what scipy's ``CubicHermiteSpline`` and ``Slerp`` give
     (tests/test_trajectory.py compares them), written out since their set-up cost 2.8 ms
     a motion, a second on a 400-step plan."""
+    return spline_trajectories([waypoints], samples)[0]
+
+
+def spline_trajectories(motions: list[list[Pose]], samples: int = 50) -> list[Trajectory]:
+    """:func:`spline_trajectory` of each motion's waypoints, computed for all motions at
+    once (a plan's motions one by one spent 0.45 ms each in numpy's per-call overhead,
+    a second on Towers of Hanoi's 2,254 steps)."""
     if samples < 3:
         raise ValueError(f"samples must be at least 3, got {samples}")
-    pts, key_t = keyframes(waypoints)
-    P = np.stack([w.position for w in pts])
+    if not motions:
+        return []
+    P, R, first, key_t = _keyframe_arrays(motions)
+    m = len(motions)
     t = np.linspace(0.0, 1.0, samples)
-    i = np.clip(np.searchsorted(key_t, t, side="right") - 1, 0, len(pts) - 2)
-    s = (t - key_t[i]) / (key_t[i + 1] - key_t[i])
+    # each motion's key times shifted by 2 per motion: one sorted array for all of them
+    shift = 2.0 * np.repeat(np.arange(m), np.diff(first))
+    tq = (t[None, :] + 2.0 * np.arange(m)[:, None]).ravel()
+    i = np.searchsorted(key_t + shift, tq, side="right") - 1
+    lo = np.repeat(first[:-1], samples)
+    hi = np.repeat(first[1:] - 2, samples)
+    i = np.clip(i, lo, hi)
+    tt = np.tile(t, m)
+    s = (tt - key_t[i]) / (key_t[i + 1] - key_t[i])
     # piecewise cubic Hermite with zero velocity at every waypoint: each segment is a
     # straight, eased motion, so the path never overshoots a waypoint into an obstacle
     ease = (3.0 - 2.0 * s) * s * s
     pos = P[i] + ease[:, None] * (P[i + 1] - P[i])
-    q = np.stack([quaternion_wxyz(w.rotation) for w in pts])
-    return Trajectory(t, pos, _matrices(_slerp(q[i], q[i + 1], s)))
+    q = quaternions_wxyz(R)
+    rot = _matrices(_slerp(q[i], q[i + 1], s))
+    return [Trajectory(t, pos[k * samples:(k + 1) * samples],
+                       rot[k * samples:(k + 1) * samples]) for k in range(m)]
 
 
 def keyframes(waypoints: list[Pose]) -> tuple[list[Pose], np.ndarray]:
@@ -55,6 +72,72 @@ def keyframes(waypoints: list[Pose]) -> tuple[list[Pose], np.ndarray]:
     P = np.stack([w.position for w in pts])
     seg = np.maximum(np.linalg.norm(np.diff(P, axis=0), axis=1), 1e-6)
     return pts, np.concatenate([[0.0], np.cumsum(seg)]) / seg.sum()
+
+
+def _keyframe_arrays(motions: list[list[Pose]]
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`keyframes` of every motion as flat arrays: positions (n, 3), rotations
+    (n, 3, 3), each motion's first row (and the end), and the key times."""
+    for k, w in enumerate(motions):
+        if not w:
+            raise ValueError(f"motion {k} has no waypoints")
+    Pw = np.array([w.position for ws in motions for w in ws], dtype=float)
+    Rw = np.array([w.rotation for ws in motions for w in ws], dtype=float)
+    mid = np.repeat(np.arange(len(motions)), [len(ws) for ws in motions])
+    # Pose.isclose with atol 1e-9 (np.allclose's rtol of 1e-5) against the row before
+    same = np.zeros(len(Pw), dtype=bool)
+    same[1:] = ((mid[1:] == mid[:-1])
+                & (np.abs(Pw[1:] - Pw[:-1]) <= 1e-9 + 1e-5 * np.abs(Pw[:-1])).all(axis=1)
+                & (np.abs(Rw[1:] - Rw[:-1]) <= 1e-9 + 1e-5 * np.abs(Rw[:-1])).all(axis=(1, 2)))
+    keep = np.flatnonzero(~same)
+    counts = np.bincount(mid[keep], minlength=len(motions))
+    keep = np.repeat(keep, np.where(counts == 1, 2, 1)[mid[keep]])   # one merged: twice
+    counts = np.maximum(counts, 2)
+    first = np.concatenate([[0], np.cumsum(counts)])
+    P, R = Pw[keep], Rw[keep]
+    # chord lengths summed along each motion (a row each, so as exact as one at a time)
+    seg = np.maximum(np.linalg.norm(np.diff(P, axis=0), axis=1), 1e-6)
+    rows = np.repeat(np.arange(len(motions)), counts - 1)
+    inner = np.ones(len(seg), dtype=bool)
+    inner[first[1:-1] - 1] = False          # the step from one motion into the next
+    cols = np.flatnonzero(inner) - first[:-1][rows]
+    pad = np.zeros((len(motions), int(counts.max()) - 1))
+    pad[rows, cols] = seg[inner]
+    cum = np.cumsum(pad, axis=1)
+    key = np.concatenate([np.zeros((len(motions), 1)), cum], axis=1) / cum[:, -1:]
+    col = np.arange(len(P)) - np.repeat(first[:-1], counts)
+    return P, R, first, key[np.repeat(np.arange(len(motions)), counts), col]
+
+
+def quaternions_wxyz(R: np.ndarray) -> np.ndarray:
+    """:func:`utamp.geometry.rotations.quaternion_wxyz` of each of ``R``'s (n, 3, 3)
+    matrices, row-wise: Shepperd's method with the same branch (the largest of the trace
+    and the diagonal, the first on a tie) and the same arithmetic."""
+    r00, r01, r02 = R[:, 0, 0], R[:, 0, 1], R[:, 0, 2]
+    r10, r11, r12 = R[:, 1, 0], R[:, 1, 1], R[:, 1, 2]
+    r20, r21, r22 = R[:, 2, 0], R[:, 2, 1], R[:, 2, 2]
+    tr = r00 + r11 + r22
+    k = np.argmax(np.stack([tr, r00, r11, r22], axis=1), axis=1)
+    q = np.empty((len(R), 4))
+    for b in range(4):
+        m = k == b
+        if not m.any():
+            continue
+        a00, a01, a02, a10, a11, a12, a20, a21, a22 = (
+            x[m] for x in (r00, r01, r02, r10, r11, r12, r20, r21, r22))
+        if b == 0:
+            r = np.sqrt(1.0 + tr[m]) * 2.0
+            q[m] = np.stack([0.25 * r, (a21 - a12) / r, (a02 - a20) / r, (a10 - a01) / r], 1)
+        elif b == 1:
+            r = np.sqrt(1.0 + a00 - a11 - a22) * 2.0
+            q[m] = np.stack([(a21 - a12) / r, 0.25 * r, (a01 + a10) / r, (a02 + a20) / r], 1)
+        elif b == 2:
+            r = np.sqrt(1.0 + a11 - a00 - a22) * 2.0
+            q[m] = np.stack([(a02 - a20) / r, (a01 + a10) / r, 0.25 * r, (a12 + a21) / r], 1)
+        else:
+            r = np.sqrt(1.0 + a22 - a00 - a11) * 2.0
+            q[m] = np.stack([(a10 - a01) / r, (a02 + a20) / r, (a12 + a21) / r, 0.25 * r], 1)
+    return q / np.linalg.norm(q, axis=1, keepdims=True)
 
 
 def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
