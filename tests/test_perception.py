@@ -159,3 +159,29 @@ def test_tabletop_parts_in_free_room():
     again = tabletop_parts(TABLE, [b2, b1], part_size=(0.1, 0.1, 0.05))
     assert [(p.name, tuple(p.pose.position)) for p in again] == \
         [(p.name, tuple(p.pose.position)) for p in parts], "stable names"
+
+
+@settings(max_examples=sized(150), deadline=None)
+@given(st.lists(st.tuples(st.tuples(*(st.integers(-6, 6),) * 3),
+                          st.tuples(*(st.sampled_from([0.04, 0.06, 0.1]),) * 3),
+                          st.sampled_from([0.0, np.pi / 2, np.pi / 5])),
+                min_size=1, max_size=40))
+def test_occupants_of_all_boxes_at_once_match_box_by_box(spec):
+    """The side relations of many boxes computed together (their blocks, the broad phase)
+    are, for each box and side, the box whose centroid lies in that side's adjacent space
+    nearest its centre (by name on a tie), by Box.contains one box at a time. Boxes on a
+    2 cm grid touch, overlap and tie."""
+    from utamp.geometry.perception import SIDE_NORMALS, SIDES, _occupants
+    boxes = [Box(f"b{i:02d}", np.array(size), Pose(0.02 * np.array(cell, dtype=float),
+                                                   rotation_from_rpy(0.0, 0.0, yaw)))
+             for i, (cell, size, yaw) in enumerate(spec)]
+    got = _occupants(boxes)
+    for b, sides in zip(boxes, got, strict=True):
+        for k, side in enumerate(SIDES):
+            space = Box("space", b.size, Pose(b.pose.apply(SIDE_NORMALS[k] * b.size),
+                                              b.pose.rotation), "space")
+            inside = [(float(np.linalg.norm(space.pose.rotation.T
+                                            @ (c.pose.position - space.pose.position))),
+                       c.name) for c in boxes
+                      if c.name != b.name and space.contains(c.pose.position)]
+            assert sides[k] == (min(inside)[1] if inside else "air"), (b.name, side)

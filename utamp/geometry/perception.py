@@ -81,34 +81,55 @@ class Percept:
         return sorted(str(f) for f in self.facts)
 
 
-def _occupants(box: Box, candidates: list[Box], centers: np.ndarray) -> list[str]:
-    """For each side of ``box`` (SIDES order): the candidate whose centroid lies in the
-    adjacent space nearest its centre, or "air". Vectorised over sides and candidates."""
-    # broad phase: an adjacent space lies within 1.5 box sizes of the box's centre on each
-    # of its axes, so no centroid farther than 1.5 |size| can be in one
-    reach = 1.5 * float(np.linalg.norm(box.size)) + 1e-6
-    near = np.flatnonzero(np.sum((centers - box.pose.position) ** 2, axis=1) <= reach * reach)
-    candidates = [candidates[i] for i in near.tolist()]
-    centers = centers[near]
-    if not candidates:
-        return [AIR] * len(SIDES)
-    local = (centers - box.pose.position) @ box.pose.rotation        # (n, 3) in box frame
-    offs = SIDE_NORMALS * box.size                                   # (6, 3) centres
-    rel = local[None, :, :] - offs[:, None, :]                       # (6, n, 3)
-    inside = np.all(np.abs(rel) <= box.size / 2.0 + 1e-9, axis=2)    # (6, n)
-    names = [c.name for c in candidates]
-    own = np.array([n == box.name for n in names])
-    inside[:, own] = False
-    dist = np.linalg.norm(rel, axis=2)
-    out = []
-    for k in range(len(SIDES)):
-        idx = np.flatnonzero(inside[k])
-        if len(idx) == 0:
-            out.append(AIR)
-        else:
-            best = min(idx, key=lambda i, k=k: (float(dist[k, i]), names[i]))
-            out.append(names[best])
+def _occupants(boxes: list[Box]) -> list[list[str]]:
+    """For each box and each of its sides (SIDES order): the other box whose centroid lies
+    in the adjacent space nearest that space's centre (by name on a tie), or "air". All
+    boxes at once, a block of them at a time (one call a box cost 0.14 ms in numpy's
+    overhead, 9 ms of green-blocks' 63)."""
+    n = len(boxes)
+    if n == 0:
+        return []
+    P = np.array([b.pose.position for b in boxes], dtype=float).reshape(n, 3)
+    R = np.array([b.pose.rotation for b in boxes], dtype=float).reshape(n, 3, 3)
+    S = np.array([b.size for b in boxes], dtype=float).reshape(n, 3)
+    names = [b.name for b in boxes]
+    out: list[list[str]] = []
+    reach2 = (1.5 * np.linalg.norm(S, axis=1) + 1e-6) ** 2
+    for lo in range(0, n, _BLOCK):
+        hi = min(n, lo + _BLOCK)
+        k = hi - lo
+        # broad phase: an adjacent space lies within 1.5 box sizes of the box's centre, so
+        # only the boxes that near one of this block's are looked at
+        d = P[None, :, :] - P[lo:hi, None, :]
+        near = np.sum(d * d, axis=2) <= reach2[lo:hi, None]
+        near[np.arange(k), np.arange(lo, hi)] = False                   # not itself
+        cols = np.flatnonzero(near.any(axis=0))
+        local = np.einsum("knj,kjl->knl", d[:, cols], R[lo:hi])
+        rel = local[:, None, :, :] - (SIDE_NORMALS[None] * S[lo:hi, None, :])[:, :, None, :]
+        inside = np.all(np.abs(rel) <= S[lo:hi, None, None, :] / 2.0 + 1e-9, axis=3)
+        inside &= near[:, None, cols]
+        dist = np.where(inside, np.sqrt(np.sum(rel * rel, axis=3)), np.inf)  # (k, 6, m)
+        if dist.shape[2] == 0:
+            out.extend([AIR] * len(SIDES) for _ in range(k))
+            continue
+        best = np.argmin(dist, axis=2)
+        low = np.take_along_axis(dist, best[:, :, None], axis=2)[:, :, 0]
+        ties = np.sum(dist == low[:, :, None], axis=2) > 1
+        for i in range(k):
+            row = []
+            for side in range(len(SIDES)):
+                if not np.isfinite(low[i, side]):
+                    row.append(AIR)
+                elif ties[i, side]:
+                    row.append(min(names[cols[j]] for j in
+                                   np.flatnonzero(dist[i, side] == low[i, side]).tolist()))
+                else:
+                    row.append(names[cols[best[i, side]]])
+            out.append(row)
     return out
+
+
+_BLOCK = 16   # boxes one pass of _occupants takes (with the boxes near them)
 
 
 def _flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
@@ -249,16 +270,14 @@ def perceive(scene, robot_base=None, up=(0.0, 0.0, 1.0),
         out.facts.add(oc(IN, s.name, inside[0].name if inside else AIR))
         out.facts.add(force(s.name, IN))
         out.facts.add(base(s.name, base_side_of(s, robot_base, rail)))
-    space_centers = np.array([s.pose.position for s in spaces]).reshape(-1, 3)
-    for s in spaces:
-        for p, o in zip(SIDES, _occupants(s, spaces, space_centers), strict=True):
+    for s, sides in zip(spaces, _occupants(spaces), strict=True):
+        for p, o in zip(SIDES, sides, strict=True):
             out.facts.add(oc(p, s.name, o))
     visible = [b for b in things if b.name not in out.absorbed]
-    centers = np.array([b.pose.position for b in visible]).reshape(-1, 3)
-    for b in visible:
+    for b, sides in zip(visible, _occupants(visible), strict=True):
         out.facts.add(force(b.name, up_side_of(b, up, tilt_tolerance_deg)))
         out.facts.add(base(b.name, base_side_of(b, robot_base, rail)))
-        for p, o in zip(SIDES, _occupants(b, visible, centers), strict=True):
+        for p, o in zip(SIDES, sides, strict=True):
             out.facts.add(oc(p, b.name, o))
     _mutual_rest(out.facts)
     _support_sizes(out.facts, every, up)
