@@ -190,9 +190,33 @@ def plot(data: dict, path: Path) -> None:
     fig.savefig(path, dpi=110)
 
 
+PLANNERS = ("pipeline", "scene", "fdr", "strips", "fd", "lama", "bfws")
+
+
+def measured(data: dict) -> dict[str, dict[str, str]]:
+    """Family -> planner -> the date its column was last measured (an older file's
+    ``dates`` line, which appended one entry a run, read as its last date for every
+    planner)."""
+    out = data.get("measured")
+    if out is None:
+        out = {f: dict.fromkeys(PLANNERS, d.rsplit(", ", 1)[-1].split(" ")[0] or data["when"])
+               for f, d in data.get("dates", {}).items()}
+    return out
+
+
+def _when(data: dict) -> str:
+    """The dates of the columns, grouped: one date when all agree."""
+    by_date: dict[str, list[str]] = {}
+    for fam, cols in measured(data).items():
+        for planner, d in cols.items():
+            by_date.setdefault(d, []).append(f"{fam} {planner}")
+    if len(by_date) <= 1:
+        return next(iter(by_date), data["when"])
+    return "; ".join(f"{d}: {', '.join(v)}" for d, v in sorted(by_date.items()))
+
+
 def report(data: dict) -> str:
-    dates = data.get("dates", {})
-    when = ", ".join(f"{f} {d}" for f, d in dates.items()) if dates else data["when"]
+    when = _when(data)
     L = ["# Benchmarks: scaling with the number of objects", "",
          f"Measured ({when}) by `python3 bench/run_scaling.py --limit {data['limit']:g}`"
          " (numba warm, one run per point; `--families F ...` measures those again and keeps "
@@ -313,14 +337,16 @@ def main() -> None:
                         on[k] = False
                 if not any(on.values()):
                     break
-            data["dates"][fam] = (data["dates"].get(fam, "") + ", " + time.strftime("%Y-%m-%d")
-                                  + " `--only " + " ".join(args.only) + "`").lstrip(", ")
+            data["measured"] = measured(data)
+            data["measured"].setdefault(fam, {}).update(
+                dict.fromkeys(args.only, time.strftime("%Y-%m-%d")))
         out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
         plot(data, out.with_suffix(".png"))
         out.write_text(report(data))
         return
+    data["measured"] = measured(data)
     for fam in args.families:
-        data["dates"][fam] = time.strftime("%Y-%m-%d")
+        data["measured"][fam] = dict.fromkeys(PLANNERS, time.strftime("%Y-%m-%d"))
         rows = []
         go = {"fdr": True, "strips": True, "scene": True, "pipeline": True}
         fd_on = {"fd": True, "lama": True, "bfws": True}

@@ -96,9 +96,13 @@ def motion_waypoints(start: Pose, retreat: Pose | None, pre: Pose, end: Pose,
     # from above the travel height (the home pose) the hand travels down and across at
     # once: straight down first would bring it close over the base, where an arm cannot
     # hold it palm down (the Panda folds its elbow to the limit)
-    up1 = Pose(np.array([first.position[0], first.position[1],
-                         max(height, float(first.position[2]))]), first.rotation)
-    up2 = Pose(np.array([pre.position[0], pre.position[1], height]), pre.rotation)
+    # checked poses' rotations, finite positions: not checked again (the two checks a
+    # step were 40% of plan_solution's time on hanoi:9, under cProfile)
+    up1 = Pose._of_checked(np.array([first.position[0], first.position[1],
+                                     max(float(height), float(first.position[2]))]),
+                           first.rotation)
+    up2 = Pose._of_checked(np.array([pre.position[0], pre.position[1], float(height)]),
+                           pre.rotation)
     pts = [start] + ([retreat] if retreat is not None else []) + [up1, up2, pre, end]
     return tuple(pts)
 
