@@ -220,7 +220,8 @@ def report(data: dict) -> str:
     L = ["# Benchmarks: scaling with the number of objects", "",
          f"Measured ({when}) by `python3 bench/run_scaling.py --limit {data['limit']:g}`"
          " (numba warm, one run per point; `--families F ...` measures those again and keeps "
-         "the others). *tables*: random tables of N boxes with the default grasps and "
+         "the others, `--only P ...` those planners' columns; each column's figures are "
+         "from the run that last measured it, on the date given). *tables*: random tables of N boxes with the default grasps and "
          "placements, as planned up to the boxes' symmetry (`tests/scene_gen."
          "random_default_scene` grown with N, the first seed whose goal can hold; "
          "docs/scenes.md); the other families are utamp.scene.benchmarks'. "
