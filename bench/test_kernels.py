@@ -58,3 +58,18 @@ def test_parse_utamp_domain(benchmark):
     from utamp.search.pddl import parse_domain
     dom = benchmark(parse_domain, text)
     assert dom.actions
+
+
+@pytest.mark.parametrize("name", ["green-blocks", "kitchen:12"])
+def test_scene_evaluation(benchmark, name):
+    """h_FF of a scene's initial state as its search sees it (STRIPS): green-blocks' 352
+    operators, kitchen:12's 17,988 (139,440 preconditions)."""
+    from utamp.execution.problem import utamp_task
+    from utamp.scene import open_scene
+    from utamp.search.solve import ground_task
+    t = utamp_task(open_scene(name))
+    g = ground_task(*load(t.domain, t.problem), "strips")
+    T, (S, heap) = H.make_kernel_task(g), H.make_scratch(g)
+    state = H.pack_state(g.init, g.n_facts)
+    h, _ = benchmark(H.evaluate, state, H.H_FF, True, T, S, heap)
+    assert h > 0

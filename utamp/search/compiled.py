@@ -98,7 +98,7 @@ SOURCES = {
     "arm": ("arm/kernels.py",),
 }
 # fields of KernelTask and Scratch (the build checks these against the named tuples)
-TUPLE_FIELDS = {"KT": 18, "SC": 19}
+TUPLE_FIELDS = {"KT": 18, "SC": 18}
 FAMILY_OF = {mod: fam for fam, mods in EXPORTS.items() for mod in mods}
 ROOT = Path(__file__).resolve().parent.parent           # the utamp package folder
 DTYPES = {"i32": np.int32, "i64": np.int64, "u64": np.uint64, "f64": np.float64,

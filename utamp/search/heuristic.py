@@ -61,8 +61,8 @@ class Scratch(NamedTuple):
     fcost: np.ndarray         # per fact: h_add cost, -1 unreached
     reached_by: np.ndarray    # per fact: best supporter, -1 none (or the state)
     marked: np.ndarray        # per fact: visited by the relaxed plan walk
-    unsat: np.ndarray         # per op: preconditions not yet reached
-    opcost: np.ndarray        # per op: 1 + the sum of its preconditions' costs
+    opcount: np.ndarray       # per op o: [2o] preconditions not yet reached, [2o + 1] 1 +
+                              # the sum of their costs (side by side: one cache line read)
     qfact: np.ndarray         # bucket queue entries: fact ...
     pref_flag: np.ndarray     # per op: preferred in this state
     pref_list: np.ndarray
@@ -248,8 +248,8 @@ def make_scratch(task: GroundTask) -> tuple[Scratch, np.ndarray]:
     nf, no = task.n_facts, task.n_ops
     qcap = nf + len(task.add_idx) + 1
     z = np.zeros
-    scratch = Scratch(z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(no, np.int32),
-               z(no, np.int32), z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
+    scratch = Scratch(z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(2 * no, np.int32),
+               z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
                z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
                z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32),
                np.full(N_BUCKETS, -1, np.int32), z(2, np.int32), z(no, np.int32),
@@ -406,7 +406,7 @@ def relaxed_exploration(state, T, S, heap):
     """
     nf = T.is_goal.shape[0]
     no = T.npre.shape[0]
-    fcost, reached_by, unsat, opcost = S.fcost, S.reached_by, S.unsat, S.opcost
+    fcost, reached_by, opcount = S.fcost, S.reached_by, S.opcount
     qfact, qnext, bhead, mode = S.qfact, S.qnext, S.bhead, S.mode
     is_goal, npre = T.is_goal, T.npre
     add_ptr, add_idx = T.hadd_ptr, T.hadd_idx
@@ -417,8 +417,8 @@ def relaxed_exploration(state, T, S, heap):
         fcost[f] = -1
         reached_by[f] = -1
     for o in range(no):
-        unsat[o] = npre[o]
-        opcost[o] = 1
+        opcount[2 * o] = npre[o]
+        opcount[2 * o + 1] = 1
     nb = bhead.shape[0]
     hn = 0      # overflow heap (bucket mode)
     fn = 0      # FD's heap (heap mode)
@@ -487,10 +487,10 @@ def relaxed_exploration(state, T, S, heap):
                 break
         for j in range(preof_ptr[f], preof_ptr[f + 1]):
             o = preof_idx[j]
-            opcost[o] += d
-            unsat[o] -= 1
-            if unsat[o] == 0:
-                c = opcost[o]
+            opcount[2 * o + 1] += d
+            opcount[2 * o] -= 1
+            if opcount[2 * o] == 0:
+                c = opcount[2 * o + 1]
                 for k in range(add_ptr[o], add_ptr[o + 1]):
                     a = add_idx[k]
                     if fcost[a] == -1 or fcost[a] > c:

@@ -204,11 +204,11 @@ def _lookahead(src, cand, nplan, T, S, mac, start, cap, mode):
     adding a missing precondition of the first such plan operator, again the least
     harmful, is applied instead (a repair). The state reached is left in ``cand``, the
     operators applied in ``mac[start:]`` (at most ``cap``); returns their number."""
-    la, plan, opcost, need = S.la_list, S.plan_list, S.opcost, S.la_need
+    la, plan, opcount, need = S.la_list, S.plan_list, S.opcount, S.la_need
     for i in range(nplan):         # insertion sort by cost, ties by the plan's order
         o = plan[i]
         j = i
-        while j > 0 and opcost[la[j - 1]] > opcost[o]:
+        while j > 0 and opcount[2 * la[j - 1] + 1] > opcount[2 * o + 1]:
             la[j] = la[j - 1]
             j -= 1
         la[j] = o
