@@ -194,14 +194,8 @@ PLANNERS = ("pipeline", "scene", "fdr", "strips", "fd", "lama", "bfws")
 
 
 def measured(data: dict) -> dict[str, dict[str, str]]:
-    """Family -> planner -> the date its column was last measured (an older file's
-    ``dates`` line, which appended one entry a run, read as its last date for every
-    planner)."""
-    out = data.get("measured")
-    if out is None:
-        out = {f: dict.fromkeys(PLANNERS, d.rsplit(", ", 1)[-1].split(" ")[0] or data["when"])
-               for f, d in data.get("dates", {}).items()}
-    return out
+    """Family -> planner -> the date its column was last measured (kept in the JSON)."""
+    return data.setdefault("measured", {})
 
 
 def _when(data: dict) -> str:
@@ -317,13 +311,9 @@ def main() -> None:
     warm_up()
     data = {"when": time.strftime("%Y-%m-%d"), "limit": args.limit, "families": {}}
     if set(args.families) != set(FAMILIES) and out.with_suffix(".json").exists():
-        old = json.loads(out.with_suffix(".json").read_text())    # the others kept
-        dates = old.get("dates", {f: old["when"] for f in old["families"]})
-        data = {**old, "dates": dates}
-    data.setdefault("dates", {})
+        data = json.loads(out.with_suffix(".json").read_text())    # the others kept
     if args.only:
-        old = json.loads(out.with_suffix(".json").read_text())
-        data = {**old, "dates": old.get("dates", {})}
+        data = json.loads(out.with_suffix(".json").read_text())
         for fam in args.families:
             on = dict.fromkeys(args.only, True)
             for row in data["families"][fam]:
@@ -339,16 +329,14 @@ def main() -> None:
                         on[k] = False
                 if not any(on.values()):
                     break
-            data["measured"] = measured(data)
-            data["measured"].setdefault(fam, {}).update(
+            measured(data).setdefault(fam, {}).update(
                 dict.fromkeys(args.only, time.strftime("%Y-%m-%d")))
         out.with_suffix(".json").write_text(json.dumps(data, indent=1) + "\n")
         plot(data, out.with_suffix(".png"))
         out.write_text(report(data))
         return
-    data["measured"] = measured(data)
     for fam in args.families:
-        data["measured"][fam] = dict.fromkeys(PLANNERS, time.strftime("%Y-%m-%d"))
+        measured(data)[fam] = dict.fromkeys(PLANNERS, time.strftime("%Y-%m-%d"))
         rows = []
         go = {"fdr": True, "strips": True, "scene": True, "pipeline": True}
         fd_on = {"fd": True, "lama": True, "bfws": True}

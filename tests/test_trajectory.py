@@ -11,9 +11,9 @@ from scipy.interpolate import CubicHermiteSpline
 from scipy.spatial.transform import Rotation, Slerp
 
 from utamp.execution import spline_trajectory
-from utamp.execution.trajectory import keyframes, quaternions_wxyz, spline_trajectories
+from utamp.execution.trajectory import keyframes, spline_trajectories
 from utamp.geometry import Pose
-from utamp.geometry.rotations import quaternion_wxyz
+from utamp.geometry.rotations import quaternion_wxyz, quaternions_wxyz
 
 
 def reference(waypoints: list[Pose], samples: int):

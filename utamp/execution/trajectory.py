@@ -16,6 +16,7 @@ import numpy as np
 
 from ..geometry import Pose
 from ..geometry.motion import Trajectory
+from ..geometry.rotations import quaternions_wxyz
 
 
 def spline_trajectory(waypoints: list[Pose], samples: int = 50) -> Trajectory:
@@ -107,37 +108,6 @@ def _keyframe_arrays(motions: list[list[Pose]]
     key = np.concatenate([np.zeros((len(motions), 1)), cum], axis=1) / cum[:, -1:]
     col = np.arange(len(P)) - np.repeat(first[:-1], counts)
     return P, R, first, key[np.repeat(np.arange(len(motions)), counts), col]
-
-
-def quaternions_wxyz(R: np.ndarray) -> np.ndarray:
-    """:func:`utamp.geometry.rotations.quaternion_wxyz` of each of ``R``'s (n, 3, 3)
-    matrices, row-wise: Shepperd's method with the same branch (the largest of the trace
-    and the diagonal, the first on a tie) and the same arithmetic."""
-    r00, r01, r02 = R[:, 0, 0], R[:, 0, 1], R[:, 0, 2]
-    r10, r11, r12 = R[:, 1, 0], R[:, 1, 1], R[:, 1, 2]
-    r20, r21, r22 = R[:, 2, 0], R[:, 2, 1], R[:, 2, 2]
-    tr = r00 + r11 + r22
-    k = np.argmax(np.stack([tr, r00, r11, r22], axis=1), axis=1)
-    q = np.empty((len(R), 4))
-    for b in range(4):
-        m = k == b
-        if not m.any():
-            continue
-        a00, a01, a02, a10, a11, a12, a20, a21, a22 = (
-            x[m] for x in (r00, r01, r02, r10, r11, r12, r20, r21, r22))
-        if b == 0:
-            r = np.sqrt(1.0 + tr[m]) * 2.0
-            q[m] = np.stack([0.25 * r, (a21 - a12) / r, (a02 - a20) / r, (a10 - a01) / r], 1)
-        elif b == 1:
-            r = np.sqrt(1.0 + a00 - a11 - a22) * 2.0
-            q[m] = np.stack([(a21 - a12) / r, 0.25 * r, (a01 + a10) / r, (a02 + a20) / r], 1)
-        elif b == 2:
-            r = np.sqrt(1.0 + a11 - a00 - a22) * 2.0
-            q[m] = np.stack([(a02 - a20) / r, (a01 + a10) / r, 0.25 * r, (a12 + a21) / r], 1)
-        else:
-            r = np.sqrt(1.0 + a22 - a00 - a11) * 2.0
-            q[m] = np.stack([(a10 - a01) / r, (a02 + a20) / r, (a12 + a21) / r, 0.25 * r], 1)
-    return q / np.linalg.norm(q, axis=1, keepdims=True)
 
 
 def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:

@@ -104,14 +104,14 @@ def _occupants(boxes: list[Box]) -> list[list[str]]:
         near = np.sum(d * d, axis=2) <= reach2[lo:hi, None]
         near[np.arange(k), np.arange(lo, hi)] = False                   # not itself
         cols = np.flatnonzero(near.any(axis=0))
+        if not len(cols):
+            out.extend([AIR] * len(SIDES) for _ in range(k))
+            continue
         local = np.einsum("knj,kjl->knl", d[:, cols], R[lo:hi])
         rel = local[:, None, :, :] - (SIDE_NORMALS[None] * S[lo:hi, None, :])[:, :, None, :]
         inside = np.all(np.abs(rel) <= S[lo:hi, None, None, :] / 2.0 + 1e-9, axis=3)
         inside &= near[:, None, cols]
         dist = np.where(inside, np.sqrt(np.sum(rel * rel, axis=3)), np.inf)  # (k, 6, m)
-        if dist.shape[2] == 0:
-            out.extend([AIR] * len(SIDES) for _ in range(k))
-            continue
         best = np.argmin(dist, axis=2)
         low = np.take_along_axis(dist, best[:, :, None], axis=2)[:, :, 0]
         ties = np.sum(dist == low[:, :, None], axis=2) > 1
