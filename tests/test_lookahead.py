@@ -6,13 +6,18 @@ and on a scene family the lookahead's plan executes."""
 
 from __future__ import annotations
 
+import random
+
+import numpy as np
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from utamp.search import solve
 from utamp.search.ground import ground_actions, strips_task
+from utamp.search.heuristic import pack_state
 from utamp.search.lazy_search import lazy_gbfs
 from utamp.search.pddl import parse_domain, parse_problem
-from utamp.search.shorten import shorten
+from utamp.search.shorten import eliminate, shorten
 
 from .conftest import assert_agrees_with_bfs, assert_plan_valid, sized
 from .strategies import bfs, strips_tasks
@@ -59,6 +64,62 @@ def test_shortened_plan_is_a_valid_subsequence_that_cannot_shrink_again(task):
     assert len(out.plan) <= found
     assert _replay(g, out.plan)
     assert shorten(g, out.plan) == out.plan       # a fixpoint: no step removable
+
+
+def _eliminate_by_replay(g, plan, goal) -> list[bool]:
+    """Greedy action elimination as it is defined: each trial replays the whole rest of
+    the plan (the reference for the kernel, which decides a trial early)."""
+    def pre(o): return set(g.pre_idx[g.pre_ptr[o]:g.pre_ptr[o + 1]].tolist())
+    def run(s, o): return (s - set(g.del_idx[g.del_ptr[o]:g.del_ptr[o + 1]].tolist())) | \
+        set(g.add_idx[g.add_ptr[o]:g.add_ptr[o + 1]].tolist())
+    keep = [True] * len(plan)
+    changed = True
+    while changed:
+        changed = False
+        state = set(g.init.tolist())
+        for i, o in enumerate(plan):
+            if not keep[i]:
+                continue
+            trial, drop = set(state), [i]
+            for j in range(i + 1, len(plan)):
+                if keep[j]:
+                    if pre(plan[j]) <= trial:
+                        trial = run(trial, plan[j])
+                    else:
+                        drop.append(j)
+            if goal <= trial:
+                for j in drop:
+                    keep[j] = False
+                changed = True
+                continue
+            state = run(state, o)
+    return keep
+
+
+@SETTINGS
+@given(task=strips_tasks(), seed=st.integers(0, 2**31), length=st.integers(0, 40))
+def test_elimination_decides_each_trial_as_a_replay_would(task, seed, length):
+    """The kernel's early decision (the trial's state a superset of the plan's) keeps
+    exactly the steps the full replay keeps, on random walks with detours and a goal
+    drawn from the walk's last state."""
+    g = _task(task)
+    rng = random.Random(seed)
+    state, plan = set(g.init.tolist()), []
+    for _ in range(length):
+        ok = [o for o in range(g.n_ops)
+              if set(g.pre_idx[g.pre_ptr[o]:g.pre_ptr[o + 1]].tolist()) <= state]
+        if not ok:
+            break
+        o = rng.choice(ok)
+        plan.append(o)
+        state = (state - set(g.del_idx[g.del_ptr[o]:g.del_ptr[o + 1]].tolist())) | \
+            set(g.add_idx[g.add_ptr[o]:g.add_ptr[o + 1]].tolist())
+    goal = {f for f in sorted(state) if rng.random() < 0.3}
+    arrays = (np.ascontiguousarray(a, dtype=np.int32) for a in (
+        g.pre_ptr, g.pre_idx, g.add_ptr, g.add_idx, g.del_ptr, g.del_idx))
+    keep = eliminate(pack_state(g.init, g.n_facts), np.asarray(plan, dtype=np.int32),
+                     *arrays, np.array(sorted(goal), dtype=np.int32))
+    assert keep.tolist() == _eliminate_by_replay(g, plan, goal)
 
 
 def test_elimination_removes_a_detour():

@@ -304,6 +304,13 @@ def support_closure(start: set[str], objects: set[str], fits: set[tuple[str, str
     return keep
 
 
+# at most this long for the search of one smaller task of projected_conflict. On 400
+# random default tables (tests/scene_gen.random_default_scene, seeds 0-399) every proof
+# that fired took under 0.05 s a smaller task, solvable ones under 0.06 s; Hanoi's
+# projections, all solvable, double a disc (0.06, 0.12, then over 0.5 s at 9 discs)
+PROJECTION_S = 0.15
+
+
 def projected_conflict(scene: Scene, task, budget_s: float = 1.0) -> str:
     """A goal item proved to have no plan on the objects it cannot do without
     (:func:`support_closure`), the other objects left out, or "".
@@ -314,8 +321,10 @@ def projected_conflict(scene: Scene, task, budget_s: float = 1.0) -> str:
     one. No plan there (its few states searched through) is no plan here; a table of ten
     boxes where three large ones must swap places with no room to do so
     (tests/scene_gen.random_default_scene(40)) is proved so in a few hundred states
-    instead of 76,520. Support mode only; each smaller task gets a share of ``budget_s``,
-    smallest first, and the first that times out ends the attempt."""
+    instead of 76,520. Support mode only; the smaller tasks come smallest first, each
+    searched for at most ``PROJECTION_S`` of ``budget_s``; the first that times out ends
+    the attempt, and so does one that has a plan after half that time (the next, larger,
+    would most likely not end in time either)."""
     import dataclasses
     import time
 
@@ -349,13 +358,17 @@ def projected_conflict(scene: Scene, task, budget_s: float = 1.0) -> str:
             pinned_parts=parts, yaw_kept=scene.base_yaw,
             task=dataclasses.replace(scene.task, goal=goal))
         sub = utamp_task(small)
-        res = solve(sub.domain, sub.problem, encoding="strips", time_limit=min(left, 0.5))
+        ts = time.perf_counter()
+        res = solve(sub.domain, sub.problem, encoding="strips",
+                    time_limit=min(left, PROJECTION_S))
         if res.status == "timeout":
             # the smaller tasks come first: one whose space is not exhausted in its time
             # leaves the larger ones less chance (Hanoi of 9-10 discs spent the whole
             # budget, a second, on projections it could not finish)
             break
         if res.status != "unsolvable":
+            if time.perf_counter() - ts > PROJECTION_S / 2:
+                break              # a larger one would take longer still (Hanoi: 2x a disc)
             continue
         names = sorted(keep)
         boxes = ", ".join(names[:-1]) + f" and {names[-1]}" if len(names) > 1 else names[0]

@@ -244,17 +244,20 @@ _KEPT_OPERATOR_ARRAYS = 2
 
 
 def make_scratch(task: GroundTask) -> tuple[Scratch, np.ndarray]:
-    """Per-evaluation work arrays (reused for every state) and the heap."""
+    """Per-evaluation work arrays (reused for every state) and the heap. The queue's
+    entries and the heaps are written before they are read and left unset: they hold one
+    entry per add effect (kitchen:25: 13 MB a search, zeroed for each of its 100 stages,
+    0.1 s)."""
     nf, no = task.n_facts, task.n_ops
     qcap = nf + len(task.add_idx) + 1
-    z = np.zeros
+    z, e = np.zeros, np.empty
     scratch = Scratch(z(nf, np.int32), z(nf, np.int32), z(nf, np.int32), z(2 * no, np.int32),
-               z(qcap, np.int32), z(no, np.int32), z(no, np.int32),
+               e(qcap, np.int32), z(no, np.int32), z(no, np.int32),
                z(no, np.int32), z(no, np.int32), z(nf + 1, np.int32), z(no, np.int32),
-               z(no, np.int32), z(no + 1, np.int32), z(qcap, np.int32),
+               z(no, np.int32), z(no + 1, np.int32), e(qcap, np.int32),
                np.full(N_BUCKETS, -1, np.int32), z(2, np.int32), z(no, np.int32),
                z(nf, np.int32))
-    return scratch, np.zeros((2, qcap), dtype=np.int64)
+    return scratch, np.empty((2, qcap), dtype=np.int64)
 
 
 @njit(cache=True, inline="always")
