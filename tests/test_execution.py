@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from utamp.execution import solve_scene
 from utamp.geometry import Box, perceive
 from utamp.run import execute
-from utamp.scene import load_scene, scene_path, shipped_scenes
+from utamp.scene import load_scene, open_scene, scene_path, shipped_scenes
 
 from .conftest import assert_fd_finds_no_plan, assert_plan_valid, sized
 
@@ -186,13 +186,17 @@ def test_random_stacks(cells, data):
     assert f"(oc under b{top} b{bottom})" in facts and f"(oc on b{bottom} b{top})" in facts
 
 
-@pytest.mark.parametrize("which", ["green-blocks-panda", "random", "capitals"])
+@pytest.mark.parametrize("which", ["green-blocks-panda", "random", "capitals",
+                                   "green-blocks", "kitchen:3", "random-hand"])
 def test_parsed_task_is_the_problem_text_parsed(which):
-    """The search reads a task with the arm's facts added as atoms (parsed_task), not read
-    back from the text: the same domain and problem as parsing the whole text, names in
-    capitals included (PDDL is read lower-cased)."""
-    pytest.importorskip("pybullet")
+    """The search reads a task with its initial facts (perception's, the static ones, the
+    arm's) added as atoms (parsed_task), not read back from the text: the same domain and
+    problem as parsing the whole text, names in capitals included (PDDL is read
+    lower-cased); with the floating hand too."""
     from tests.scene_gen import random_default_scene
+    arm = which in ("green-blocks-panda", "random", "capitals")
+    if arm:
+        pytest.importorskip("pybullet")
     from utamp.execution.problem import utamp_task
     from utamp.search.pddl import parse_domain, parse_problem
     if which == "random":
@@ -206,10 +210,15 @@ def test_parsed_task_is_the_problem_text_parsed(which):
                            'position = [0.45, 0.1, 0.03]\n'
                            '[[object]]\nname = "Small"\nsize = [0.04, 0.04, 0.04]\n'
                            'position = [0.45, -0.1, 0.02]\n')
+    elif which == "random-hand":
+        scene = load_scene(random_default_scene(11))
+    elif which == "kitchen:3":
+        scene = open_scene(which)
     else:
         scene = load_scene(scene_path(which))
     task = utamp_task(scene)
-    assert task.arm is not None and task.arm.facts and task.lean_problem
+    assert task.lean_problem and task.lean_init
+    assert (task.arm is not None and bool(task.arm.facts)) == arm
     dom, prob = task.parsed()
     ref = parse_problem(task.problem, parse_domain(task.domain))
     assert prob.init == ref.init and prob.goal == ref.goal and prob.objects == ref.objects

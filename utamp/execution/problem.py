@@ -38,8 +38,9 @@ class UTampTask:
     symmetry: tuple[str, ...] = ()        # the reductions by the boxes' symmetry applied
     #                                       ("mirror grasps", "upright placements",
     #                                       "top grasps")
-    lean_problem: str = ""                # the problem without the arm's facts (none: "")
-    #                                       for parsed_task, which adds them as atoms
+    lean_problem: str = ""                # the problem without its initial facts, for
+    #                                       parsed_task, which adds them as atoms
+    lean_init: tuple[str, ...] = ()       # those facts (the arm's aside: ``arm.facts``)
 
     def parsed(self) -> tuple[Domain, Problem]:
         """The task parsed (kept with it): :func:`parsed_task`."""
@@ -58,15 +59,25 @@ def _domain(text: str) -> Domain:
 
 def parsed_task(task: UTampTask) -> tuple[Domain, Problem]:
     """The task's domain and problem as the search reads them: the same as parsing its
-    ``problem`` text, with the arm's facts (thousands on a table: most of that text)
-    added as atoms instead of read back from it (they are utamp's own, in the domain's
-    predicates and the problem's objects; tests/test_execution.py compares the two)."""
+    ``problem`` text, with the initial facts (what perception saw, the static facts, the
+    arm's facts: tens of thousands on a large table, most of that text) added as atoms
+    instead of read back from it (they are utamp's own, in the domain's predicates and the
+    problem's objects; tests/test_execution.py compares the two). kitchen:25's problem:
+    0.13 s parsed, 0.02 s so."""
     dom = _domain(task.domain)
-    if not task.lean_problem or task.arm is None:
+    if not task.lean_problem:
         return dom, parse_problem(task.problem, dom)
     prob = parse_problem(task.lean_problem, dom)
-    atoms = frozenset(Atom(f[0], tuple(a.lower() for a in f[1:])) for f in task.arm.facts)
+    atoms = {_atom(s) for s in task.lean_init}
+    if task.arm is not None:
+        atoms.update(Atom(f[0], tuple(a.lower() for a in f[1:])) for f in task.arm.facts)
     return dom, dataclasses.replace(prob, init=prob.init | atoms)
+
+
+def _atom(text: str) -> Atom:
+    """``(p a b)``, as utamp writes a fact, read as the parser would (lower-cased)."""
+    words = text[1:-1].lower().split()
+    return Atom(words[0], tuple(words[1:]))
 
 
 def goal_facts(goal: Goal, percept: Percept, tables: frozenset[str] = frozenset()
@@ -194,9 +205,9 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                 f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                 "  (:init\n    " + "\n    ".join(init) + ")\n"
                 "  (:goal (and " + " ".join(goal) + ")))\n")
-    lean = text(init[:arm_at] + init[arm_end:]) if arm_end > arm_at else ""
     return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), text(init),
-                     percept, tuple(goal), kin, arm, note, reduced, lean)
+                     percept, tuple(goal), kin, arm, note, reduced, text([]),
+                     tuple(init[:arm_at] + init[arm_end:]))
 
 
 def _reduced(scene: Scene, percept: Percept, kin: str, holding: bool
