@@ -12,7 +12,7 @@ from ..errors import PDDLError
 from ..geometry import Pose, perceive
 from ..scene.model import Scene
 from ..search import solve
-from ..search.solve import PLAIN_MAX_H, PLAIN_S
+from ..search.solve import IMPROVE_SHARE, PLAIN_MAX_H, PLAIN_S
 from .agenda import goal_stages
 from .explain import conflicting_items, goal_conflict, projected_conflict, unreachable_goal
 from .problem import utamp_task
@@ -44,11 +44,14 @@ def search_options(scene: Scene, goal_atoms: tuple[str, ...],
     encoding, the goal agenda of ``[task] agenda``, and with ``[task] lookahead`` (the
     default) the operators that clobber the goal's last (utamp.search.order), the plain
     search for ``PLAIN_S`` (unless the initial h_FF is ``PLAIN_MAX_H`` or more), then the
-    lookahead states and, under the default agenda, one stage per object."""
+    lookahead states and, under the default agenda, one stage per object; the plan found
+    made shorter in a neighbourhood of up to ``IMPROVE_SHARE`` states a depth for each
+    state the search evaluated."""
     on = scene.task.lookahead
     return dict(encoding=encoding, agenda=goal_stages(goal_atoms, scene.task.agenda),
                 lookahead=SCENE_LOOKAHEAD if on else 0, plain_first=PLAIN_S if on else 0.0,
                 plain_max_h=PLAIN_MAX_H if on else None, clobbers_last=on,
+                improve=IMPROVE_SHARE if on else 0.0,
                 items=goal_stages(goal_atoms, "items") if (
                     on and scene.task.agenda == "towers") else None)
 

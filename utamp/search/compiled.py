@@ -51,6 +51,10 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
             "creating_ops": ("u64[:,:], KT, i32[:] -> none",),
             "rehash": ("u64[:,:], i64, i32[:] -> none",),
         },
+        "utamp.search.neighbourhood": {
+            "neighbourhood_plan": ("u64[:], i32[:], i64, KT, SC, u64[:,:], i32[:], i32[:], "
+                                   "i32[:], i32[:], i32[:], i32[:], i64[:] -> i64",),
+        },
         "utamp.search.shorten": {
             "eliminate": ("u64[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:] "
                           "-> b1[:]",),
@@ -94,7 +98,7 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
 # inline (the heuristics' codes); the digest adds the family's signatures above
 SOURCES = {
     "search": ("search/heuristic.py", "search/lazy_search.py", "search/fdr_kernels.py",
-               "search/registry.py", "search/shorten.py"),
+               "search/registry.py", "search/shorten.py", "search/neighbourhood.py"),
     "arm": ("arm/kernels.py",),
 }
 # fields of KernelTask and Scratch (the build checks these against the named tuples)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -23,6 +24,7 @@ class SearchResult(PlanOutcome):
     steps: list[Step]
     stats: dict = field(default_factory=dict)
     task: GroundTask | None = field(default=None, repr=False)
+    ops: list[int] = field(default_factory=list, repr=False)   # the plan as task's operators
 
     def plan_text(self) -> str:
         """The plan in IPC format, one action a line, then its (unit) cost."""
@@ -66,8 +68,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
           encoding: str = "fdr", agenda: list[list[str]] | None = None,
           lookahead: int = 0, items: list[list[str]] | None = None,
           plain_first: float = 0.0, plain_max_h: int | None = None,
-          clobbers_last: bool = False, proof: Callable[[], str] | None = None
-          ) -> SearchResult:
+          clobbers_last: bool = False, proof: Callable[[], str] | None = None,
+          improve: float = 0.0) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
@@ -89,7 +91,10 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     ``stats.plain_skipped_h``); ``proof``, the caller's own way to show there is no plan,
     is asked then, before the lookahead's search: its answer, if not "", is the reason of
     an "unsolvable" result (scenes: the goal on fewer objects,
-    utamp.execution.explain.projected_conflict).
+    utamp.execution.explain.projected_conflict). ``improve`` > 0: the plan found is made
+    shorter (utamp.search.neighbourhood: action elimination and the plan's neighbourhood
+    searched ever deeper) in at most ``improve`` states a depth for each state the search
+    evaluated (scenes: ``IMPROVE_SHARE``; 0, the default, keeps Fast Downward's plan).
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -136,6 +141,9 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
                 res = _search(task, how, agenda, items, lookahead, deadline)
                 res.stats.update(dict(plain_skipped_h=h0) if far else
                                  dict(lookahead_after_s=plain_first))
+    if improve > 0 and res.solved and res.ops and (
+            deadline is None or time.perf_counter() < deadline):
+        res = _improved(res, task, improve)
     tr = float(task.stats.get("translate_s", 0.0))
     jit = float(task.stats.get("translate_jit_s", 0.0))
     res.stats["jit_s"] = res.stats.get("jit_s", 0.0) + jit
@@ -145,6 +153,24 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         if k in task.stats:
             res.stats[k] = task.stats[k]
     return res
+
+
+def _improved(res: SearchResult, task: GroundTask, share: float) -> SearchResult:
+    """``res`` with its plan made shorter (utamp.search.neighbourhood) in at most ``share``
+    neighbourhood states a depth for each state the search evaluated (the search's own
+    branching foreseeing depth 1), and what that did in its stats (``improved_from``,
+    ``improve_s``, ``improve_depth``)."""
+    from .neighbourhood import NEIGHBOURHOOD_STATES, improve
+    st = res.stats
+    evaluated = int(st.get("evaluated") or 0)
+    branching = st.get("generated", 0) / max(st.get("expanded") or 0, 1)
+    limit = min(NEIGHBOURHOOD_STATES, int(share * evaluated))
+    ops, got = improve(task, res.ops, max_states=max(limit, 1), branching=branching)
+    stats = {**st, "improved_from": got["improve_from"], "improve_s": got["improve_s"],
+             "improve_depth": got["improve_depth"]}
+    if len(ops) >= len(res.ops):
+        return dataclasses.replace(res, stats=stats)
+    return SearchResult("solved", [Step(*task.op_step(o)) for o in ops], stats, task, ops)
 
 
 def _initial_h(task: GroundTask) -> int | None:
@@ -219,6 +245,13 @@ PLAIN_S = 0.5
 # in 3 s. Towers of Hanoi's relaxed plans are short (13 at 12 discs): it keeps the plain
 # search its plans need (docs/search.md, "Lookahead")
 PLAIN_MAX_H = 40
+# scenes' ``improve``: the plan made shorter in a neighbourhood of at most this many
+# states a depth for each state the search evaluated (docs/search.md, "Plan
+# improvement"). A neighbourhood state costs about 1 us where an evaluation costs 15-30 us
+# on the paper's tasks: at most about a fifth of the search's time there. green-blocks:
+# 34 steps -> 30 (+5 ms), the shipped kitchen 58 -> 52 (+25 ms); at 20 a depth more
+# (dinner-for-two-panda 53 -> 49, kitchen -> 48) for about as long as the search again
+IMPROVE_SHARE = 5.0
 
 
 def _spent(res: SearchResult) -> float:
@@ -265,7 +298,7 @@ def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
         plan = shorten(task, plan)
     stats.update(_task_stats(task), jit_s=stats.get("jit_s", 0.0) + jit,
                  total_s=time.perf_counter() - t0)
-    return SearchResult("solved", [Step(*task.op_step(o)) for o in plan], stats, task)
+    return SearchResult("solved", [Step(*task.op_step(o)) for o in plan], stats, task, plan)
 
 
 def _task_stats(task: GroundTask) -> dict:
@@ -294,4 +327,5 @@ def solve_task(task: GroundTask, *, heuristic: str = "ff", preferred: bool = Tru
     if out.status == "unsolvable":
         stats["reason"] = "the search exhausted the reachable state space"
     stats["total_s"] = time.perf_counter() - t0
-    return SearchResult(out.status, [Step(*task.op_step(o)) for o in out.plan], stats, task)
+    return SearchResult(out.status, [Step(*task.op_step(o)) for o in out.plan], stats, task,
+                        list(out.plan))
