@@ -53,7 +53,8 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
         },
         "utamp.search.neighbourhood": {
             "neighbourhood_plan": ("u64[:], i32[:], i64, KT, SC, u64[:,:], i32[:], i32[:], "
-                                   "i32[:], i32[:], i32[:], i32[:], i64[:] -> i64",),
+                                   "i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], "
+                                   "i64[:] -> i64",),
         },
         "utamp.search.shorten": {
             "eliminate": ("u64[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:] "

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import heuristic as H
 from .compiled import njit
-from .lazy_search import EMPTY, _apply, _find_or_insert, _hash, _successor
+from .lazy_search import EMPTY, _apply, _find_or_insert, _successor
 from .shorten import shorten
 from .task import GroundTask
 
@@ -35,42 +35,28 @@ NOT_FOUND = -2
 NEIGHBOURHOOD_STATES = 100_000
 NEIGHBOURHOOD_BYTES = 64 << 20
 DEPTHS = 4
-
-
-@njit(cache=True)
-def _lookup(states, table, cand):
-    """Index of ``cand`` among the registered states, or EMPTY (nothing inserted)."""
-    mask = np.uint64(table.shape[0] - 1)
-    slot = np.int64(_hash(cand) & mask)
-    nw = cand.shape[0]
-    while True:
-        s = table[slot]
-        if s == EMPTY:
-            return np.int64(EMPTY)
-        same = True
-        for w in range(nw):
-            if states[s, w] != cand[w]:
-                same = False
-                break
-        if same:
-            return np.int64(s)
-        slot = (slot + 1) & np.int64(mask)
+# room for this many steps between the neighbourhood's states per state (kept for the
+# second breadth-first search, which would otherwise generate them again)
+EDGES_PER_STATE = 8
 
 
 @njit(cache=True)
 def neighbourhood_plan(init_words, plan, depth, T, S, states, table, dist, parent, pop,
-                       queue, out, info):
+                       queue, first, edge_to, edge_op, out, info):
     """The shortest plan within ``depth`` steps of the states of ``plan`` (operator ids,
     valid from the packed state ``init_words`` to a goal state): its operators in ``out``
     (as long as ``plan``), their number returned, or OVERFLOW when the neighbourhood has
-    more states than ``states`` holds. ``table`` (-1 filled, a power of two at least twice
-    the capacity), ``dist``, ``parent``, ``pop`` and ``queue`` are work arrays of the
-    capacity; ``info[0]``: the states registered."""
+    more states than ``states`` holds or more steps between them than ``edge_to``.
+    ``table`` (-1 filled, a power of two at least twice the capacity), ``dist``,
+    ``parent``, ``pop``, ``queue`` and ``first`` are work arrays of the states' capacity,
+    ``edge_to`` and ``edge_op`` of the steps'; ``info[0]``: the states registered."""
     cap = states.shape[0]
+    ecap = edge_to.shape[0]
     cand = init_words.copy()
     n = 0
     tail = 0
-    # every state within ``depth`` steps of the plan, breadth first from all its states
+    # every state within ``depth`` steps of the plan, breadth first from all its states;
+    # the steps out of each state searched from kept (its successors in successor order)
     for k in range(plan.shape[0] + 1):
         if k > 0:
             _apply(cand, plan[k - 1], T)
@@ -87,13 +73,18 @@ def neighbourhood_plan(init_words, plan, depth, T, S, states, table, dist, paren
         stamp = max(stamp, np.int64(S.stamp[o]))
     stamp += 1
     head = 0
+    ne = 0
     while head < tail:
         s = queue[head]
         head += 1
+        first[s] = ne
         if dist[s] >= depth:
             continue
         napp = H.applicable_ops(states[s], T, S, stamp)
         stamp += 1
+        if ne + napp > ecap:
+            info[0] = n
+            return np.int64(OVERFLOW)
         for i in range(napp):
             _successor(states[s], S.app[i], cand, T)
             if n >= cap:
@@ -105,8 +96,12 @@ def neighbourhood_plan(init_words, plan, depth, T, S, states, table, dist, paren
                 dist[t] = dist[s] + 1
                 queue[tail] = t
                 tail += 1
+            edge_to[ne] = t
+            edge_op[ne] = S.app[i]
+            ne += 1
     info[0] = n
-    # the shortest path from the initial state (registered first) over those states
+    # the shortest path from the initial state (registered first) over those steps; the
+    # states were numbered in the order expanded, so state s's steps end where s + 1's begin
     for s in range(n):
         parent[s] = EMPTY
     parent[0] = 0
@@ -119,17 +114,12 @@ def neighbourhood_plan(init_words, plan, depth, T, S, states, table, dist, paren
         if H.is_goal_state(states[s], T):
             goal = s
             break
-        if dist[s] >= depth:
-            continue
-        napp = H.applicable_ops(states[s], T, S, stamp)
-        stamp += 1
-        for i in range(napp):
-            o = S.app[i]
-            _successor(states[s], o, cand, T)
-            t = _lookup(states, table, cand)
-            if t != EMPTY and parent[t] == EMPTY:
+        end = first[s + 1] if s + 1 < n else ne
+        for e in range(first[s], end):
+            t = edge_to[e]
+            if parent[t] == EMPTY:
                 parent[t] = s
-                pop[t] = o
+                pop[t] = edge_op[e]
                 queue[tail] = t
                 tail += 1
     if goal == EMPTY:                 # (the plan's own path is there: not reached)
@@ -196,11 +186,13 @@ def improve(task: GroundTask, plan: list[int], max_states: int = NEIGHBOURHOOD_S
 
 
 def _work_arrays(cap: int, nw: int) -> tuple[np.ndarray, ...]:
-    """The neighbourhood's states, hash table (a power of two, at least twice ``cap``) and
-    per-state arrays, for ``cap`` states of ``nw`` words."""
+    """The neighbourhood's states, hash table (a power of two, at least twice ``cap``),
+    per-state arrays, for ``cap`` states of ``nw`` words, and ``EDGES_PER_STATE`` times
+    as many steps."""
     size = 1 << int(np.ceil(np.log2(2 * cap)))
     return (np.empty((cap, nw), dtype=np.uint64), np.empty(size, dtype=np.int32),
-            *(np.empty(cap, dtype=np.int32) for _ in range(4)))
+            *(np.empty(cap, dtype=np.int32) for _ in range(5)),
+            *(np.empty(EDGES_PER_STATE * cap, dtype=np.int32) for _ in range(2)))
 
 
 __all__ = ["improve", "neighbourhood_plan"]

@@ -247,11 +247,11 @@ PLAIN_S = 0.5
 PLAIN_MAX_H = 40
 # scenes' ``improve``: the plan made shorter in a neighbourhood of at most this many
 # states a depth for each state the search evaluated (docs/search.md, "Plan
-# improvement"). A neighbourhood state costs about 1 us where an evaluation costs 15-30 us
-# on the paper's tasks: at most about a fifth of the search's time there. green-blocks:
-# 34 steps -> 30 (+5 ms), the shipped kitchen 58 -> 52 (+25 ms); at 20 a depth more
-# (dinner-for-two-panda 53 -> 49, kitchen -> 48) for about as long as the search again
-IMPROVE_SHARE = 5.0
+# improvement"). A neighbourhood state costs about 0.5 us where an evaluation costs
+# 15-30 us on the paper's tasks: at most about a fifth of the search's time there.
+# green-blocks: 34 steps -> 30 (+3 ms), the shipped kitchen 58 -> 48; a step of a real
+# arm takes seconds
+IMPROVE_SHARE = 10.0
 
 
 def _spent(res: SearchResult) -> float:
