@@ -56,6 +56,9 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
                                    "i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], "
                                    "i64[:] -> i64",),
         },
+        "utamp.search.relations": {
+            "join_rows": ("i32[:,:], i64[:], i32[:,:], i64[:], i64[:], i64 -> i32[:,:]",),
+        },
         "utamp.search.shorten": {
             "eliminate": ("u64[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:] "
                           "-> b1[:]",),
@@ -99,7 +102,8 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
 # inline (the heuristics' codes); the digest adds the family's signatures above
 SOURCES = {
     "search": ("search/heuristic.py", "search/lazy_search.py", "search/fdr_kernels.py",
-               "search/registry.py", "search/shorten.py", "search/neighbourhood.py"),
+               "search/registry.py", "search/shorten.py", "search/neighbourhood.py",
+               "search/relations.py"),
     "arm": ("arm/kernels.py",),
 }
 # fields of KernelTask and Scratch (the build checks these against the named tuples)

@@ -2,12 +2,15 @@
 
 A table is an ``(rows, columns)`` int array of object indices. Joins are hash-free: rows are
 turned into order-preserving int64 keys (exact, with rank compression where ``N**k`` would
-overflow), then matched with ``searchsorted``. No Python loop runs per row.
+overflow), then matched with ``searchsorted``; a join of int32 tables whose keys fit runs
+as one kernel (:func:`join_rows`). No Python loop runs per row.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from .compiled import njit
 
 _LIMIT = np.int64(1) << np.int64(62)
 
@@ -70,6 +73,42 @@ def lookup(rows: np.ndarray, table: np.ndarray, radix: int) -> np.ndarray:
     return np.where(kt[pos_c] == kr, pos_c, -1)
 
 
+@njit(cache=True)
+def join_rows(left, lcols, right, rcols, extra, radix):
+    """The rows of ``left`` joined with those of ``right`` whose columns ``rcols`` equal
+    its ``lcols`` (none: every pair), each extended by the right row's ``extra`` columns:
+    left rows in order, each one's partners in ``right``'s order. Keys are the columns in
+    base ``radix`` (the caller checks they fit 62 bits). One call where numpy took some
+    fifteen, each with its own overhead (the grounder's joins are mostly small)."""
+    nl, nr = left.shape[0], right.shape[0]
+    kl = np.zeros(nl, np.int64)
+    kr = np.zeros(nr, np.int64)
+    for c in range(lcols.shape[0]):
+        for i in range(nl):
+            kl[i] = kl[i] * radix + left[i, lcols[c]]
+        for i in range(nr):
+            kr[i] = kr[i] * radix + right[i, rcols[c]]
+    order = np.argsort(kr, kind="mergesort")
+    skr = kr[order]
+    lo = np.searchsorted(skr, kl, side="left")
+    hi = np.searchsorted(skr, kl, side="right")
+    total = 0
+    for i in range(nl):
+        total += hi[i] - lo[i]
+    w = left.shape[1]
+    out = np.empty((total, w + extra.shape[0]), dtype=left.dtype)
+    p = 0
+    for i in range(nl):
+        for j in range(lo[i], hi[i]):
+            r = order[j]
+            for c in range(w):
+                out[p, c] = left[i, c]
+            for c in range(extra.shape[0]):
+                out[p, w + c] = right[r, extra[c]]
+            p += 1
+    return out
+
+
 def join(left: np.ndarray, left_vars: list[int], right: np.ndarray, right_vars: list[int],
          radix: int) -> tuple[np.ndarray, list[int]]:
     """Natural join on the variables the two column lists share (a product if none)."""
@@ -78,6 +117,15 @@ def join(left: np.ndarray, left_vars: list[int], right: np.ndarray, right_vars: 
     out_vars = left_vars + [right_vars[i] for i in extra]
     if left.shape[0] == 0 or right.shape[0] == 0:
         return np.zeros((0, len(out_vars)), dtype=left.dtype), out_vars
+    if left.dtype == np.int32 and right.dtype == np.int32 and \
+            max(radix, 2) ** len(shared) < _LIMIT:
+        as_i64 = np.array
+        out = join_rows(np.ascontiguousarray(left), as_i64([left_vars.index(v) for v in shared],
+                                                         dtype=np.int64),
+                        np.ascontiguousarray(right), as_i64([right_vars.index(v) for v in shared],
+                                                          dtype=np.int64),
+                        as_i64(extra, dtype=np.int64), np.int64(radix))
+        return out, out_vars
     if not shared:
         li = np.repeat(np.arange(left.shape[0]), right.shape[0])
         ri = np.tile(np.arange(right.shape[0]), left.shape[0])
