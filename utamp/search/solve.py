@@ -249,7 +249,7 @@ PLAIN_MAX_H = 40
 # states a depth for each state the search evaluated (docs/search.md, "Plan
 # improvement"). A neighbourhood state costs about 0.5 us where an evaluation costs
 # 15-30 us on the paper's tasks: at most about a fifth of the search's time there.
-# green-blocks: 34 steps -> 30 (+3 ms), the shipped kitchen 58 -> 48; a step of a real
+# green-blocks: 34 steps -> 30 (+3 ms), kitchen-panda 58 -> 48 (kitchen 52); a step of a real
 # arm takes seconds
 IMPROVE_SHARE = 10.0
 
