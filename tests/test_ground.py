@@ -132,15 +132,41 @@ def test_dominated_unary_operators_dropped_from_the_relaxation(npre_dominator):
 
 @settings(max_examples=sized(60), deadline=None)
 @given(st.integers(1, 200), st.integers(1, 8), st.integers(0, 6), st.integers(0, 2**32 - 1))
-def test_the_first_of_equal_rows_by_hash_is_the_first_by_sorting(n, width, values, seed):
-    """Duplicate operators found by hashing their rows keep the same operators as sorting
-    the rows column by column (the exact method, also the fallback on a collision)."""
+def test_the_first_of_equal_operators_by_hash_is_the_first_by_sorting(n, width, values, seed):
+    """Duplicate operators found by hashing their (pre, add, del) rows keep the same
+    operators as sorting the rows column by column, the exact method."""
     import numpy as np
 
-    from utamp.search.ground import _first_of_equal_rows, _first_of_equal_rows_sorted
+    from utamp.search.prune_kernels import first_of_equal_ops
+    from utamp.search.task import csr_from_padded, csr_to_padded
     rng = np.random.default_rng(seed)
-    sig = rng.integers(-1, values + 1, size=(n, width))
-    sig = np.concatenate([sig, sig[rng.integers(0, n, size=n // 2)]])   # some repeated
-    got = _first_of_equal_rows(sig)
-    assert np.array_equal(got, _first_of_equal_rows_sorted(sig))
+    mats = [rng.integers(-1, values + 1, size=(n, width)) for _ in range(3)]
+    again = rng.integers(0, n, size=n // 2)
+    mats = [np.concatenate([m, m[again]]) for m in mats]                 # some repeated
+    csrs = [csr_from_padded(m) for m in mats]
+    got = first_of_equal_ops(*(np.ascontiguousarray(a, dtype=np.int32)
+                               for c in csrs for a in c))
+    sig = np.concatenate([csr_to_padded(*c) for c in csrs], axis=1)
+    order = np.lexsort(sig.T[::-1])                  # the exact method: sort, keep firsts
+    srt = sig[order]
+    starts = np.ones(sig.shape[0], dtype=bool)
+    starts[1:] = (srt[1:] != srt[:-1]).any(axis=1)
+    assert np.array_equal(got, np.sort(order[starts]))
     assert len({tuple(r) for r in sig}) == len(got)
+
+
+@settings(max_examples=sized(40), deadline=None)
+@given(st.integers(0, 3000), st.integers(0, 6), st.integers(0, 2**32 - 1))
+def test_rows_selected_by_the_kernel_are_numpys(n, width, seed):
+    """csr_select_rows: the kernel (int32, over 1,024 rows) keeps what numpy keeps."""
+    import numpy as np
+
+    from utamp.search.prune_kernels import select_rows
+    from utamp.search.task import csr_from_padded
+    rng = np.random.default_rng(seed)
+    ptr, idx = csr_from_padded(rng.integers(-1, 50, size=(n, width)))
+    rows = rng.permutation(n)[: rng.integers(0, n + 1)] if n else np.zeros(0, np.int64)
+    nptr, nidx = select_rows(ptr, idx, rows.astype(np.int64))
+    assert nptr.dtype == np.int32 and nidx.dtype == np.int32
+    want = [idx[ptr[r]:ptr[r + 1]].tolist() for r in rows]
+    assert [nidx[nptr[k]:nptr[k + 1]].tolist() for k in range(len(rows))] == want

@@ -84,11 +84,6 @@ def _intersect(p1, p2, a, b) -> tuple[float, float]:
     return (p1[0] + t * (p2[0] - p1[0]), p1[1] + t * (p2[1] - p1[1]))
 
 
-def _overlap(a: np.ndarray, b: np.ndarray, margin: float) -> bool:
-    return bool(a[0] < b[2] + margin and b[0] < a[2] + margin and
-                a[1] < b[3] + margin and b[1] < a[3] + margin)
-
-
 def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str = "table",
                    margin: float = 0.0, free_room: bool = True, tol: float = 1e-6,
                    fixed: tuple[Box, ...] | list[Box] = (), keep_free: int | None = None,
@@ -147,17 +142,27 @@ def tabletop_parts(table: Box, objects: list[Box], part_size=None, prefix: str =
                   if _corners(b)[:, 2].min() < top + float(np.max(ps)) - tol]
         nx = int(np.floor((tx1 - tx0 + margin) / (ps[0] + margin) + 1e-9))
         ny = int(np.floor((ty1 - ty0 + margin) / (ps[1] + margin) + 1e-9))
+        # what is taken, as rows (xmin, ymin, xmax, ymax), the accepted cells appended: each
+        # cell tested against all of them at once (overlapping closer than ``margin``; a
+        # table of 100 boxes has ~1,700 cells and ~1,000 footprints: 1.2 s one by one)
+        rows = np.empty((len(taken) + nx * ny, 4))
+        rows[:len(taken)] = np.array(taken).reshape(-1, 4)
+        k = len(taken)
+        m = margin - 1e-9
         for i in range(nx):
             for j in range(ny):
                 cx = tx0 + ps[0] / 2.0 + i * (ps[0] + margin)
                 cy = ty0 + ps[1] / 2.0 + j * (ps[1] + margin)
                 fp = np.array([cx - ps[0] / 2, cy - ps[1] / 2, cx + ps[0] / 2, cy + ps[1] / 2])
-                if any(_overlap(fp, t, margin - 1e-9) for t in taken):
+                t = rows[:k]
+                if np.any((fp[0] < t[:, 2] + m) & (t[:, 0] < fp[2] + m) &
+                          (fp[1] < t[:, 3] + m) & (t[:, 1] < fp[3] + m)):
                     continue
                 b = Box(next(names), ps.copy(),
                         Pose(np.array([cx, cy, top - ps[2] / 2.0]), np.eye(3)), "support")
                 parts.append(b)
-                taken.append(fp)
+                rows[k] = fp
+                k += 1
         n_free = len(parts) - n_fixed
         if keep_free is not None and n_free > keep_free:
             at = table.pose.position[:2] if near is None else np.asarray(near)[:2]

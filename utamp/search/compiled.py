@@ -56,6 +56,11 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
                                    "i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], i32[:], "
                                    "i64[:] -> i64",),
         },
+        "utamp.search.prune_kernels": {
+            "drop_adds_in_pre": ("i64[:,:], i64[:,:] -> i64[:,:]",),
+            "first_of_equal_ops": ("i32[:], i32[:], i32[:], i32[:], i32[:], i32[:] -> i64[:]",),
+            "select_rows": ("i32[:], i32[:], i64[:] -> (i32[:], i32[:])",),
+        },
         "utamp.search.relations": {
             "join_rows": ("i32[:,:], i64[:], i32[:,:], i64[:], i64[:], i64 -> i32[:,:]",),
         },
@@ -103,7 +108,7 @@ EXPORTS: dict[str, dict[str, dict[str, tuple[str, ...]]]] = {
 SOURCES = {
     "search": ("search/heuristic.py", "search/lazy_search.py", "search/fdr_kernels.py",
                "search/registry.py", "search/shorten.py", "search/neighbourhood.py",
-               "search/relations.py"),
+               "search/relations.py", "search/prune_kernels.py"),
     "arm": ("arm/kernels.py",),
 }
 # fields of KernelTask and Scratch (the build checks these against the named tuples)

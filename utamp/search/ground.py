@@ -20,8 +20,9 @@ import numpy as np
 
 from ..errors import check_deadline
 from .pddl import Action, Atom, Domain, Problem
+from .prune_kernels import drop_adds_in_pre, first_of_equal_ops
 from .relations import join, lookup, member, unique_rows
-from .task import GroundTask, csr_filter, csr_from_padded, csr_rows, csr_select_rows, csr_to_padded
+from .task import GroundTask, csr_filter, csr_from_padded, csr_rows, csr_select_rows
 
 
 @dataclass(frozen=True)
@@ -509,7 +510,8 @@ def strips_task(g: Grounding) -> GroundTask:
     A_all = np.concatenate([A, comp(D)], axis=1) if D.size else A
     D_all = np.concatenate([D, comp(A)], axis=1) if A.size else D
     if A_all.size and P_all.size:  # an add effect that is also a precondition changes nothing
-        A_all = np.where((A_all[:, :, None] == P_all[:, None, :]).any(axis=2), -1, A_all)
+        A_all = drop_adds_in_pre(np.ascontiguousarray(A_all, dtype=np.int64),
+                                 np.ascontiguousarray(P_all, dtype=np.int64))
     pre, add, dele = (csr_from_padded(m) for m in (P_all, A_all, D_all))
     init_mask = np.zeros(n_all, dtype=bool)
     init_mask[:n_pos] = init_pos
@@ -541,37 +543,6 @@ def _sort_ops_by_name(task: GroundTask) -> None:
     task.add_ptr, task.add_idx = csr_select_rows(task.add_ptr, task.add_idx, order)
     task.del_ptr, task.del_idx = csr_select_rows(task.del_ptr, task.del_idx, order)
     task.op_schema, task.op_args = task.op_schema[order], task.op_args[order]
-
-
-def _first_of_equal_rows(sig: np.ndarray) -> np.ndarray:
-    """The rows of ``sig`` (ascending) that no earlier row equals: rows hashed to 64 bits
-    and sorted by hash (stably, so the first of equal rows leads), equal hashes then
-    compared in full; where two different rows share a hash, all rows sorted column by
-    column instead (np.lexsort over every column was 0.9 s of grounding 337,000
-    operators)."""
-    n = sig.shape[0]
-    h = np.full(n, 0xCBF29CE484222325, dtype=np.uint64)
-    for col in sig.T:                               # FNV-style, wrapping in uint64
-        h ^= (col + 2).astype(np.uint64)
-        h *= np.uint64(0x100000001B3)
-    h ^= h >> np.uint64(29)
-    order = np.argsort(h, kind="stable")
-    hs = h[order]
-    starts = np.ones(n, dtype=bool)
-    starts[1:] = hs[1:] != hs[:-1]
-    later = np.flatnonzero(~starts)
-    if (sig[order[later]] == sig[order[later - 1]]).all():
-        return np.sort(order[starts])
-    return _first_of_equal_rows_sorted(sig)        # a collision: the exact sort
-
-
-def _first_of_equal_rows_sorted(sig: np.ndarray) -> np.ndarray:
-    """:func:`_first_of_equal_rows` by sorting the rows column by column (stable)."""
-    order = np.lexsort(sig.T[::-1])
-    srt = sig[order]
-    starts = np.ones(sig.shape[0], dtype=bool)
-    starts[1:] = (srt[1:] != srt[:-1]).any(axis=1)
-    return np.sort(order[starts])
 
 
 def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, dele,
@@ -620,9 +591,8 @@ def _prune(names: list[str], init_mask: np.ndarray, goal: np.ndarray, pre, add, 
     # duplicates: identical (pre, add, del) keep the first
     nops = len(op_schema)
     if nops > 1:
-        sig = np.concatenate([csr_to_padded(*pre), csr_to_padded(*add),
-                              csr_to_padded(*dele)], axis=1)
-        rows = _first_of_equal_rows(sig)
+        rows = first_of_equal_ops(*(np.ascontiguousarray(a, dtype=np.int32)
+                                    for a in (*pre, *add, *dele)))
         if len(rows) != nops:
             pre = csr_select_rows(*pre, rows)
             add = csr_select_rows(*add, rows)

@@ -11,6 +11,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .prune_kernels import select_rows
+
 
 def csr_from_padded(mat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rows of a ``-1``-padded id matrix -> (ptr, idx) with each row sorted and de-duplicated."""
@@ -55,6 +57,10 @@ def csr_filter(ptr: np.ndarray, idx: np.ndarray, keep_entry: np.ndarray
 def csr_select_rows(ptr: np.ndarray, idx: np.ndarray, rows: np.ndarray
                     ) -> tuple[np.ndarray, np.ndarray]:
     """Keep the given rows (in the given order)."""
+    if ptr.dtype == np.int32 and idx.dtype == np.int32 and len(rows) > 1024:
+        # one pass where numpy made five (a table of 100 boxes: 12 selections of 800,000 rows)
+        return select_rows(np.ascontiguousarray(ptr), np.ascontiguousarray(idx),
+                           np.ascontiguousarray(rows, dtype=np.int64))
     counts = (ptr[rows + 1] - ptr[rows]).astype(np.int64)
     nptr = np.zeros(len(rows) + 1, dtype=np.int32)
     np.cumsum(counts, out=nptr[1:])
