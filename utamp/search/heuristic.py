@@ -22,6 +22,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .compiled import njit
+from .prune_kernels import same_row
 from .registry import H_ADD, H_BLIND, H_FF, HEURISTICS, REGISTRY, HeuristicSpec
 from .task import GroundTask, csr_transpose
 
@@ -152,7 +153,7 @@ def _undominated(pre_ptr, pre_idx, add_ptr, add_idx, kmax):
             if v < 0:
                 table[slot] = u
                 break
-            if add_idx[v] == add_idx[u] and _same_pre(pre_ptr, pre_idx, u_op[v], o):
+            if add_idx[v] == add_idx[u] and same_row(pre_ptr, pre_idx, u_op[v], o):
                 keep[u] = False
                 break
             slot = (slot + 1) & np.int64(mask)
@@ -181,16 +182,6 @@ def _undominated(pre_ptr, pre_idx, add_ptr, add_idx, kmax):
                 keep[u] = False
                 break
     return keep
-
-
-@njit(cache=True, inline="always")
-def _same_pre(pre_ptr, pre_idx, a, b):
-    if pre_ptr[a + 1] - pre_ptr[a] != pre_ptr[b + 1] - pre_ptr[b]:
-        return False
-    for i in range(pre_ptr[a + 1] - pre_ptr[a]):
-        if pre_idx[pre_ptr[a] + i] != pre_idx[pre_ptr[b] + i]:
-            return False
-    return True
 
 
 @njit(cache=True, inline="always")

@@ -153,7 +153,8 @@ def improve(task: GroundTask, plan: list[int], max_states: int = NEIGHBOURHOOD_S
                        improve_lengths=[], improve_states=[])
     plan = shorten(task, plan)
     nw = H.state_words(task.n_facts)
-    cap = int(max(1, min(max_states, max_bytes // (8 * nw + 20))))
+    per_state = 8 * nw + 4 * 5 + 4 * 2 * EDGES_PER_STATE + 2 * 4    # as _work_arrays makes
+    cap = int(max(1, min(max_states, max_bytes // per_state)))
     if len(plan) < 2 or (branching > 0 and len(plan) * branching > cap):
         stats["improve_s"] = time.perf_counter() - t0
         return plan, stats

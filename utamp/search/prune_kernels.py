@@ -27,7 +27,8 @@ def drop_adds_in_pre(adds, pres):
 
 
 @njit(cache=True, inline="always")
-def _same_row(ptr, idx, a, b):
+def same_row(ptr, idx, a, b):
+    """Are CSR rows ``a`` and ``b`` of (``ptr``, ``idx``) the same entries in order?"""
     if ptr[a + 1] - ptr[a] != ptr[b + 1] - ptr[b]:
         return False
     for k in range(ptr[a + 1] - ptr[a]):
@@ -70,8 +71,8 @@ def first_of_equal_ops(pre_ptr, pre_idx, add_ptr, add_idx, del_ptr, del_idx):
             a = order[i]
             for j in range(start, i):
                 b = order[j]
-                if keep[b] and _same_row(pre_ptr, pre_idx, a, b) and \
-                        _same_row(add_ptr, add_idx, a, b) and _same_row(del_ptr, del_idx, a, b):
+                if keep[b] and same_row(pre_ptr, pre_idx, a, b) and \
+                        same_row(add_ptr, add_idx, a, b) and same_row(del_ptr, del_idx, a, b):
                     keep[a] = False
                     break
         start = end

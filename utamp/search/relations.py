@@ -119,13 +119,10 @@ def join(left: np.ndarray, left_vars: list[int], right: np.ndarray, right_vars: 
         return np.zeros((0, len(out_vars)), dtype=left.dtype), out_vars
     if left.dtype == np.int32 and right.dtype == np.int32 and \
             max(radix, 2) ** len(shared) < _LIMIT:
-        as_i64 = np.array
-        out = join_rows(np.ascontiguousarray(left), as_i64([left_vars.index(v) for v in shared],
-                                                         dtype=np.int64),
-                        np.ascontiguousarray(right), as_i64([right_vars.index(v) for v in shared],
-                                                          dtype=np.int64),
-                        as_i64(extra, dtype=np.int64), np.int64(radix))
-        return out, out_vars
+        lcols = np.array([left_vars.index(v) for v in shared], dtype=np.int64)
+        rcols = np.array([right_vars.index(v) for v in shared], dtype=np.int64)
+        return join_rows(np.ascontiguousarray(left), lcols, np.ascontiguousarray(right), rcols,
+                         np.array(extra, dtype=np.int64), np.int64(radix)), out_vars
     if not shared:
         li = np.repeat(np.arange(left.shape[0]), right.shape[0])
         ri = np.tile(np.arange(right.shape[0]), left.shape[0])
