@@ -221,7 +221,7 @@ def report(data: dict) -> str:
          "random_default_scene` grown with N, the first seed whose goal can hold; "
          "docs/scenes.md); the other families are utamp.scene.benchmarks'. "
          "*solve_scene*: the whole scene pipeline (perception, the places in rounds, "
-         "the search, the trajectories; docs/search.md, \"Places in rounds\"), its plan "
+         "the search, the trajectories; docs/search.md, \"Places and objects in rounds\"), its plan "
          "checked by VAL on the whole exported PDDL; "
          "*utamp scene*: parse, ground and search of the exported PDDL in utamp's process "
          "as `solve_scene` searches it (STRIPS, lookahead states, the plan shortened, the "

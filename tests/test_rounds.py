@@ -12,6 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from utamp.execution import rounds as R
 from utamp.execution import solve as S
 from utamp.execution import solve_scene
 from utamp.execution.explain import projected_conflict, support_closure
@@ -19,6 +20,7 @@ from utamp.execution.problem import utamp_task
 from utamp.execution.solution import plan_holds
 from utamp.scene import load_scene
 from utamp.search import solve
+from utamp.search.pddl import parse_domain, parse_problem
 
 from .conftest import assert_fd_finds_no_plan, assert_plan_valid
 from .scene_gen import random_default_scene, table_scene
@@ -33,7 +35,7 @@ def _parts(scene) -> dict[str, np.ndarray]:
 def test_the_first_round_keeps_the_free_parts_nearest_the_objects_by_their_names():
     scene = load_scene(random_default_scene(3, robot=FREE))
     assert scene.free_tabletop_parts
-    first = S._first_places(scene)
+    first = R.first_places(scene)
     assert first is not None
     full, kept = _parts(scene), _parts(first)
     assert set(kept) < set(full)
@@ -44,7 +46,7 @@ def test_the_first_round_keeps_the_free_parts_nearest_the_objects_by_their_names
     assert standing == 0                                 # only free parts were left out
     free_kept = len(kept) - sum(1 for o in objects if any(
         np.allclose(o.pose.position[:2], p[:2]) for p in full.values()))
-    assert free_kept == max(S.FIRST_PLACES, S.PLACES_PER_OBJECT * len(objects))
+    assert free_kept == max(R.FIRST_PLACES, R.PLACES_PER_OBJECT * len(objects))
     # the kept free parts are the nearest the objects' centroid: none left out is nearer
     c = np.mean([o.pose.position[:2] for o in objects], axis=0)
     left_out = [np.hypot(*(full[n][:2] - c)) for n in set(full) - set(kept)]
@@ -83,8 +85,8 @@ def test_no_plan_in_the_first_round_plans_again_with_every_place(monkeypatch, ca
     scene = load_scene(ON_TABLE)
     first = solve_scene(scene)
     assert first.solved and "first_round_s" not in first.stats
-    monkeypatch.setattr(S, "FIRST_PLACES", 0)
-    monkeypatch.setattr(S, "PLACES_PER_OBJECT", 0)
+    monkeypatch.setattr(R, "FIRST_PLACES", 0)
+    monkeypatch.setattr(R, "PLACES_PER_OBJECT", 0)
     sol = solve_scene(scene, progress=True)
     assert sol.solved, sol.stats.get("reason")
     total = len(_parts(scene))
@@ -163,10 +165,91 @@ def test_a_smaller_scene_keeps_the_parts_and_the_base_yaw():
 def test_utamp_solve_says_on_how_many_places_it_planned(tmp_path, capsys):
     from utamp.cli import main
     path = tmp_path / "scene.toml"
-    path.write_text(random_default_scene(22, robot=FREE))
+    path.write_text(random_default_scene(7, robot=FREE))
     assert main(["solve", str(path)]) == 0
     err = capsys.readouterr().err
     line = next(x for x in err.splitlines() if x.startswith("places: "))
     kept, total = line.removeprefix("places: ").split(" tabletop")[0].split(
         " of the tables' ")
     assert int(kept) < int(total) and "nearest the objects" in line
+    objects = next(x for x in err.splitlines() if x.startswith("objects: "))
+    moved, of = objects.removeprefix("objects: planned with ").split(" movable")[0].split(
+        " of the ")
+    assert int(moved) < int(of) and "those the goal involves" in objects
+
+
+# ------------------------------------------------------------------ a round of objects
+
+
+BESIDE = table_scene("beside", ["b0 on b3", "hand empty"], {
+    "b0": ([0.04, 0.04, 0.04], [0.50, 0.00, 0.07]),      # on b1
+    "b1": ([0.06, 0.06, 0.05], [0.50, 0.00, 0.025]),
+    "b2": ([0.05, 0.05, 0.05], [0.50, 0.065, 0.025]),    # beside b1, its side's occupant
+    "b3": ([0.06, 0.06, 0.04], [0.40, -0.20, 0.02]),
+    "b4": ([0.06, 0.06, 0.04], [0.40, 0.20, 0.02]),
+    "b5": ([0.04, 0.04, 0.04], [0.40, 0.20, 0.06])},     # on b4, far from the goal
+    robot=FREE)
+
+
+def test_the_movable_objects_are_the_goals_and_those_in_their_way():
+    """b0 and b3 (the goal's); not b1, which b0 rests on, nor b2 beside b1, nor b4 and b5
+    far away. A box on b3 or beside b0 would join them; with b3 under b5 the closure
+    follows b5 to b4's top too but not to b4 (b5 rests on it)."""
+    scene = load_scene(BESIDE)
+    assert R.movable_objects(scene, utamp_task(scene)) == {"b0", "b3"}
+    onto = load_scene(BESIDE.replace('"b0 on b3"', '"b0 on b5"'))
+    assert R.movable_objects(onto, utamp_task(onto)) == {"b0", "b5"}
+    under = load_scene(BESIDE.replace('"b0 on b3"', '"b1 on b3"'))
+    assert R.movable_objects(under, utamp_task(under)) == {"b0", "b1", "b2", "b3"}
+    held = R.movable_objects(scene, utamp_task(scene), held="b5")
+    assert held == {"b0", "b3", "b5"}
+    everything = load_scene(BESIDE.replace('"b0 on b3"', '"b1 on b3", "b4 on b1"'))
+    assert R.movable_objects(everything, utamp_task(everything)) is None
+
+
+def test_a_fixed_object_is_never_picked():
+    """The same task with b0 fixed has no plan (b0 must move), with b1 fixed it has the
+    same plan, and each plan of a round is a plan of the whole task."""
+    scene = load_scene(BESIDE)
+    task = utamp_task(scene)
+    assert solve(task.domain, task.problem).solved
+    assert solve((R.with_fixed(task, {"b0"})).domain,
+                 R.with_fixed(task, {"b0"}).problem).status == "unsolvable"
+    fixed = R.with_fixed(task, {"b1", "b2", "b4", "b5"})
+    res = solve(fixed.domain, fixed.problem)
+    assert res.solved and {s.args[0] for s in res.steps} == {"b0"}
+    assert plan_holds(task, res.plan)
+    dom, prob = fixed.parsed()                       # the atoms as the text has them
+    assert prob.init == parse_problem(fixed.problem, parse_domain(fixed.domain)).init
+
+
+def test_no_plan_in_the_round_of_objects_plans_again_with_every_object(monkeypatch, capsys):
+    """Told that only b0 may move, the round finds no plan (b5 must leave b4's top for
+    b0), and the next round, every object movable, does."""
+    scene = load_scene(BESIDE.replace('"b0 on b3"', '"b0 on b4"'))
+    assert solve_scene(scene).stats["objects_round"] == "3 of 6"
+    monkeypatch.setattr(S, "movable_objects", lambda *a, **k: frozenset({"b0", "b4"}))
+    sol = solve_scene(scene, progress=True)
+    assert sol.solved, sol.stats.get("reason")
+    assert sol.stats["objects_round"] == "6 of 6" and sol.stats["first_objects_s"] > 0
+    assert "b5" in {s.args[0] for s in sol.steps}
+    assert "no plan moving 2 of the 6 objects" in capsys.readouterr().err
+
+
+@settings(max_examples=10, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(seed=st.integers(0, 10**6))
+def test_a_plan_of_the_round_of_objects_is_a_plan_of_the_scene(tmp_path, seed):
+    """Random tables of 8-20 boxes: a plan found moving only some of them is valid on the
+    whole scene's task (VAL and the lifted validator), every place and object in it, and
+    the simulator executes it to the goal."""
+    from utamp.run import execute
+    scene = load_scene(random_default_scene(seed, n_min=8, n_max=20, grow=True))
+    sol = solve_scene(scene, time_limit=60)
+    if not sol.solved:
+        return
+    whole = utamp_task(scene)
+    assert plan_holds(whole, sol.plan)
+    assert_plan_valid(tmp_path, whole.domain, whole.problem, sol.plan)
+    report = execute(scene, sol)
+    assert report.ok and report.goal_reached, str(report.failure)

@@ -397,6 +397,12 @@ def cmd_solve(args) -> int:
             lines.append(f"places: {kept} of the tables' {total} tabletop parts" + (
                 " (those nearest the objects; all of them only when that finds no plan)"
                 if kept != total else " (a first round on fewer found no plan)"))
+        if s.get("objects_round"):
+            moved, total = s["objects_round"].split(" of ")
+            lines.append(f"objects: planned with {moved} of the {total} movable" + (
+                " (those the goal involves and those in their way; all of them only when "
+                "that finds no plan)" if moved != total else
+                " (a first round moving fewer found no plan)"))
         if s.get("agenda_stages"):
             lines.append(f"goal agenda: {s['agenda_stages']} stages, bottom up")
         if s.get("lookaheads"):

@@ -80,3 +80,18 @@ def domain_text(mode: str = "hybrid", denials: bool = False, kin: str = "paper",
                                    f"{m.group(0)}", text)
         assert n == sum(a in keep for a in ("pick", "place", "pick-space", "place-space"))
     return text
+
+
+_PICK = re.compile(r"(\(:action pick(?:-space)?\n.*?:precondition \(and\n)( +)", re.S)
+
+
+def fix_picks(text: str) -> str:
+    """The domain ``text`` with each pick and pick-space asking that the object is not
+    ``(fixed o)``: left where it stands in a round of objects (utamp.execution.rounds).
+    Only a precondition more, so each plan of it is a plan of ``text``."""
+    if V.FIXED_DECLARATION in text:
+        return text
+    out = text.replace("(:predicates\n", f"(:predicates\n    {V.FIXED_DECLARATION}\n", 1)
+    out, n = _PICK.subn(lambda m: f"{m.group(1)}{m.group(2)}{V.NOT_FIXED}\n{m.group(2)}", out)
+    assert n >= 1, "a domain without pick"
+    return out

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from .. import geometry as G
-from ..domains import domain_text
+from ..domains import domain_text, fix_picks
 from ..domains import vocabulary as V
 from ..geometry import GeometryError, Percept, perceive
 from ..geometry.grasps import FINGER_LENGTH
@@ -144,7 +144,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                known: tuple[str, ...] = (),
                held: tuple[str, tuple[str, str, str]] | None = None,
                denied: tuple[V.Fact, ...] = (), percept: Percept | None = None,
-               arm_pass: bool = True) -> UTampTask:
+               arm_pass: bool = True, movable: frozenset[str] | None = None) -> UTampTask:
     """The scene's task as PDDL (domain and problem text) with what perception saw.
 
     ``goal_atoms`` replaces the scene's goal (replanning after a disturbance keeps the
@@ -154,7 +154,9 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     object, which perception then leaves out (:func:`held_facts`). ``denied``: what the
     arm was found unable to do (``vocabulary.denied``), kept out of the plan. ``percept``:
     the scene perceived already (without a held object); ``arm_pass=False`` skips the
-    arm's feasibility pass (a task refused before planning: the paper's Kin stands in)."""
+    arm's feasibility pass (a task refused before planning: the paper's Kin stands in).
+    ``movable``: only these objects may be picked, the others ``(fixed o)`` (a round of
+    objects, utamp.execution.rounds), and the arm's pass asks about these alone."""
     if percept is None or held:
         percept = perceive(scene, exclude=(held[0],) if held else ())
     names = sorted({b.name for b in scene.boxes})
@@ -176,7 +178,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
         else:
             # both finger orders asked of the arm, one per pair in the task (the arm's
             # facts say which it can make: utamp.execution.reach)
-            arm = arm_facts(scene, percept, tuple(mirrored(grasps)), placements)
+            arm = arm_facts(scene, percept, tuple(mirrored(grasps)), placements, movable)
             grasps = tuple(one_per_mirror(grasps))
     init += static_facts(grasps, placements, kin)
     arm_at = len(init)                   # the arm's facts: init[arm_at:arm_end]
@@ -185,6 +187,9 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     arm_end = len(init)
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
+    if movable is not None:
+        init += [str(V.fixed(i.name)) for i in sorted(scene.items, key=lambda i: i.name)
+                 if i.kind == "object" and i.name not in movable]
     tables = frozenset(i.name for i in scene.of_kind("table"))
     if goal_atoms is not None:
         goal = list(goal_atoms)
@@ -205,7 +210,8 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                 f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                 "  (:init\n    " + "\n    ".join(init) + ")\n"
                 "  (:goal (and " + " ".join(goal) + ")))\n")
-    return UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), text(init),
+    domain = domain_text(scene.task.mode, bool(denied), kin, settle)
+    return UTampTask(domain if movable is None else fix_picks(domain), text(init),
                      percept, tuple(goal), kin, arm, note, reduced, text([]),
                      tuple(init[:arm_at] + init[arm_end:]))
 

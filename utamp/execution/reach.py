@@ -77,12 +77,15 @@ def _width(size: np.ndarray, finger: str) -> float:
 _AXIS = {p: axis(p) for p in V.SIDES}
 
 
-def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
+def arm_facts(scene: Scene, percept: Percept, grasps, placements,
+              only: frozenset[str] | None = None) -> ArmFacts:
     """The task's arm facts for ``scene`` as perceived (``percept``), for the task's
     ``grasps`` (mirrors included by the caller) and ``placements``. They depend on
     geometry alone: the same boxes where they were, perceived alike, with the same grasps
     and placements (another goal on the same table, the same scene planned again) give
-    the facts the checker kept (``reused``; the last ``KEPT_RESULTS``)."""
+    the facts the checker kept (``reused``; the last ``KEPT_RESULTS``). ``only``: the
+    picks and places of these objects alone (a round of objects, utamp.execution.rounds;
+    the others still stand in the arm's way)."""
     from ..arm.reach import PoseChecker
     t0 = time.perf_counter()
     static = [i.box() for i in scene.items if i.kind in ("table", "support")]
@@ -90,10 +93,10 @@ def arm_facts(scene: Scene, percept: Percept, grasps, placements) -> ArmFacts:
     geo, sid = _geometry_ids(checker.ids, scene.boxes)
     sig = (tuple((b.name, b.kind, geo[b.name]) for b in scene.boxes), tuple(grasps),
            tuple(placements), frozenset(percept.facts), tuple(sorted(percept.absorbed.items())),
-           frozenset(_rooms(scene)))
+           frozenset(_rooms(scene)), only)
     kept = checker.results.pop(sig, None)
     if kept is None:
-        kept = _arm_facts(scene, percept, grasps, placements, checker, geo, sid, t0)
+        kept = _arm_facts(scene, percept, grasps, placements, checker, geo, sid, t0, only)
         while len(checker.results) >= KEPT_RESULTS:        # the least recently used
             checker.results.pop(next(iter(checker.results)))
         checker.results[sig] = kept
@@ -112,7 +115,8 @@ KEPT_RESULTS = 4
 
 
 def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
-               geo: dict[str, int], sid: dict[str, int], t0: float) -> ArmFacts:
+               geo: dict[str, int], sid: dict[str, int], t0: float,
+               only: frozenset[str] | None = None) -> ArmFacts:
     """:func:`arm_facts` computed (``geo``, ``sid``: :func:`_geometry_ids` of the scene's
     boxes)."""
     from ..arm.reach import Ask, pose_keys
@@ -164,7 +168,7 @@ def _arm_facts(scene: Scene, percept: Percept, grasps, placements, checker,
     memo = checker.memo
     todo: dict = {}                  # memo key -> the judgements' asks, until answered
     steps: list = []                 # what the facts are made from, in order
-    for o1 in objects:
+    for o1 in (objects if only is None else [o for o in objects if o in only]):
         b1 = boxes[o1]
         here = start.get(o1)
         # the hand's pose and pre-grasp pose in the object's frame per grasp (as

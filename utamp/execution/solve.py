@@ -16,6 +16,7 @@ from ..search.solve import IMPROVE_SHARE, PLAIN_MAX_H, PLAIN_S
 from .agenda import goal_stages
 from .explain import conflicting_items, goal_conflict, projected_conflict, unreachable_goal
 from .problem import utamp_task
+from .rounds import first_places, movable_objects, places, with_fixed
 from .solution import Solution, plan_solution
 
 
@@ -73,20 +74,20 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
 
     A scene with free tabletop parts is planned in two rounds of places (as PDDLStream's
     incremental algorithm grounds a growing set of values: Garrett et al., ICAPS 2020):
-    first with only the free parts nearest the objects (``FIRST_PLACES``, or one per
-    object), which a plan mostly needs a few of; only when that finds no plan (in half the
+    first with only the free parts nearest the objects (``rounds.FIRST_PLACES``, or one
+    per object), which a plan mostly needs a few of; only when that finds no plan (in half the
     limit), with all of them, so that "no plan" still means none with every place. The
-    arm's pass and the grounding grow with the places (docs/search.md, "Places in rounds").
+    arm's pass and the grounding grow with the places (docs/search.md, "Places and objects in rounds").
 
     This is the "utamp" method of the run layer's registry (:mod:`utamp.run.methods`),
     where the other methods (the agnostic baseline) are chosen."""
     t0 = time.perf_counter()
     how = dict(samples=samples, progress=progress, goal_atoms=goal_atoms, hand=hand,
                retreat=retreat, known=known, encoding=encoding, held=held, denied=denied)
-    first = _first_places(scene)
+    first = first_places(scene)
     if first is None:
         return _solve_once(scene, time_limit=time_limit, **how)
-    kept, total = _places(first), _places(scene)
+    kept, total = places(first), places(scene)
     # the first round may take half the limit; without a limit, its search is the smaller
     out = _solve_once(first, time_limit=None if time_limit is None else time_limit / 2,
                       **how)
@@ -110,30 +111,6 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     return again
 
 
-# free tabletop parts kept (per table) in the first round: at least FIRST_PLACES, or
-# PLACES_PER_OBJECT for each object. On the random tables of bench/run_defaults.py the
-# plans with every place used at most one free part
-FIRST_PLACES = 4
-PLACES_PER_OBJECT = 1
-
-
-def _first_places(scene: Scene) -> Scene | None:
-    """The first round of places of a scene with free tabletop parts: the same scene with
-    only the free parts nearest its objects (``FIRST_PLACES``, or one per object, per
-    table). None when there is no first round (no free parts, or no fewer of them)."""
-    if not scene.free_tabletop_parts or scene.free_parts_kept is not None:
-        return None
-    n = sum(i.kind == "object" for i in scene.items)
-    first = dataclasses.replace(scene, free_parts_kept=max(FIRST_PLACES,
-                                                           PLACES_PER_OBJECT * n))
-    return first if len(first.boxes) < len(scene.boxes) else None
-
-
-def _places(scene: Scene) -> int:
-    """The scene's tabletop parts (those where objects stand and the free ones)."""
-    return sum(scene.table_of(b.name) is not None for b in scene.boxes)
-
-
 def _solve_once(scene: Scene, *, time_limit: float | None, samples: int, progress: bool,
                 goal_atoms: tuple[str, ...] | None, hand: Pose | None,
                 retreat: Pose | None, known: tuple[str, ...], encoding: str,
@@ -143,38 +120,54 @@ def _solve_once(scene: Scene, *, time_limit: float | None, samples: int, progres
     fresh = goal_atoms is None and held is None
     percept = perceive(scene) if fresh else None
     conflict = goal_conflict(scene, percept) if fresh else ""   # before the arm's pass
-    task = utamp_task(scene, goal_atoms, known, held, tuple(denied), percept=percept,
-                      arm_pass=not conflict)
+    how = (goal_atoms, known, held, tuple(denied))
+    # the first round of objects (utamp.execution.rounds): with an arm, its pass asks
+    # about the movable objects alone; the whole task is built only if that round fails
+    armed = scene.task.kin == "arm" and not conflict
+    task = utamp_task(scene, *how, percept=percept, arm_pass=not (conflict or armed))
+    movable = movable_objects(scene, task, held[0] if held else None)
+    first = None
+    if movable is not None:
+        first = (utamp_task(scene, *how, percept=task.percept, movable=movable) if armed
+                 else with_fixed(task, _objects(scene) - movable))
+    elif armed:
+        task = utamp_task(scene, *how, percept=task.percept)
     t1 = time.perf_counter()
-    refused = conflict or (_out_of_reach(scene, task) if fresh else "")
-    if refused:
-        out = plan_solution(scene, task, None, status="unsolvable")
+    refused = conflict or (_out_of_reach(scene, first or task) if fresh else "")
+    if refused:       # (the goal's objects are movable: the arm says the same of both)
+        out = plan_solution(scene, first or task, None, status="unsolvable")
         out.stats.update(reason=refused, perceive_s=t1 - t0, plan_length=0,
-                         refused="goal" if conflict else "arm", **_arm_stats(task))
+                         refused="goal" if conflict else "arm", **_arm_stats(first or task))
         return out
     if time_limit is not None and t1 - t0 >= time_limit:   # the limit covers perception
         out = plan_solution(scene, task, None, status="timeout")
         out.stats.update(reason="the time limit was reached while perceiving",
                          perceive_s=t1 - t0, plan_length=0)
         return out
-    try:
-        left = None if time_limit is None else time_limit - (t1 - t0)
-        # when the plain search has not ended: the goal's items on fewer objects, which
-        # proves most impossible tables in milliseconds where their spaces take seconds
-        proof = (None if not fresh else lambda: projected_conflict(
-            scene, task, PROOF_S if left is None else min(PROOF_S, left / 4)))
-        tp = time.perf_counter()
-        dom, prob = task.parsed()        # (the arm's facts as atoms: parsed_task)
-        parse_s = time.perf_counter() - tp
-        res = solve(dom, prob, time_limit=None if left is None else left - parse_s,
-                    progress=progress,
-                    proof=proof, **search_options(scene, task.goal_atoms, encoding))
-    except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
-        raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
-                                 f"parse: {exc.message}") from None
-    # the parse made before the search is the search's, as when it reads the text
-    res.stats["parse_s"] = res.stats.get("parse_s", 0.0) + parse_s
-    res.stats["total_s"] = res.stats.get("total_s", 0.0) + parse_s
+    left = None if time_limit is None else time_limit - (t1 - t0)
+    if first is not None:
+        # the objects the goal involves first, in half the time
+        t_r = time.perf_counter()
+        res = _search(scene, first, None if left is None else left / 2, progress, fresh,
+                      encoding)
+        spent = time.perf_counter() - t_r
+        n = len(_objects(scene))
+        if res.solved or res.stats.get("proved") == "proof":   # the proof is the scene's
+            res.stats["objects_round"] = f"{len(movable)} of {n}"
+            task = first
+        else:
+            if progress:
+                print(f"utamp: no plan moving {len(movable)} of the {n} objects (those the "
+                      f"goal involves; {res.status} in {spent:.2f} s): planning with all "
+                      "of them", file=sys.stderr, flush=True)
+            if armed:
+                task = utamp_task(scene, *how, percept=task.percept)
+            spent = time.perf_counter() - t_r
+            res = _search(scene, task, None if left is None else left - spent, progress,
+                          fresh, encoding)
+            res.stats.update(objects_round=f"{n} of {n}", first_objects_s=spent)
+    else:
+        res = _search(scene, task, left, progress, fresh, encoding)
     t2 = time.perf_counter()
     if res.status == "unsolvable" and res.stats.get("expanded") == 0 and goal_atoms is None:
         why = unreachable_goal(scene, task)       # relaxed-unreachable: say which, and why
@@ -212,6 +205,34 @@ def _solve_once(scene: Scene, *, time_limit: float | None, samples: int, progres
     if task.note:
         out.stats["kin_note"] = task.note
     return out
+
+
+def _search(scene: Scene, task, left: float | None, progress: bool, fresh: bool,
+            encoding: str):
+    """The search of a scene's task (``search_options``) in ``left`` seconds, with the
+    proof on fewer objects when the plain search has not ended; the parse counted in it."""
+    # when the plain search has not ended: the goal's items on fewer objects, which
+    # proves most impossible tables in milliseconds where their spaces take seconds
+    proof = (None if not fresh else lambda: projected_conflict(
+        scene, task, PROOF_S if left is None else min(PROOF_S, left / 4)))
+    try:
+        tp = time.perf_counter()
+        dom, prob = task.parsed()        # (the arm's facts as atoms: parsed_task)
+        parse_s = time.perf_counter() - tp
+        res = solve(dom, prob, time_limit=None if left is None else max(left - parse_s, 0.0),
+                    progress=progress, proof=proof,
+                    **search_options(scene, task.goal_atoms, encoding))
+    except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
+        raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
+                                 f"parse: {exc.message}") from None
+    # the parse made before the search is the search's, as when it reads the text
+    res.stats["parse_s"] = res.stats.get("parse_s", 0.0) + parse_s
+    res.stats["total_s"] = res.stats.get("total_s", 0.0) + parse_s
+    return res
+
+
+def _objects(scene: Scene) -> set[str]:
+    return {i.name for i in scene.items if i.kind == "object"}
 
 
 def _stacked(scene, task) -> str:
