@@ -3,7 +3,6 @@ out (perception, the PDDL task, the search, then ``solution.plan_solution``)."""
 
 from __future__ import annotations
 
-import dataclasses
 import sys
 import time
 
@@ -75,9 +74,11 @@ def solve_scene(scene: Scene, *, time_limit: float | None = None, samples: int =
     A scene with free tabletop parts is planned in two rounds of places (as PDDLStream's
     incremental algorithm grounds a growing set of values: Garrett et al., ICAPS 2020):
     first with only the free parts nearest the objects (``rounds.FIRST_PLACES``, or one
-    per object), which a plan mostly needs a few of; only when that finds no plan (in half the
-    limit), with all of them, so that "no plan" still means none with every place. The
-    arm's pass and the grounding grow with the places (docs/search.md, "Places and objects in rounds").
+    per object), which a plan mostly needs a few of; only when that finds no plan (in half
+    the limit), with all of them, so that "no plan" still means none with every place. The
+    arm's pass and the grounding grow with the places. Within each, the objects the goal
+    involves are planned first, the others fixed where they stand (utamp.execution.rounds;
+    docs/search.md, "Places and objects in rounds").
 
     This is the "utamp" method of the run layer's registry (:mod:`utamp.run.methods`),
     where the other methods (the agnostic baseline) are chosen."""
