@@ -61,7 +61,8 @@ def measure(name: str, repeats: int, limit: float) -> dict:
                     plan = solve(d, p, time_limit=limit).plan
                 elif col == "scene":
                     plan = solve(d, p, time_limit=limit,
-                                 **search_options(scene, task.goal_atoms)).plan
+                                 **search_options(scene, task.goal_atoms,
+                                                  percept=task.percept)).plan
                 else:
                     plan = solve_scene(scene, time_limit=limit).plan
                 if col not in ("fd", "lama"):

@@ -98,7 +98,8 @@ def point(spec: str, limit: float, repeats: int, run_fd: dict, run_utamp: dict) 
             times = []
             for _ in range(repeats):
                 t0 = time.perf_counter()
-                res = solve(d, p, time_limit=limit, **search_options(scene, task.goal_atoms))
+                res = solve(d, p, time_limit=limit,
+                            **search_options(scene, task.goal_atoms, percept=task.percept))
                 times.append(time.perf_counter() - t0)
             row["scene"] = {"status": res.status, "s": statistics.median(times),
                             "ground": res.stats.get("ground_actions"),

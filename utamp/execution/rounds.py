@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
+
 from ..domains import fix_picks
 from ..domains import vocabulary as V
 from ..scene.model import Scene
@@ -55,29 +57,59 @@ def movable_objects(scene: Scene, task, held: str | None = None) -> frozenset[st
     it, one in it) but the one it rests on, and the contents of the spaces beside its
     space: what could stand in the way of a pick, a grasp's fingers or a place. A plan
     that must move anything else is found in the next round, with every object."""
-    objects = {i.name for i in scene.items if i.kind == "object"}
-    tables = {i.name for i in scene.of_kind("table")}
-    names = {b.name for b in scene.boxes}
-    seeds = {w for a in task.goal_atoms for w in a.strip("()").split()[1:]
-             if w in names and w not in tables}
-    if any(a.startswith(("(cleaned ", "(cooked ")) for a in task.goal_atoms):
+    kinds = _Kinds.of(scene, str)
+    movable = frozenset(_closure(kinds, task.percept.facts, task.percept.absorbed,
+                                 task.goal_atoms, held))
+    return movable if len(movable) < len(kinds.objects) else None
+
+
+@dataclasses.dataclass(frozen=True)
+class _Kinds:
+    """A scene's box names by kind, as the facts spell them (``case``: str for the
+    scene's own, str.lower for a parsed task's)."""
+    objects: frozenset[str]
+    names: frozenset[str]
+    tables: frozenset[str]
+    spaces: frozenset[str]
+    process: frozenset[str]              # dishwashers and microwaves
+    table_of: dict[str, str]             # tabletop part -> its table
+
+    @staticmethod
+    def of(scene: Scene, case) -> _Kinds:
         tags = (V.DISHWASHER_TAG, V.MICROWAVE_TAG)
-        seeds |= {i.name for i in scene.items if any(t in i.tags for t in tags)}
+        return _Kinds(frozenset(case(i.name) for i in scene.items if i.kind == "object"),
+                      frozenset(case(b.name) for b in scene.boxes),
+                      frozenset(case(i.name) for i in scene.of_kind("table")),
+                      frozenset(case(i.name) for i in scene.items if i.kind == "space"),
+                      frozenset(case(i.name) for i in scene.items
+                                if any(t in i.tags for t in tags)),
+                      {case(b.name): case(t) for b in scene.boxes
+                       if (t := scene.table_of(b.name)) is not None})
+
+
+def _closure(kinds: _Kinds, facts, absorbed: dict[str, str], goal_atoms, held: str | None
+             ) -> set[str]:
+    """:func:`movable_objects`'s objects, from ``facts`` (tuples: ``("oc", part, a, b)``),
+    ``absorbed`` (object -> its space) and the goal atoms (PDDL text)."""
+    objects, names = kinds.objects, kinds.names
+    seeds = {w for a in goal_atoms for w in a.strip("()").split()[1:]
+             if w in names and w not in kinds.tables}
+    if any(a.startswith(("(cleaned ", "(cooked ")) for a in goal_atoms):
+        seeds |= kinds.process
     if held:
         seeds.add(held)
-    facts = task.percept.facts
     support = {o: s[0] for o, s in V.resting(facts, objects).items()}
     # an object to leave on a table where it does not stand, no part of the table free:
     # one standing on it must make room (the shelf tables of bench/run_defaults.py)
-    for a in task.goal_atoms:
+    for a in goal_atoms:
         if not V.is_on_table(a):
             continue
         o, t = a.strip("()").split()[1:3]
-        if scene.table_of(support.get(o, "")) == t:
+        if kinds.table_of.get(support.get(o, "")) == t:
             continue
-        if not any(scene.table_of(b.name) == t and b.name not in support.values()
-                   for b in scene.boxes):
-            seeds |= {x for x, s in support.items() if scene.table_of(s) == t}
+        taken = set(support.values())
+        if not any(tt == t and p not in taken for p, tt in kinds.table_of.items()):
+            seeds |= {x for x, s in support.items() if kinds.table_of.get(s) == t}
     near: dict[str, set[str]] = {}
     for f in facts:
         if f[0] == "oc" and f[2] in names and f[3] in names:
@@ -86,14 +118,14 @@ def movable_objects(scene: Scene, task, held: str | None = None) -> frozenset[st
     # a space's contents, and the spaces beside each (a pick or place in a space puts the
     # palm and fingers into those, which must be empty: pick-space, place-space)
     contents: dict[str, set[str]] = {}
-    for o, sp in task.percept.absorbed.items():
+    for o, sp in absorbed.items():
         contents.setdefault(sp, set()).add(o)
     keep = set(seeds)
     todo = list(seeds)
     while todo:
         r = todo.pop()
         reach = {x for x in near.get(r, ()) if support.get(r) != x}
-        space = task.percept.absorbed.get(r) if r in objects else r   # (None: none)
+        space = absorbed.get(r) if r in objects else r   # (None: none)
         if space is not None:
             reach |= contents.get(space, set())
             for beside in near.get(space, ()):
@@ -102,8 +134,52 @@ def movable_objects(scene: Scene, task, held: str | None = None) -> frozenset[st
             if x in objects and x not in keep:
                 keep.add(x)
                 todo.append(x)
-    movable = frozenset(keep & objects)
-    return movable if len(movable) < len(objects) else None
+    return keep & objects
+
+
+# the schemas that move their first argument
+_MOVES = ("pick", "place", "pick-space", "place-space")
+
+
+def stage_ops(scene: Scene, percept=None):
+    """For a goal agenda's stages on the scene's STRIPS task (utamp.search.agenda.staged):
+    the operators that move the objects the stage's new items involve, as
+    :func:`movable_objects` finds them in the stage's initial state, and every operator
+    that moves nothing; None when those are all. The ground task has no static facts
+    (which spaces are beside which): ``percept``'s, the scene as perceived, stand in.
+    kitchen:25 (100 stages, 77,775 operators): each stage then searches over the moves of
+    a few objects."""
+    kinds = _Kinds.of(scene, str.lower)
+    memo: dict[int, tuple] = {}
+    seen = [tuple(w.lower() for w in f) for f in (percept.facts if percept else ())
+            if f[0] in ("oc", "force")]
+
+    def ops(task, state: np.ndarray, atoms: list[str]) -> np.ndarray | None:
+        got = memo.get(id(task))
+        if got is None or got[0] is not task:
+            parsed = [tuple(f[1:-1].split()) if f.startswith(("(oc ", "(force ")) else None
+                      for f in task.facts]
+            index = {o: i for i, o in enumerate(task.objects)}
+            moves = np.isin(task.op_schema, [i for i, n in enumerate(task.schema_names)
+                                             if n in _MOVES])
+            mover = np.where(moves, task.op_args[:, 0], -1)
+            fluent = set(task.facts)
+            static = [f for f in seen if "(" + " ".join(f) + ")" not in fluent]
+            memo.clear()
+            got = memo[id(task)] = (task, parsed, index, mover, static)
+        _, parsed, index, mover, static = got
+        facts = static + [f for i in state.tolist() if (f := parsed[i]) is not None]
+        absorbed = {f[3]: f[2] for f in facts
+                    if f[1] == V.IN and f[2] in kinds.spaces and f[3] in kinds.objects}
+        held = next((f[3] for f in facts if f[1] == V.IN and f[2] == V.HAND
+                     and f[3] in kinds.objects), None)
+        keep = _closure(kinds, facts, absorbed, atoms, held)
+        if len(keep) >= len(kinds.objects):
+            return None
+        ids = [index[o] for o in keep if o in index]
+        return np.flatnonzero((mover < 0) | np.isin(mover, ids)).astype(np.int64)
+
+    return ops
 
 
 def with_fixed(task, fixed) -> object:

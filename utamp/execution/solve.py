@@ -15,7 +15,7 @@ from ..search.solve import IMPROVE_SHARE, PLAIN_MAX_H, PLAIN_S
 from .agenda import goal_stages
 from .explain import conflicting_items, goal_conflict, projected_conflict, unreachable_goal
 from .problem import utamp_task
-from .rounds import first_places, movable_objects, places, with_fixed
+from .rounds import first_places, movable_objects, places, stage_ops, with_fixed
 from .solution import Solution, plan_solution
 
 
@@ -39,19 +39,22 @@ PROOF_S = 1.0
 
 
 def search_options(scene: Scene, goal_atoms: tuple[str, ...],
-                   encoding: str = SCENE_ENCODING) -> dict:
+                   encoding: str = SCENE_ENCODING, percept=None) -> dict:
     """How a scene's task is searched (:func:`utamp.search.solve`'s keywords): the
     encoding, the goal agenda of ``[task] agenda``, and with ``[task] lookahead`` (the
     default) the operators that clobber the goal's last (utamp.search.order), the plain
     search for ``PLAIN_S`` (unless the initial h_FF is ``PLAIN_MAX_H`` or more), then the
     lookahead states and, under the default agenda, one stage per object; the plan found
     made shorter in a neighbourhood of up to ``IMPROVE_SHARE`` states a depth for each
-    state the search evaluated."""
+    state the search evaluated; each stage searched first over the moves of the objects
+    its items involve (``rounds.stage_ops``, the STRIPS encoding; ``percept``: the scene
+    as perceived, whose static relations it reads)."""
     on = scene.task.lookahead
     return dict(encoding=encoding, agenda=goal_stages(goal_atoms, scene.task.agenda),
                 lookahead=SCENE_LOOKAHEAD if on else 0, plain_first=PLAIN_S if on else 0.0,
                 plain_max_h=PLAIN_MAX_H if on else None, clobbers_last=on,
                 improve=IMPROVE_SHARE if on else 0.0,
+                stage_ops=stage_ops(scene, percept) if on and encoding == "strips" else None,
                 items=goal_stages(goal_atoms, "items") if (
                     on and scene.task.agenda == "towers") else None)
 
@@ -222,7 +225,7 @@ def _search(scene: Scene, task, left: float | None, progress: bool, fresh: bool,
         parse_s = time.perf_counter() - tp
         res = solve(dom, prob, time_limit=None if left is None else max(left - parse_s, 0.0),
                     progress=progress, proof=proof,
-                    **search_options(scene, task.goal_atoms, encoding))
+                    **search_options(scene, task.goal_atoms, encoding, task.percept))
     except PDDLError as exc:      # the task is utamp's text: its error is utamp's bug
         raise GeneratedTaskError(f"the task utamp built for scene {scene.name!r} does not "
                                  f"parse: {exc.message}") from None

@@ -14,10 +14,15 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 
 import numpy as np
 
-from .task import GroundTask
+from .task import GroundTask, select_ops
+
+# which operators a stage may use: (task, the stage's initial state as fact ids, the goal
+# atoms the stage adds) -> ascending operator ids, or None for all of them
+StageOps = Callable[[GroundTask, np.ndarray, list[str]], "np.ndarray | None"]
 
 
 def _apply(task: GroundTask, state: set[int], op: int) -> None:
@@ -25,14 +30,17 @@ def _apply(task: GroundTask, state: set[int], op: int) -> None:
     state.update(task.add_idx[task.add_ptr[op]:task.add_ptr[op + 1]].tolist())
 
 
-def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float | None
-           ) -> tuple[list[int], dict] | None:
+def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float | None,
+           stage_ops: StageOps | None = None) -> tuple[list[int], dict] | None:
     """The operators of a plan for ``task`` reaching the goal atoms of ``stages`` (each
     stage's atoms added to the ones before; the last should hold the whole goal), each
     stage searched from the state the one before ended in, and the searches' summed
     statistics. ``search(task, time_limit)`` is one search (a ``SearchOutcome``: status,
     plan as operator ids, stats). None when an atom is not one of the task's facts or a
-    stage finds no plan."""
+    stage finds no plan. ``stage_ops``: the operators each stage searches over first (a
+    scene's: those that move the objects the stage's items involve,
+    utamp.execution.rounds.stage_ops); a stage that finds no plan with them is searched
+    again with every operator."""
     index = {f: i for i, f in enumerate(task.facts)}
     if any(a not in index for s in stages for a in s):
         return None
@@ -42,23 +50,36 @@ def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float 
     plan: list[int] = []
     stats: dict = {}
     for atoms in stages:
+        new = [a for a in dict.fromkeys(atoms) if index[a] not in goal]
         goal += [index[a] for a in atoms if index[a] not in goal]
-        sub = dataclasses.replace(task, init=np.array(sorted(state), dtype=np.int32),
-                                  goal=np.array(goal, dtype=np.int32), stats={})
-        left = None if time_limit is None else time_limit - (time.perf_counter() - t0)
-        if left is not None and left <= 0:
-            return None
-        res = search(sub, left)
+        init = np.array(sorted(state), dtype=np.int32)
+        some = stage_ops(task, init, new) if stage_ops is not None else None
+        res = None
+        if some is not None and len(some) < task.n_ops:
+            left = None if time_limit is None else time_limit - (time.perf_counter() - t0)
+            if left is not None and left <= 0:
+                return None
+            sub = dataclasses.replace(select_ops(task, some), init=init,
+                                      goal=np.array(goal, dtype=np.int32))
+            res = search(sub, left)
+            stats["stages_on_fewer_ops"] = stats.get("stages_on_fewer_ops", 0) + 1
+            _add(stats, res.stats)
+            if res.status == "solved":
+                res = dataclasses.replace(res, plan=[int(some[o]) for o in res.plan])
+            else:
+                stats["stages_again"] = stats.get("stages_again", 0) + 1
+                res = None
+        if res is None:
+            sub = dataclasses.replace(task, init=init, goal=np.array(goal, dtype=np.int32),
+                                      stats={})
+            left = None if time_limit is None else time_limit - (time.perf_counter() - t0)
+            if left is not None and left <= 0:
+                return None
+            res = search(sub, left)
+            _add(stats, res.stats)
         if res.status != "solved":
             return None
         ops = list(res.plan)
-        for k, v in res.stats.items():
-            if isinstance(v, (int, float)) and k in ("expanded", "evaluated", "generated",
-                                                    "search_s", "setup_s", "jit_s",
-                                                    "lookaheads", "lookahead_ops"):
-                stats[k] = stats.get(k, 0) + v
-            elif k != "evals_per_s":
-                stats.setdefault(k, v)
         for op in ops:
             _apply(task, state, op)
         plan += ops
@@ -66,3 +87,14 @@ def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float 
     stats["evals_per_s"] = (stats.get("evaluated", 0) / stats["search_s"]
                             if stats.get("search_s") else 0.0)
     return plan, stats
+
+
+def _add(stats: dict, more: dict) -> None:
+    """A stage search's statistics added to the agenda's (counts and times summed)."""
+    for k, v in more.items():
+        if isinstance(v, (int, float)) and k in ("expanded", "evaluated", "generated",
+                                                "search_s", "setup_s", "jit_s",
+                                                "lookaheads", "lookahead_ops"):
+            stats[k] = stats.get(k, 0) + v
+        elif k != "evals_per_s":
+            stats.setdefault(k, v)

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import OutOfTime, check_deadline
+from .agenda import StageOps
 from .ground import ground_actions, strips_task
 from .pddl import Domain, Problem, parse_domain, parse_problem
 from .plan import PlanOutcome, Step
@@ -69,7 +70,7 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
           lookahead: int = 0, items: list[list[str]] | None = None,
           plain_first: float = 0.0, plain_max_h: int | None = None,
           clobbers_last: bool = False, proof: Callable[[], str] | None = None,
-          improve: float = 0.0) -> SearchResult:
+          improve: float = 0.0, stage_ops: StageOps | None = None) -> SearchResult:
     """Plan for ``problem`` in ``domain`` (paths, PDDL text, or parsed objects).
 
     ``encoding`` picks the task the search runs on: ``"fdr"`` (default; Fast Downward's
@@ -95,6 +96,8 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
     shorter (utamp.search.neighbourhood: action elimination and the plan's neighbourhood
     searched ever deeper) in at most ``improve`` states a depth for each state the search
     evaluated (scenes: ``IMPROVE_SHARE``; 0, the default, keeps Fast Downward's plan).
+    ``stage_ops``: the operators each stage of ``agenda`` or ``items`` searches over first
+    (utamp.search.agenda.staged; scenes: utamp.execution.rounds.stage_ops).
     """
     t0 = time.perf_counter()
     dom = domain if isinstance(domain, Domain) else parse_domain(domain)
@@ -111,7 +114,7 @@ def solve(domain: str | Path | Domain, problem: str | Path | Problem, *, heurist
         task = reorder(task)
     t2 = time.perf_counter()
     deadline = None if time_limit is None else t0 + time_limit
-    how = _How(heuristic, preferred, memory_limit_mb, progress)
+    how = _How(heuristic, preferred, memory_limit_mb, progress, stage_ops)
     if not lookahead:
         res = _search(task, how, agenda, None, 0, deadline)
     elif plain_first <= 0:
@@ -189,6 +192,7 @@ class _How:
     preferred: bool
     memory_limit_mb: float | None
     progress: bool
+    stage_ops: StageOps | None = None
 
 
 def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
@@ -210,7 +214,7 @@ def _search(task: GroundTask, how: _How, agenda: list[list[str]] | None,
 
     def staged(stages: list[list[str]]) -> SearchResult | None:
         return _solve_agenda(task, stages, how.heuristic, how.preferred,
-                             how.memory_limit_mb, left(), lookahead)
+                             how.memory_limit_mb, left(), lookahead, how.stage_ops)
 
     res = None
     failed = False          # a stage found no plan: a dead end, or items that cannot all hold
@@ -280,7 +284,8 @@ def _shorter(staged: SearchResult, task: GroundTask, how: _How, lookahead: int,
 
 def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
                   preferred: bool, memory_limit_mb: float | None,
-                  time_limit: float | None, lookahead: int = 0) -> SearchResult | None:
+                  time_limit: float | None, lookahead: int = 0,
+                  stage_ops: StageOps | None = None) -> SearchResult | None:
     """The plan of the staged searches (utamp.search.agenda), or None."""
     from .agenda import staged
     from .lazy_search import lazy_gbfs, warm_up
@@ -288,7 +293,7 @@ def _solve_agenda(task: GroundTask, agenda: list[list[str]], heuristic: str,
     jit = warm_up()
     got = staged(task, agenda, lambda sub, left: lazy_gbfs(
         sub, heuristic=heuristic, preferred=preferred, time_limit=left,
-        memory_limit_mb=memory_limit_mb, lookahead=lookahead), time_limit)
+        memory_limit_mb=memory_limit_mb, lookahead=lookahead), time_limit, stage_ops)
     if got is None:
         return None
     plan, stats = got

@@ -7,6 +7,7 @@ formatted on demand, because large U-TAMP tasks have 10^5 operators and plans us
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -133,3 +134,22 @@ class GroundTask:
             return [self.facts[f] for f in idx[ptr[i]:ptr[i + 1]]]
         return (part(self.pre_ptr, self.pre_idx), part(self.add_ptr, self.add_idx),
                 part(self.del_ptr, self.del_idx))
+
+
+def select_ops(task: GroundTask, ops: np.ndarray) -> GroundTask:
+    """``task`` with only the operators ``ops`` (ascending ids), in the same successor
+    order: a stage of a goal agenda searched over some of them (utamp.search.agenda). Its
+    operator ``i`` is ``task``'s ``ops[i]``."""
+    ops = np.asarray(ops, dtype=np.int64)
+    pre = csr_select_rows(task.pre_ptr, task.pre_idx, ops)
+    add = csr_select_rows(task.add_ptr, task.add_idx, ops)
+    dele = csr_select_rows(task.del_ptr, task.del_idx, ops)
+    rank = None
+    if task.succ_rank is not None:
+        order = np.argsort(np.asarray(task.succ_rank)[ops], kind="stable")
+        rank = np.empty(len(ops), dtype=np.asarray(task.succ_rank).dtype)
+        rank[order] = np.arange(len(ops))
+    return dataclasses.replace(task, pre_ptr=pre[0], pre_idx=pre[1], add_ptr=add[0],
+                               add_idx=add[1], del_ptr=dele[0], del_idx=dele[1],
+                               op_schema=task.op_schema[ops], op_args=task.op_args[ops],
+                               succ_rank=rank, relaxed_unsolvable=False, stats={})
