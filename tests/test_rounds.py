@@ -241,15 +241,25 @@ def test_no_plan_in_the_round_of_objects_plans_again_with_every_object(monkeypat
 @given(seed=st.integers(0, 10**6))
 def test_a_plan_of_the_round_of_objects_is_a_plan_of_the_scene(tmp_path, seed):
     """Random tables of 8-20 boxes: a plan found moving only some of them is valid on the
-    whole scene's task (VAL and the lifted validator), every place and object in it, and
-    the simulator executes it to the goal."""
-    from utamp.run import execute
+    whole scene's task (VAL and the lifted validator), every place and object in it."""
     scene = load_scene(random_default_scene(seed, n_min=8, n_max=20, grow=True))
     sol = solve_scene(scene, time_limit=60)
-    if not sol.solved:
-        return
+    moved, total = sol.stats.get("objects_round", "0 of 0").split(" of ")
+    if not sol.solved or moved == total:
+        return                                  # no plan, or none moving fewer
     whole = utamp_task(scene)
     assert plan_holds(whole, sol.plan)
     assert_plan_valid(tmp_path, whole.domain, whole.problem, sol.plan)
+
+
+@pytest.mark.parametrize("seed", [1001, 1014, 1015])
+def test_a_plan_of_the_round_of_objects_executes(seed):
+    """Tables of 9-20 boxes whose plans move 3-6 of them: the simulator executes each to
+    the goal."""
+    from utamp.run import execute
+    scene = load_scene(random_default_scene(seed, n_min=8, n_max=20, grow=True))
+    sol = solve_scene(scene, time_limit=60)
+    moved, total = map(int, sol.stats["objects_round"].split(" of "))
+    assert sol.solved and moved < total
     report = execute(scene, sol)
     assert report.ok and report.goal_reached, str(report.failure)

@@ -27,10 +27,12 @@ def domain():
 
 @pytest.fixture(scope="module")
 def full_domain():
-    """The domain with every action, the arm's denials, the stricter kin test and the
-    settle action (utamp.domains.domain_text)."""
-    from utamp.domains import domain_text
-    return parse_domain(domain_text("hybrid", denials=True, kin="base-or-top", settle=True))
+    """The domain with every action, the arm's denials, the stricter kin test, the
+    settle action (utamp.domains.domain_text) and the fixed objects of a round
+    (utamp.domains.fix_picks)."""
+    from utamp.domains import domain_text, fix_picks
+    return parse_domain(fix_picks(domain_text("hybrid", denials=True, kin="base-or-top",
+                                              settle=True)))
 
 
 def test_every_predicate_has_a_builder_of_its_arity(full_domain):

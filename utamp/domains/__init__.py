@@ -87,11 +87,11 @@ _PICK = re.compile(r"(\(:action pick(?:-space)?\n.*?:precondition \(and\n)( +)",
 
 def fix_picks(text: str) -> str:
     """The domain ``text`` with each pick and pick-space asking that the object is not
-    ``(fixed o)``: left where it stands in a round of objects (utamp.execution.rounds).
+    ``(stays o)``: left where it stands in a round of objects (utamp.execution.rounds).
     Only a precondition more, so each plan of it is a plan of ``text``."""
-    if V.FIXED_DECLARATION in text:
+    if V.STAYS_DECLARATION in text:
         return text
-    out = text.replace("(:predicates\n", f"(:predicates\n    {V.FIXED_DECLARATION}\n", 1)
-    out, n = _PICK.subn(lambda m: f"{m.group(1)}{m.group(2)}{V.NOT_FIXED}\n{m.group(2)}", out)
+    out = text.replace("(:predicates\n", f"(:predicates\n    {V.STAYS_DECLARATION}\n", 1)
+    out, n = _PICK.subn(lambda m: f"{m.group(1)}{m.group(2)}{V.NOT_STAYS}\n{m.group(2)}", out)
     assert n >= 1, "a domain without pick"
     return out

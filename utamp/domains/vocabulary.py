@@ -174,14 +174,14 @@ SETTLE_DECLARATIONS = ("(part-of ?p ?t - thing)", "(on-table ?o ?t - thing)",
                        "(settled ?o - thing)")
 
 
-def fixed(obj: str) -> Fact:
+def stays(obj: str) -> Fact:
     """``obj`` stays where it stands in this round of objects: no Pick takes it (the first
     round plans with the objects the goal involves: utamp.execution.rounds)."""
-    return Fact("fixed", obj)
+    return Fact("stays", obj)
 
 
-NOT_FIXED = f"(not {fixed('?o1')})"           # each pick's line in a round of objects
-FIXED_DECLARATION = "(fixed ?o - thing)"
+NOT_STAYS = f"(not {stays('?o1')})"           # each pick's line in a round of objects
+STAYS_DECLARATION = "(stays ?o - thing)"
 
 
 def is_on_table(atom: str) -> bool:
@@ -232,7 +232,7 @@ PREDICATES: dict[str, int] = {"oc": 3, "base": 2, "force": 2, "isgrasp": 3, "iso
                               "room": 1, "askew": 1, "cleaned": 1, "cooked": 1,
                               "denied": 3, "kin-palm": 3, "arm-pick": 6, "arm-place": 6,
                               "part-of": 2, "on-table": 2, "settled": 1, "resting-on": 2,
-                              "fixed": 1}
+                              "stays": 1}
 
 # ---------------------------------------------------------------------------- compounds
 

@@ -155,7 +155,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     arm was found unable to do (``vocabulary.denied``), kept out of the plan. ``percept``:
     the scene perceived already (without a held object); ``arm_pass=False`` skips the
     arm's feasibility pass (a task refused before planning: the paper's Kin stands in).
-    ``movable``: only these objects may be picked, the others ``(fixed o)`` (a round of
+    ``movable``: only these objects may be picked, the others ``(stays o)`` (a round of
     objects, utamp.execution.rounds), and the arm's pass asks about these alone."""
     if percept is None or held:
         percept = perceive(scene, exclude=(held[0],) if held else ())
@@ -188,7 +188,7 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
     if movable is not None:
-        init += [str(V.fixed(i.name)) for i in sorted(scene.items, key=lambda i: i.name)
+        init += [str(V.stays(i.name)) for i in sorted(scene.items, key=lambda i: i.name)
                  if i.kind == "object" and i.name not in movable]
     tables = frozenset(i.name for i in scene.of_kind("table"))
     if goal_atoms is not None:

@@ -9,7 +9,7 @@ is, step for step, a plan of the scene (tests/test_rounds.py checks it with VAL)
   (``FIRST_PLACES``, or ``PLACES_PER_OBJECT`` for each object);
 - *objects*: only the objects the goal names, and those in their way (resting on them,
   beside them, transitively), may be picked; the others stay where they stand, as
-  obstacles and supports (``(fixed o)``: :func:`movable_objects`, :func:`with_fixed`).
+  obstacles and supports (``(stays o)``: :func:`movable_objects`, :func:`with_fixed`).
   A random table of 100 boxes whose goal moves three of them grounds 800,910 actions on
   its first round of places, 5 of them movable: a fraction of that.
 """
@@ -94,7 +94,7 @@ def _closure(kinds: _Kinds, facts, absorbed: dict[str, str], goal_atoms, held: s
     objects, names = kinds.objects, kinds.names
     seeds = {w for a in goal_atoms for w in a.strip("()").split()[1:]
              if w in names and w not in kinds.tables}
-    if any(a.startswith(("(cleaned ", "(cooked ")) for a in goal_atoms):
+    if any(a.startswith(_PROCESS) for a in goal_atoms):
         seeds |= kinds.process
     if held:
         seeds.add(held)
@@ -112,7 +112,7 @@ def _closure(kinds: _Kinds, facts, absorbed: dict[str, str], goal_atoms, held: s
             seeds |= {x for x, s in support.items() if kinds.table_of.get(s) == t}
     near: dict[str, set[str]] = {}
     for f in facts:
-        if f[0] == "oc" and f[2] in names and f[3] in names:
+        if f[0] == _OC and f[2] in names and f[3] in names:
             near.setdefault(f[2], set()).add(f[3])
             near.setdefault(f[3], set()).add(f[2])
     # a space's contents, and the spaces beside each (a pick or place in a space puts the
@@ -137,6 +137,9 @@ def _closure(kinds: _Kinds, facts, absorbed: dict[str, str], goal_atoms, held: s
     return keep & objects
 
 
+# the predicates read here, as the vocabulary spells them
+_OC, _FORCE = V.oc("?", "?", "?").pred, V.force("?", "?").pred
+_PROCESS = tuple(f"({make('?').pred} " for make in V.PROCESS_GOALS.values())
 # the schemas that move their first argument
 _MOVES = ("pick", "place", "pick-space", "place-space")
 
@@ -152,12 +155,13 @@ def stage_ops(scene: Scene, percept=None):
     kinds = _Kinds.of(scene, str.lower)
     memo: dict[int, tuple] = {}
     seen = [tuple(w.lower() for w in f) for f in (percept.facts if percept else ())
-            if f[0] in ("oc", "force")]
+            if f[0] in (_OC, _FORCE)]
 
     def ops(task, state: np.ndarray, atoms: list[str]) -> np.ndarray | None:
         got = memo.get(id(task))
         if got is None or got[0] is not task:
-            parsed = [tuple(f[1:-1].split()) if f.startswith(("(oc ", "(force ")) else None
+            parsed = [tuple(f[1:-1].split()) if f.startswith((f"({_OC} ", f"({_FORCE} "))
+                      else None
                       for f in task.facts]
             index = {o: i for i, o in enumerate(task.objects)}
             moves = np.isin(task.op_schema, [i for i, n in enumerate(task.schema_names)
@@ -184,8 +188,8 @@ def stage_ops(scene: Scene, percept=None):
 
 def with_fixed(task, fixed) -> object:
     """``task`` (a :class:`utamp.execution.problem.UTampTask`) with the objects ``fixed``
-    left where they stand: ``(fixed o)`` facts and no pick of them (``fix_picks``)."""
-    facts = tuple(str(V.fixed(o)) for o in sorted(fixed))
+    left where they stand: ``(stays o)`` facts and no pick of them (``fix_picks``)."""
+    facts = tuple(str(V.stays(o)) for o in sorted(fixed))
     head = "  (:init\n    "
     assert head in task.problem
     return dataclasses.replace(
