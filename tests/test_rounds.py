@@ -22,7 +22,7 @@ from utamp.scene import load_scene
 from utamp.search import solve
 from utamp.search.pddl import parse_domain, parse_problem
 
-from .conftest import assert_fd_finds_no_plan, assert_plan_valid
+from .conftest import assert_fd_finds_no_plan, assert_plan_valid, sized
 from .scene_gen import random_default_scene, table_scene
 
 FREE = 'model = "none"'
@@ -263,3 +263,66 @@ def test_a_plan_of_the_round_of_objects_executes(seed):
     assert sol.solved and moved < total
     report = execute(scene, sol)
     assert report.ok and report.goal_reached, str(report.failure)
+
+
+def _reference_closure(scene, task, held=None) -> set[str]:
+    """The round of objects' closure written plainly over perception's facts (dicts and
+    sets, no arrays): what utamp.execution.rounds finds with numpy."""
+    from utamp.domains import vocabulary as V
+    objects = {i.name for i in scene.items if i.kind == "object"}
+    names = {b.name for b in scene.boxes}
+    tables = {i.name for i in scene.of_kind("table")}
+    facts, absorbed = task.percept.facts, task.percept.absorbed
+    seeds = {w for a in task.goal_atoms for w in a.strip("()").split()[1:]
+             if w in names and w not in tables}
+    if any(a.startswith(("(cleaned ", "(cooked ")) for a in task.goal_atoms):
+        seeds |= {i.name for i in scene.items if {"dishwasher", "microwave"} & set(i.tags)}
+    if held:
+        seeds.add(held)
+    support = {o: s[0] for o, s in V.resting(facts, objects).items()}
+    for a in task.goal_atoms:
+        if a.startswith("(on-table "):
+            o, t = a.strip("()").split()[1:3]
+            if scene.table_of(support.get(o, "")) != t and not any(
+                    scene.table_of(b.name) == t and b.name not in support.values()
+                    for b in scene.boxes):
+                seeds |= {x for x, s in support.items() if scene.table_of(s) == t}
+    near: dict[str, set[str]] = {}
+    for f in facts:
+        if f[0] == "oc" and f[2] in names and f[3] in names:
+            near.setdefault(f[2], set()).add(f[3])
+            near.setdefault(f[3], set()).add(f[2])
+    contents: dict[str, set[str]] = {}
+    for o, sp in absorbed.items():
+        contents.setdefault(sp, set()).add(o)
+    keep, todo = set(seeds), list(seeds)
+    while todo:
+        r = todo.pop()
+        reach = {x for x in near.get(r, ()) if support.get(r) != x}
+        space = absorbed.get(r) if r in objects else r
+        if space is not None:
+            reach |= contents.get(space, set())
+            for beside in near.get(space, ()):
+                reach |= contents.get(beside, set())
+        for x in reach - keep:
+            if x in objects:
+                keep.add(x)
+                todo.append(x)
+    return keep & objects
+
+
+@settings(max_examples=sized(40), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 10**6), shelf=st.booleans())
+def test_the_movable_objects_are_the_plain_closure(seed, shelf):
+    """Random tables and shelves: the movable objects are those of the closure written
+    plainly (``_reference_closure``), with and without an object in the hand."""
+    from .scene_gen import random_shelf_scene
+    scene = load_scene(random_shelf_scene(seed, robot=FREE) if shelf
+                       else random_default_scene(seed, n_min=3, n_max=14, grow=True))
+    task = utamp_task(scene)
+    objects = {i.name for i in scene.items if i.kind == "object"}
+    for held in (None, sorted(objects)[seed % len(objects)]):
+        want = _reference_closure(scene, task, held)
+        got = R.movable_objects(scene, task, held)
+        assert (set(got) if got is not None else objects) == want

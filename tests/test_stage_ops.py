@@ -118,3 +118,34 @@ def test_kitchen_plans_on_fewer_operators_are_plans_of_the_whole_task(tmp_path):
     assert_plan_valid(tmp_path, whole.domain, whole.problem, sol.plan)
     report = execute(scene, sol)
     assert report.ok and report.goal_reached, str(report.failure)
+
+
+def test_a_stage_at_the_start_moves_what_the_round_of_objects_would():
+    """From the initial state, a stage's operators move exactly the objects the round of
+    objects finds for the stage's items from perception (the task's facts read back and
+    the static relations stand in for it), on kitchen, sort-clutter and a shelf."""
+    import dataclasses
+
+    from utamp.execution.rounds import movable_objects
+    from utamp.scene import load_scene
+
+    from .scene_gen import random_shelf_scene
+    for scene in (open_scene("kitchen:4"), open_scene("sort-clutter"),
+                  load_scene(random_shelf_scene(3, robot='model = "none"'))):
+        task = utamp_task(scene)
+        dom, prob = task.parsed()
+        g = strips_task(ground_actions(dom, prob))
+        ops = stage_ops(scene, task.percept)
+        objects = {i.name for i in scene.items if i.kind == "object"}
+        for atom in task.goal_atoms:
+            some = ops(g, g.init, [atom])
+            want = movable_objects(scene, dataclasses.replace(task, goal_atoms=(atom,)))
+            if want is None:
+                assert some is None
+                continue
+            moved = {g.op_step(o)[1][0] for o in some if g.op_step(o)[0] in (
+                "pick", "place", "pick-space", "place-space")}
+            # (an object with no move at all in the task is in neither)
+            can_move = {g.op_step(o)[1][0] for o in range(g.n_ops) if g.op_step(o)[0] in (
+                "pick", "place", "pick-space", "place-space")}
+            assert moved == set(want) & can_move & objects, (scene.name, atom)

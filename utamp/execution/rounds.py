@@ -58,7 +58,7 @@ def movable_objects(scene: Scene, task, held: str | None = None) -> frozenset[st
     space: what could stand in the way of a pick, a grasp's fingers or a place. A plan
     that must move anything else is found in the next round, with every object."""
     kinds = _Kinds.of(scene, str)
-    movable = frozenset(_closure(kinds, task.percept.facts, task.percept.absorbed,
+    movable = frozenset(_closure(kinds, _Relations.of(kinds, task.percept.facts),
                                  task.goal_atoms, held))
     return movable if len(movable) < len(kinds.objects) else None
 
@@ -73,72 +73,120 @@ class _Kinds:
     spaces: frozenset[str]
     process: frozenset[str]              # dishwashers and microwaves
     table_of: dict[str, str]             # tabletop part -> its table
+    order: tuple[str, ...] = ()          # the boxes by index
+    index: dict[str, int] = dataclasses.field(default_factory=dict)
+    is_object: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0, bool))
+    is_space: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0, bool))
 
     @staticmethod
     def of(scene: Scene, case) -> _Kinds:
         tags = (V.DISHWASHER_TAG, V.MICROWAVE_TAG)
-        return _Kinds(frozenset(case(i.name) for i in scene.items if i.kind == "object"),
-                      frozenset(case(b.name) for b in scene.boxes),
-                      frozenset(case(i.name) for i in scene.of_kind("table")),
-                      frozenset(case(i.name) for i in scene.items if i.kind == "space"),
+        objects = frozenset(case(i.name) for i in scene.items if i.kind == "object")
+        spaces = frozenset(case(i.name) for i in scene.items if i.kind == "space")
+        order = tuple(dict.fromkeys(case(b.name) for b in scene.boxes))
+        return _Kinds(objects, frozenset(order),
+                      frozenset(case(i.name) for i in scene.of_kind("table")), spaces,
                       frozenset(case(i.name) for i in scene.items
                                 if any(t in i.tags for t in tags)),
                       {case(b.name): case(t) for b in scene.boxes
-                       if (t := scene.table_of(b.name)) is not None})
+                       if (t := scene.table_of(b.name)) is not None},
+                      order, {n: i for i, n in enumerate(order)},
+                      np.array([n in objects for n in order], dtype=bool),
+                      np.array([n in spaces for n in order], dtype=bool))
 
 
-def _closure(kinds: _Kinds, facts, absorbed: dict[str, str], goal_atoms, held: str | None
-             ) -> set[str]:
-    """:func:`movable_objects`'s objects, from ``facts`` (tuples: ``("oc", part, a, b)``),
-    ``absorbed`` (object -> its space) and the goal atoms (PDDL text)."""
-    objects, names = kinds.objects, kinds.names
-    seeds = {w for a in goal_atoms for w in a.strip("()").split()[1:]
-             if w in names and w not in kinds.tables}
+class _Relations:
+    """What perception relates, as arrays over the boxes' indices (``kinds.order``): each
+    ``oc`` fact between two boxes as (a, b, part), and the support surfaces (``force``).
+    Built for each stage of an agenda from its state: looked up by numpy, not by a pass of
+    Python over every fact (kitchen:25: 100 stages of some 3,000 facts)."""
+
+    def __init__(self, kinds: _Kinds, a: np.ndarray, b: np.ndarray, p: np.ndarray,
+                 force: np.ndarray):
+        self.kinds, self.a, self.b, self.p, self.force = kinds, a, b, p, force
+
+    @staticmethod
+    def of(kinds: _Kinds, facts) -> _Relations:
+        """From fact tuples (``("oc", part, a, b)``, ``("force", o, part)``)."""
+        at, part = kinds.index, _PART
+        oc = [(at[f[2]], at[f[3]], part[f[1]]) for f in facts if f[0] == _OC
+              and f[2] in at and f[3] in at and f[1] in part]
+        force = np.zeros((len(kinds.order), len(V.PARTS)), dtype=bool)
+        for f in facts:
+            if f[0] == _FORCE and f[1] in at and f[2] in part:
+                force[at[f[1]], part[f[2]]] = True
+        arr = np.array(oc, dtype=np.int64).reshape(-1, 3)
+        return _Relations(kinds, arr[:, 0], arr[:, 1], arr[:, 2], force)
+
+    def near(self, r: int) -> np.ndarray:
+        """The boxes ``r`` touches or faces, either way."""
+        return np.concatenate([self.b[self.a == r], self.a[self.b == r]])
+
+    def support(self, r: int) -> int:
+        """The box ``r`` rests on (a support surface of it touches ``r``), or -1."""
+        m = (self.b == r) & self.force[self.a, self.p]
+        return int(self.a[m][0]) if m.any() else -1
+
+    def supports(self) -> dict[int, int]:
+        """Each object -> the box it rests on."""
+        m = self.force[self.a, self.p] & self.kinds.is_object[self.b]
+        return dict(zip(self.b[m].tolist(), self.a[m].tolist(), strict=True))
+
+    def contents(self, space: int) -> np.ndarray:
+        """The objects in ``space``."""
+        return self.b[(self.a == space) & (self.p == _PART[V.IN])
+                      & self.kinds.is_object[self.b]]
+
+    def space_of(self, o: int) -> int:
+        """The space object ``o`` is in, or -1."""
+        m = (self.b == o) & (self.p == _PART[V.IN]) & self.kinds.is_space[self.a]
+        return int(self.a[m][0]) if m.any() else -1
+
+
+def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None) -> set[str]:
+    """:func:`movable_objects`'s objects, from what perception relates (``rel``) and the
+    goal atoms (PDDL text)."""
+    at, order, is_object = kinds.index, kinds.order, kinds.is_object
+    seeds = {at[w] for a in goal_atoms for w in a.strip("()").split()[1:]
+             if w in at and w not in kinds.tables}
     if any(a.startswith(_PROCESS) for a in goal_atoms):
-        seeds |= kinds.process
+        seeds |= {at[n] for n in kinds.process}
     if held:
-        seeds.add(held)
-    support = {o: s[0] for o, s in V.resting(facts, objects).items()}
+        seeds.add(at[held])
     # an object to leave on a table where it does not stand, no part of the table free:
     # one standing on it must make room (the shelf tables of bench/run_defaults.py)
     for a in goal_atoms:
         if not V.is_on_table(a):
             continue
         o, t = a.strip("()").split()[1:3]
+        support = {order[x]: order[s] for x, s in rel.supports().items()}
         if kinds.table_of.get(support.get(o, "")) == t:
             continue
         taken = set(support.values())
         if not any(tt == t and p not in taken for p, tt in kinds.table_of.items()):
-            seeds |= {x for x, s in support.items() if kinds.table_of.get(s) == t}
-    near: dict[str, set[str]] = {}
-    for f in facts:
-        if f[0] == _OC and f[2] in names and f[3] in names:
-            near.setdefault(f[2], set()).add(f[3])
-            near.setdefault(f[3], set()).add(f[2])
-    # a space's contents, and the spaces beside each (a pick or place in a space puts the
-    # palm and fingers into those, which must be empty: pick-space, place-space)
-    contents: dict[str, set[str]] = {}
-    for o, sp in absorbed.items():
-        contents.setdefault(sp, set()).add(o)
+            seeds |= {at[x] for x, s in support.items() if kinds.table_of.get(s) == t}
     keep = set(seeds)
     todo = list(seeds)
     while todo:
         r = todo.pop()
-        reach = {x for x in near.get(r, ()) if support.get(r) != x}
-        space = absorbed.get(r) if r in objects else r   # (None: none)
-        if space is not None:
-            reach |= contents.get(space, set())
-            for beside in near.get(space, ()):
-                reach |= contents.get(beside, set())
+        reach = set(rel.near(r).tolist()) - {rel.support(r)}
+        # a space's contents, and those of the spaces beside it (a pick or place in a
+        # space puts the palm and fingers into those, which must be empty)
+        space = rel.space_of(r) if is_object[r] else r
+        if space >= 0:
+            reach.update(rel.contents(space).tolist())
+            for beside in set(rel.near(space).tolist()):
+                reach.update(rel.contents(beside).tolist())
         for x in reach:
-            if x in objects and x not in keep:
+            if is_object[x] and x not in keep:
                 keep.add(x)
                 todo.append(x)
-    return keep & objects
+    return {order[x] for x in keep if is_object[x]}
 
 
 # the predicates read here, as the vocabulary spells them
 _OC, _FORCE = V.oc("?", "?", "?").pred, V.force("?", "?").pred
+_PART = {p: i for i, p in enumerate(V.PARTS)}
 _PROCESS = tuple(f"({make('?').pred} " for make in V.PROCESS_GOALS.values())
 # the schemas that move their first argument
 _MOVES = ("pick", "place", "pick-space", "place-space")
@@ -157,31 +205,55 @@ def stage_ops(scene: Scene, percept=None):
     seen = [tuple(w.lower() for w in f) for f in (percept.facts if percept else ())
             if f[0] in (_OC, _FORCE)]
 
+    def prepare(task) -> tuple:
+        """Per fact of the task: its oc pair and part, its force side, the object it puts
+        in the hand (-1 where none); the static relations; each operator's mover."""
+        at, part, n = kinds.index, _PART, len(task.facts)
+        fa, fb, fp, fo, fq, fh = (np.full(n, -1, dtype=np.int64) for _ in range(6))
+        for i, text in enumerate(task.facts):
+            f = text[1:-1].split()
+            if f[0] == _OC and len(f) == 4 and f[1] in part:
+                if f[2] in at and f[3] in at:
+                    fa[i], fb[i], fp[i] = at[f[2]], at[f[3]], part[f[1]]
+                elif f[1] == V.IN and f[2] == V.HAND and f[3] in at:
+                    fh[i] = at[f[3]]
+            elif f[0] == _FORCE and len(f) == 3 and f[1] in at and f[2] in part:
+                fo[i], fq[i] = at[f[1]], part[f[2]]
+        fluent = set(task.facts)
+        static = _Relations.of(kinds, [f for f in seen
+                                       if "(" + " ".join(f) + ")" not in fluent])
+        index = {o: i for i, o in enumerate(task.objects)}
+        moves = np.isin(task.op_schema, [i for i, nm in enumerate(task.schema_names)
+                                         if nm in _MOVES])
+        mover = np.where(moves, task.op_args[:, 0], -1)
+        # the box index of each task object, for the movers
+        box = np.array([at.get(o, -1) for o in task.objects], dtype=np.int64)
+        return task, fa, fb, fp, fo, fq, fh, static, mover, box, index
+
     def ops(task, state: np.ndarray, atoms: list[str]) -> np.ndarray | None:
         got = memo.get(id(task))
         if got is None or got[0] is not task:
-            parsed = [tuple(f[1:-1].split()) if f.startswith((f"({_OC} ", f"({_FORCE} "))
-                      else None
-                      for f in task.facts]
-            index = {o: i for i, o in enumerate(task.objects)}
-            moves = np.isin(task.op_schema, [i for i, n in enumerate(task.schema_names)
-                                             if n in _MOVES])
-            mover = np.where(moves, task.op_args[:, 0], -1)
-            fluent = set(task.facts)
-            static = [f for f in seen if "(" + " ".join(f) + ")" not in fluent]
             memo.clear()
-            got = memo[id(task)] = (task, parsed, index, mover, static)
-        _, parsed, index, mover, static = got
-        facts = static + [f for i in state.tolist() if (f := parsed[i]) is not None]
-        absorbed = {f[3]: f[2] for f in facts
-                    if f[1] == V.IN and f[2] in kinds.spaces and f[3] in kinds.objects}
-        held = next((f[3] for f in facts if f[1] == V.IN and f[2] == V.HAND
-                     and f[3] in kinds.objects), None)
-        keep = _closure(kinds, facts, absorbed, atoms, held)
+            got = memo[id(task)] = prepare(task)
+        _, fa, fb, fp, fo, fq, fh, static, mover, box, _index = got
+        s = np.asarray(state, dtype=np.int64)
+        m = fa[s] >= 0
+        force = static.force.copy()
+        f = fo[s] >= 0
+        force[fo[s][f], fq[s][f]] = True
+        rel = _Relations(kinds, np.concatenate([fa[s][m], static.a]),
+                         np.concatenate([fb[s][m], static.b]),
+                         np.concatenate([fp[s][m], static.p]), force)
+        h = fh[s][fh[s] >= 0]
+        held = kinds.order[int(h[0])] if len(h) else None
+        keep = _closure(kinds, rel, atoms, held)
         if len(keep) >= len(kinds.objects):
             return None
-        ids = [index[o] for o in keep if o in index]
-        return np.flatnonzero((mover < 0) | np.isin(mover, ids)).astype(np.int64)
+        moving = np.zeros(len(kinds.order) + 1, dtype=bool)
+        moving[[kinds.index[o] for o in keep]] = True
+        # (an operator moving a task object that is no box of the scene: kept)
+        movers = np.where(mover >= 0, box[np.maximum(mover, 0)], -1)
+        return np.flatnonzero((mover < 0) | (movers < 0) | moving[movers]).astype(np.int64)
 
     return ops
 
