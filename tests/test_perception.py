@@ -169,9 +169,9 @@ def test_tabletop_parts_in_free_room():
 def test_occupants_of_all_boxes_at_once_match_box_by_box(spec):
     """The side relations of many boxes computed together (their blocks, the broad phase)
     are, for each box and side, the box whose centroid lies in that side's adjacent space
-    nearest its centre (by name on a tie), by Box.contains one box at a time. Boxes on a
-    2 cm grid touch, overlap and tie."""
-    from utamp.geometry.perception import SIDE_NORMALS, SIDES, _occupants
+    nearest its centre (by name on a tie: within TIE_M), by Box.contains one box at a
+    time. Boxes on a 2 cm grid touch, overlap and tie."""
+    from utamp.geometry.perception import SIDE_NORMALS, SIDES, TIE_M, _occupants
     boxes = [Box(f"b{i:02d}", np.array(size), Pose(0.02 * np.array(cell, dtype=float),
                                                    rotation_from_rpy(0.0, 0.0, yaw)))
              for i, (cell, size, yaw) in enumerate(spec)]
@@ -184,4 +184,6 @@ def test_occupants_of_all_boxes_at_once_match_box_by_box(spec):
                                             @ (c.pose.position - space.pose.position))),
                        c.name) for c in boxes
                       if c.name != b.name and space.contains(c.pose.position)]
-            assert sides[k] == (min(inside)[1] if inside else "air"), (b.name, side)
+            low = min(inside)[0] if inside else None
+            nearest = min((n for d, n in inside if d <= low + TIE_M), default="air")
+            assert sides[k] == nearest, (b.name, side)

@@ -114,7 +114,10 @@ def _occupants(boxes: list[Box]) -> list[list[str]]:
         dist = np.where(inside, np.sqrt(np.sum(rel * rel, axis=3)), np.inf)  # (k, 6, m)
         best = np.argmin(dist, axis=2)
         low = np.take_along_axis(dist, best[:, :, None], axis=2)[:, :, 0]
-        ties = np.sum(dist == low[:, :, None], axis=2) > 1
+        # a tie: within TIE_M of the nearest (the same distance computed two ways differs
+        # in its last bits), settled by name
+        tied = dist <= low[:, :, None] + TIE_M
+        ties = np.sum(tied, axis=2) > 1
         for i in range(k):
             row = []
             for side in range(len(SIDES)):
@@ -122,7 +125,7 @@ def _occupants(boxes: list[Box]) -> list[list[str]]:
                     row.append(AIR)
                 elif ties[i, side]:
                     row.append(min(names[cols[j]] for j in
-                                   np.flatnonzero(dist[i, side] == low[i, side]).tolist()))
+                                   np.flatnonzero(tied[i, side]).tolist()))
                 else:
                     row.append(names[cols[best[i, side]]])
             out.append(row)
@@ -130,6 +133,7 @@ def _occupants(boxes: list[Box]) -> list[list[str]]:
 
 
 _BLOCK = 16   # boxes one pass of _occupants takes (with the boxes near them)
+TIE_M = 1e-9  # occupants this much farther than the nearest tie with it (by name)
 
 
 def _flat_dims(box: Box, up: np.ndarray) -> np.ndarray:
