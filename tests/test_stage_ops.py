@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from utamp.execution import plan_holds, solve_scene
 from utamp.execution.problem import utamp_task
-from utamp.execution.rounds import stage_ops
+from utamp.execution.rounds import STAGE_SHARE, stage_ops
 from utamp.scene import open_scene
 from utamp.search.agenda import staged
 from utamp.search.ground import ground_actions, strips_task
@@ -123,7 +123,8 @@ def test_kitchen_plans_on_fewer_operators_are_plans_of_the_whole_task(tmp_path):
 def test_a_stage_at_the_start_moves_what_the_round_of_objects_would():
     """From the initial state, a stage's operators move exactly the objects the round of
     objects finds for the stage's items from perception (the task's facts read back and
-    the static relations stand in for it), on kitchen, sort-clutter and a shelf."""
+    the static relations stand in for it), or all of them when those are more than
+    ``STAGE_SHARE`` of the objects, on kitchen, sort-clutter and a shelf."""
     import dataclasses
 
     from utamp.execution.rounds import movable_objects
@@ -140,8 +141,10 @@ def test_a_stage_at_the_start_moves_what_the_round_of_objects_would():
         for atom in task.goal_atoms:
             some = ops(g, g.init, [atom])
             want = movable_objects(scene, dataclasses.replace(task, goal_atoms=(atom,)))
-            if want is None:
-                assert some is None
+            if want is None or some is None:
+                # all of them, or more than the share a stage is cut to
+                assert some is None and (want is None or len(want) > STAGE_SHARE * len(
+                    objects)), (scene.name, atom)
                 continue
             moved = {g.op_step(o)[1][0] for o in some if g.op_step(o)[0] in (
                 "pick", "place", "pick-space", "place-space")}

@@ -143,9 +143,10 @@ class _Relations:
         return int(self.a[m][0]) if m.any() else -1
 
 
-def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None) -> set[str]:
+def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None,
+             most: int | None = None) -> set[str] | None:
     """:func:`movable_objects`'s objects, from what perception relates (``rel``) and the
-    goal atoms (PDDL text)."""
+    goal atoms (PDDL text); None as soon as they are more than ``most``."""
     at, order, is_object = kinds.index, kinds.order, kinds.is_object
     seeds = {at[w] for a in goal_atoms for w in a.strip("()").split()[1:]
              if w in at and w not in kinds.tables}
@@ -181,6 +182,8 @@ def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None) -> se
             if is_object[x] and x not in keep:
                 keep.add(x)
                 todo.append(x)
+        if most is not None and len(keep) > most and sum(is_object[x] for x in keep) > most:
+            return None
     return {order[x] for x in keep if is_object[x]}
 
 
@@ -188,6 +191,10 @@ def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None) -> se
 _OC, _FORCE = V.oc("?", "?", "?").pred, V.force("?", "?").pred
 _PART = {p: i for i, p in enumerate(V.PARTS)}
 _PROCESS = tuple(f"({make('?').pred} " for make in V.PROCESS_GOALS.values())
+# a stage is cut to the moves of at most this share of the objects: beyond, the closure
+# and the cut cost more than the smaller evaluations save (non-monotonic:16, whose stages
+# need most of its objects: 0.17 s uncut, 0.28 s cut)
+STAGE_SHARE = 0.5
 # the schemas that move their first argument
 _MOVES = ("pick", "place", "pick-space", "place-space")
 
@@ -246,8 +253,8 @@ def stage_ops(scene: Scene, percept=None):
                          np.concatenate([fp[s][m], static.p]), force)
         h = fh[s][fh[s] >= 0]
         held = kinds.order[int(h[0])] if len(h) else None
-        keep = _closure(kinds, rel, atoms, held)
-        if len(keep) >= len(kinds.objects):
+        keep = _closure(kinds, rel, atoms, held, int(STAGE_SHARE * len(kinds.objects)))
+        if keep is None:
             return None
         moving = np.zeros(len(kinds.order) + 1, dtype=bool)
         moving[[kinds.index[o] for o in keep]] = True
