@@ -326,3 +326,20 @@ def test_the_movable_objects_are_the_plain_closure(seed, shelf):
         want = _reference_closure(scene, task, held)
         got = R.movable_objects(scene, task, held)
         assert (set(got) if got is not None else objects) == want
+
+
+def test_the_arm_pass_of_a_round_asks_about_the_movable_objects_alone():
+    """The Panda on a random table: the round's arm facts are the whole pass's facts of
+    the movable objects, and none of the others'; the others get (stays o)."""
+    pytest.importorskip("pybullet")
+    scene = load_scene(random_default_scene(7, robot=None))
+    whole = utamp_task(scene)
+    assert whole.kin == "arm", whole.note
+    movable = R.movable_objects(scene, whole)
+    assert movable is not None
+    first = utamp_task(scene, percept=whole.percept, movable=movable)
+    mine = {f for f in whole.arm.facts if f[1] in movable}
+    assert set(first.arm.facts) == mine and mine
+    others = {i.name for i in scene.items if i.kind == "object"} - movable
+    assert {f"(stays {o})" for o in others} <= set(first.lean_init)
+    assert "(not (stays ?o1))" in first.domain
