@@ -169,8 +169,8 @@ def test_tabletop_parts_in_free_room():
 def test_occupants_of_all_boxes_at_once_match_box_by_box(spec):
     """The side relations of many boxes computed together (their blocks, the broad phase)
     are, for each box and side, the box whose centroid lies in that side's adjacent space
-    nearest its centre (by name on a tie: within TIE_M), by Box.contains one box at a
-    time. Boxes on a 2 cm grid touch, overlap and tie."""
+    nearest the side's face (by name on a tie: within TIE_M), by Box.contains one box at
+    a time. Boxes on a 2 cm grid touch, overlap and tie."""
     from utamp.geometry.perception import SIDE_NORMALS, SIDES, TIE_M, _occupants
     boxes = [Box(f"b{i:02d}", np.array(size), Pose(0.02 * np.array(cell, dtype=float),
                                                    rotation_from_rpy(0.0, 0.0, yaw)))
@@ -180,10 +180,27 @@ def test_occupants_of_all_boxes_at_once_match_box_by_box(spec):
         for k, side in enumerate(SIDES):
             space = Box("space", b.size, Pose(b.pose.apply(SIDE_NORMALS[k] * b.size),
                                               b.pose.rotation), "space")
-            inside = [(float(np.linalg.norm(space.pose.rotation.T
-                                            @ (c.pose.position - space.pose.position))),
-                       c.name) for c in boxes
+            face = b.pose.apply(SIDE_NORMALS[k] * b.size / 2)
+            inside = [(float(np.linalg.norm(c.pose.position - face)), c.name) for c in boxes
                       if c.name != b.name and space.contains(c.pose.position)]
             low = min(inside)[0] if inside else None
             nearest = min((n for d, n in inside if d <= low + TIE_M), default="air")
             assert sides[k] == nearest, (b.name, side)
+
+
+def test_a_tall_box_on_a_thin_one_rests_on_the_thin_one():
+    """A 7.6 cm box on a 3.1 cm one on a 5 cm cube: the middle one's centroid lies farther
+    from the tall box's under space's centre than the cube's, but nearest its under face:
+    the tall box rests on the middle one (random_default_scene(1000, 8, 20, grow=True)'s
+    tower, perceived once as resting on the cube and its goal failed)."""
+    from utamp.geometry import perceive
+    from utamp.scene import load_scene
+
+    from .scene_gen import table_scene
+    scene = load_scene(table_scene("tower", ["hand empty"], {
+        "cube": ([0.05, 0.05, 0.05], [0.5, 0.0, 0.025]),
+        "thin": ([0.048, 0.05, 0.031], [0.5, 0.0, 0.0655]),
+        "tall": ([0.046, 0.046, 0.076], [0.5, 0.0, 0.119])}, robot='model = "none"'))
+    facts = perceive(scene).facts
+    assert ("oc", "under", "tall", "thin") in facts and ("oc", "on", "thin", "tall") in facts
+    assert ("oc", "under", "thin", "cube") in facts

@@ -2,7 +2,7 @@
 
 - ``(oc p o1 o2)`` iff the centroid of o2 lies in the space ``s-o1-p`` next to side p of o1
   (a box of o1's size, o1's orientation, centred n(p)·Δ1 away); ``(oc p o1 air)`` iff no
-  centroid does. Several centroids in one space: the nearest to its centre counts.
+  centroid does. Several centroids in one space: the nearest to the side's face counts.
 - Objects whose centroid lies in a container space are *absorbed* by it: ``(oc in s o)`` and
   no side facts of their own (that is how Place-space leaves them); ``(oc in s air)`` for an
   empty space. Spaces relate only to spaces through their sides (their adjacency).
@@ -83,7 +83,7 @@ class Percept:
 
 def _occupants(boxes: list[Box]) -> list[list[str]]:
     """For each box and each of its sides (SIDES order): the other box whose centroid lies
-    in the adjacent space nearest that space's centre (by name on a tie), or "air". All
+    in the adjacent space nearest the side's face (by name on a tie), or "air". All
     boxes at once, a block of them at a time (one call a box cost 0.14 ms in numpy's
     overhead, 9 ms of green-blocks' 63)."""
     n = len(boxes)
@@ -108,10 +108,14 @@ def _occupants(boxes: list[Box]) -> list[list[str]]:
             out.extend([AIR] * len(SIDES) for _ in range(k))
             continue
         local = np.einsum("knj,kjl->knl", d[:, cols], R[lo:hi])
-        rel = local[:, None, :, :] - (SIDE_NORMALS[None] * S[lo:hi, None, :])[:, :, None, :]
+        offset = (SIDE_NORMALS[None] * S[lo:hi, None, :])[:, :, None, :]
+        rel = local[:, None, :, :] - offset
         inside = np.all(np.abs(rel) <= S[lo:hi, None, None, :] / 2.0 + 1e-9, axis=3)
         inside &= near[:, None, cols]
-        dist = np.where(inside, np.sqrt(np.sum(rel * rel, axis=3)), np.inf)  # (k, 6, m)
+        # the nearest to the side's face: on a tall box standing on a thin one on a third,
+        # the thin one (the space's centre would pick the third, lower but nearer it)
+        face = local[:, None, :, :] - offset / 2.0
+        dist = np.where(inside, np.sqrt(np.sum(face * face, axis=3)), np.inf)  # (k, 6, m)
         best = np.argmin(dist, axis=2)
         low = np.take_along_axis(dist, best[:, :, None], axis=2)[:, :, 0]
         # a tie: within TIE_M of the nearest (the same distance computed two ways differs
