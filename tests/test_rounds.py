@@ -16,7 +16,7 @@ from utamp.execution import rounds as R
 from utamp.execution import solve as S
 from utamp.execution import solve_scene
 from utamp.execution.explain import projected_conflict, support_closure
-from utamp.execution.problem import utamp_task
+from utamp.execution.problem import utamp_task, with_fixed
 from utamp.execution.solution import plan_holds
 from utamp.scene import load_scene
 from utamp.search import solve
@@ -213,9 +213,9 @@ def test_a_fixed_object_is_never_picked():
     scene = load_scene(BESIDE)
     task = utamp_task(scene)
     assert solve(task.domain, task.problem).solved
-    assert solve((R.with_fixed(task, {"b0"})).domain,
-                 R.with_fixed(task, {"b0"}).problem).status == "unsolvable"
-    fixed = R.with_fixed(task, {"b1", "b2", "b4", "b5"})
+    assert solve((with_fixed(task, {"b0"})).domain,
+                 with_fixed(task, {"b0"}).problem).status == "unsolvable"
+    fixed = with_fixed(task, {"b1", "b2", "b4", "b5"})
     res = solve(fixed.domain, fixed.problem)
     assert res.solved and {s.args[0] for s in res.steps} == {"b0"}
     assert plan_holds(task, res.plan)

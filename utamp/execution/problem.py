@@ -187,9 +187,6 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
     arm_end = len(init)
     init += [a for a in known if a not in init]
     init += [str(f) for f in denied]
-    if movable is not None:
-        init += [str(V.stays(i.name)) for i in sorted(scene.items, key=lambda i: i.name)
-                 if i.kind == "object" and i.name not in movable]
     tables = frozenset(i.name for i in scene.of_kind("table"))
     if goal_atoms is not None:
         goal = list(goal_atoms)
@@ -210,10 +207,24 @@ def utamp_task(scene: Scene, goal_atoms: tuple[str, ...] | None = None,
                 f"  ;; constants: {parts} - part; {V.HAND} {V.AIR} - thing\n"
                 "  (:init\n    " + "\n    ".join(init) + ")\n"
                 "  (:goal (and " + " ".join(goal) + ")))\n")
-    domain = domain_text(scene.task.mode, bool(denied), kin, settle)
-    return UTampTask(domain if movable is None else fix_picks(domain), text(init),
+    task = UTampTask(domain_text(scene.task.mode, bool(denied), kin, settle), text(init),
                      percept, tuple(goal), kin, arm, note, reduced, text([]),
                      tuple(init[:arm_at] + init[arm_end:]))
+    if movable is None:
+        return task
+    return with_fixed(task, {i.name for i in scene.items if i.kind == "object"} - movable)
+
+
+def with_fixed(task: UTampTask, fixed) -> UTampTask:
+    """``task`` with the objects ``fixed`` left where they stand: ``(stays o)`` facts and
+    no pick of them (``fix_picks``; a round of objects, utamp.execution.rounds)."""
+    facts = tuple(str(V.stays(o)) for o in sorted(fixed))
+    head = "  (:init\n    "
+    assert head in task.problem
+    return dataclasses.replace(
+        task, domain=fix_picks(task.domain),
+        problem=task.problem.replace(head, head + "".join(f + "\n    " for f in facts), 1),
+        lean_init=task.lean_init + facts)
 
 
 def _reduced(scene: Scene, percept: Percept, kin: str, holding: bool

@@ -9,7 +9,8 @@ is, step for step, a plan of the scene (tests/test_rounds.py checks it with VAL)
   (``FIRST_PLACES``, or ``PLACES_PER_OBJECT`` for each object);
 - *objects*: only the objects the goal names, and those in their way (resting on them,
   beside them, transitively), may be picked; the others stay where they stand, as
-  obstacles and supports (``(stays o)``: :func:`movable_objects`, :func:`with_fixed`).
+  obstacles and supports (``(stays o)``: :func:`movable_objects`,
+  utamp.execution.problem.with_fixed).
   A random table of 100 boxes whose goal moves three of them grounds 800,910 actions on
   its first round of places, 5 of them movable: a fraction of that.
 """
@@ -20,7 +21,6 @@ import dataclasses
 
 import numpy as np
 
-from ..domains import fix_picks
 from ..domains import vocabulary as V
 from ..scene.model import Scene
 
@@ -66,17 +66,15 @@ def movable_objects(scene: Scene, task, held: str | None = None) -> frozenset[st
 @dataclasses.dataclass(frozen=True)
 class _Kinds:
     """A scene's box names by kind, as the facts spell them (``case``: str for the
-    scene's own, str.lower for a parsed task's)."""
+    scene's own, str.lower for a parsed task's), and the boxes by index."""
     objects: frozenset[str]
-    names: frozenset[str]
     tables: frozenset[str]
-    spaces: frozenset[str]
     process: frozenset[str]              # dishwashers and microwaves
     table_of: dict[str, str]             # tabletop part -> its table
-    order: tuple[str, ...] = ()          # the boxes by index
-    index: dict[str, int] = dataclasses.field(default_factory=dict)
-    is_object: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0, bool))
-    is_space: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0, bool))
+    order: tuple[str, ...]               # the boxes by index
+    index: dict[str, int]                # and the index of each
+    is_object: np.ndarray                # per index
+    is_space: np.ndarray
 
     @staticmethod
     def of(scene: Scene, case) -> _Kinds:
@@ -84,8 +82,7 @@ class _Kinds:
         objects = frozenset(case(i.name) for i in scene.items if i.kind == "object")
         spaces = frozenset(case(i.name) for i in scene.items if i.kind == "space")
         order = tuple(dict.fromkeys(case(b.name) for b in scene.boxes))
-        return _Kinds(objects, frozenset(order),
-                      frozenset(case(i.name) for i in scene.of_kind("table")), spaces,
+        return _Kinds(objects, frozenset(case(i.name) for i in scene.of_kind("table")),
                       frozenset(case(i.name) for i in scene.items
                                 if any(t in i.tags for t in tags)),
                       {case(b.name): case(t) for b in scene.boxes
@@ -156,11 +153,13 @@ def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None,
         seeds.add(at[held])
     # an object to leave on a table where it does not stand, no part of the table free:
     # one standing on it must make room (the shelf tables of bench/run_defaults.py)
+    support: dict[str, str] | None = None
     for a in goal_atoms:
         if not V.is_on_table(a):
             continue
         o, t = a.strip("()").split()[1:3]
-        support = {order[x]: order[s] for x, s in rel.supports().items()}
+        if support is None:
+            support = {order[x]: order[s] for x, s in rel.supports().items()}
         if kinds.table_of.get(support.get(o, "")) == t:
             continue
         taken = set(support.values())
@@ -168,6 +167,7 @@ def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None,
             seeds |= {at[x] for x, s in support.items() if kinds.table_of.get(s) == t}
     keep = set(seeds)
     todo = list(seeds)
+    count = sum(bool(is_object[x]) for x in keep)        # the objects in keep
     while todo:
         r = todo.pop()
         reach = set(rel.near(r).tolist()) - {rel.support(r)}
@@ -182,7 +182,8 @@ def _closure(kinds: _Kinds, rel: _Relations, goal_atoms, held: str | None,
             if is_object[x] and x not in keep:
                 keep.add(x)
                 todo.append(x)
-        if most is not None and len(keep) > most and sum(is_object[x] for x in keep) > most:
+                count += 1
+        if most is not None and count > most:
             return None
     return {order[x] for x in keep if is_object[x]}
 
@@ -208,13 +209,14 @@ def stage_ops(scene: Scene, percept=None):
     kitchen:25 (100 stages, 77,775 operators): each stage then searches over the moves of
     a few objects."""
     kinds = _Kinds.of(scene, str.lower)
-    memo: dict[int, tuple] = {}
+    memo: list[tuple] = []                               # the last task's prepare()
     seen = [tuple(w.lower() for w in f) for f in (percept.facts if percept else ())
             if f[0] in (_OC, _FORCE)]
 
     def prepare(task) -> tuple:
         """Per fact of the task: its oc pair and part, its force side, the object it puts
-        in the hand (-1 where none); the static relations; each operator's mover."""
+        in the hand (-1 where none); the static relations; per operator the box it moves
+        (-1: it moves none, or no box of the scene: always kept)."""
         at, part, n = kinds.index, _PART, len(task.facts)
         fa, fb, fp, fo, fq, fh = (np.full(n, -1, dtype=np.int64) for _ in range(6))
         for i, text in enumerate(task.facts):
@@ -229,20 +231,16 @@ def stage_ops(scene: Scene, percept=None):
         fluent = set(task.facts)
         static = _Relations.of(kinds, [f for f in seen
                                        if "(" + " ".join(f) + ")" not in fluent])
-        index = {o: i for i, o in enumerate(task.objects)}
         moves = np.isin(task.op_schema, [i for i, nm in enumerate(task.schema_names)
                                          if nm in _MOVES])
-        mover = np.where(moves, task.op_args[:, 0], -1)
-        # the box index of each task object, for the movers
         box = np.array([at.get(o, -1) for o in task.objects], dtype=np.int64)
-        return task, fa, fb, fp, fo, fq, fh, static, mover, box, index
+        mover = np.where(moves, box[task.op_args[:, 0]], -1)
+        return task, fa, fb, fp, fo, fq, fh, static, mover
 
     def ops(task, state: np.ndarray, atoms: list[str]) -> np.ndarray | None:
-        got = memo.get(id(task))
-        if got is None or got[0] is not task:
-            memo.clear()
-            got = memo[id(task)] = prepare(task)
-        _, fa, fb, fp, fo, fq, fh, static, mover, box, _index = got
+        if not memo or memo[0][0] is not task:
+            memo[:] = [prepare(task)]
+        _, fa, fb, fp, fo, fq, fh, static, mover = memo[0]
         s = np.asarray(state, dtype=np.int64)
         m = fa[s] >= 0
         force = static.force.copy()
@@ -256,22 +254,8 @@ def stage_ops(scene: Scene, percept=None):
         keep = _closure(kinds, rel, atoms, held, int(STAGE_SHARE * len(kinds.objects)))
         if keep is None:
             return None
-        moving = np.zeros(len(kinds.order) + 1, dtype=bool)
+        moving = np.zeros(len(kinds.order) + 1, dtype=bool)   # (index -1: False)
         moving[[kinds.index[o] for o in keep]] = True
-        # (an operator moving a task object that is no box of the scene: kept)
-        movers = np.where(mover >= 0, box[np.maximum(mover, 0)], -1)
-        return np.flatnonzero((mover < 0) | (movers < 0) | moving[movers]).astype(np.int64)
+        return np.flatnonzero((mover < 0) | moving[mover]).astype(np.int64)
 
     return ops
-
-
-def with_fixed(task, fixed) -> object:
-    """``task`` (a :class:`utamp.execution.problem.UTampTask`) with the objects ``fixed``
-    left where they stand: ``(stays o)`` facts and no pick of them (``fix_picks``)."""
-    facts = tuple(str(V.stays(o)) for o in sorted(fixed))
-    head = "  (:init\n    "
-    assert head in task.problem
-    return dataclasses.replace(
-        task, domain=fix_picks(task.domain),
-        problem=task.problem.replace(head, head + "".join(f + "\n    " for f in facts), 1),
-        lean_init=task.lean_init + facts)

@@ -14,8 +14,8 @@ from ..search import solve
 from ..search.solve import IMPROVE_SHARE, PLAIN_MAX_H, PLAIN_S
 from .agenda import goal_stages
 from .explain import conflicting_items, goal_conflict, projected_conflict, unreachable_goal
-from .problem import utamp_task
-from .rounds import first_places, movable_objects, places, stage_ops, with_fixed
+from .problem import utamp_task, with_fixed
+from .rounds import first_places, movable_objects, places, stage_ops
 from .solution import Solution, plan_solution
 
 

@@ -49,6 +49,18 @@ def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float 
     goal: list[int] = []
     plan: list[int] = []
     stats: dict = {}
+
+    def run(over: GroundTask, init: np.ndarray, goal: list[int]):
+        """One stage's search on ``over`` (the task, or some of its operators), its
+        statistics added; None when no time is left."""
+        left = None if time_limit is None else time_limit - (time.perf_counter() - t0)
+        if left is not None and left <= 0:
+            return None
+        res = search(dataclasses.replace(over, init=init, goal=np.array(goal, dtype=np.int32),
+                                         stats={}), left)
+        _add(stats, res.stats)
+        return res
+
     for atoms in stages:
         new = [a for a in dict.fromkeys(atoms) if index[a] not in goal]
         goal += [index[a] for a in atoms if index[a] not in goal]
@@ -56,28 +68,18 @@ def staged(task: GroundTask, stages: list[list[str]], search, time_limit: float 
         some = stage_ops(task, init, new) if stage_ops is not None else None
         res = None
         if some is not None and len(some) < task.n_ops:
-            left = None if time_limit is None else time_limit - (time.perf_counter() - t0)
-            if left is not None and left <= 0:
-                return None
-            sub = dataclasses.replace(select_ops(task, some), init=init,
-                                      goal=np.array(goal, dtype=np.int32))
-            res = search(sub, left)
             stats["stages_on_fewer_ops"] = stats.get("stages_on_fewer_ops", 0) + 1
-            _add(stats, res.stats)
+            res = run(select_ops(task, some), init, goal)
+            if res is None:
+                return None
             if res.status == "solved":
                 res = dataclasses.replace(res, plan=[int(some[o]) for o in res.plan])
             else:
                 stats["stages_again"] = stats.get("stages_again", 0) + 1
                 res = None
         if res is None:
-            sub = dataclasses.replace(task, init=init, goal=np.array(goal, dtype=np.int32),
-                                      stats={})
-            left = None if time_limit is None else time_limit - (time.perf_counter() - t0)
-            if left is not None and left <= 0:
-                return None
-            res = search(sub, left)
-            _add(stats, res.stats)
-        if res.status != "solved":
+            res = run(task, init, goal)
+        if res is None or res.status != "solved":
             return None
         ops = list(res.plan)
         for op in ops:
